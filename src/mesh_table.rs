@@ -1,0 +1,264 @@
+//! The mesh-cycle table: everything the dynamics needs at a mesh position,
+//! tabulated once at initialization over one mesh period and interpolated at
+//! run time.
+//!
+//! **Mesh phase.** The table's abscissa is the mesh phase `phase` in
+//! `[0, base_pitch)` [m of travel along the line of action (LOA)], i.e. the
+//! pinion's base-circle travel `r_b1 phi_1` modulo the base pitch. Phase 0 is
+//! the instant a new tooth pair enters contact at the start of active
+//! profile s_A (MODEL.md sec. 4). Pair slot `j` (j = 0 the newest pair) sits
+//! at `s_j = s_A + phase + j p_b` along the LOA and is in contact while
+//! `s_j <= s_E`. Slots are therefore fixed in the table: slot 0 always
+//! carries load, slot 1 does for `phase <= (eps - 1) p_b` when 1 < eps < 2.
+//!
+//! **Jumps.** Quantities that jump where a pair enters or leaves (load per
+//! pair, D_n, e_hat slope...) are represented by two knots at the same phase,
+//! the left and the right limit. Interpolation is linear between knots, and
+//! never across a jump, so the corners at LPSTC / HPSTC are exact whatever
+//! the sampling density.
+//!
+//! Who fills what: `gear` fills stiffness, ste, loaded ste and each pair's
+//! position, load and radii (MODEL.md sec. 5); `damping` fills D_n, F_sn,
+//! F_rn and the film outputs (MODEL.md sec. 2, LK2011 eqs. 8-9). With
+//! `DampingModel::ConstantZeta` the damping fields stay zero.
+
+use serde::{Deserialize, Serialize};
+
+/// Largest number of tooth pairs in contact that the table stores
+/// (spur contact ratios stay below 3; MODEL.md's example has 1.75).
+pub const MAX_PAIRS: usize = 3;
+
+/// One tooth pair's state at a mesh position (SI units).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct PairPoint {
+    /// Is this pair in contact (loaded or within the path of contact)?
+    pub in_contact: bool,
+    /// Contact position s along the LOA from T1 [m].
+    pub position: f64,
+    /// Normal load W_n carried by the pair at the table's torque [N].
+    pub load: f64,
+    /// Radii of curvature R1n = s, R2n = T1T2 - s [m].
+    pub radius1: f64,
+    pub radius2: f64,
+    /// Viscous damping D_n of the pair's film, LK2011 eq. (8) [N s/m].
+    pub damping: f64,
+    /// Sliding (Couette) traction F_sn, LK2011 eq. (9) [N].
+    pub sliding_traction: f64,
+    /// Rolling (Poiseuille) traction F_rn, LK2011 eq. (9) [N].
+    pub rolling_traction: f64,
+    /// Central film thickness [m] (0 when not computed).
+    pub central_film: f64,
+    /// Largest effective viscosity eta* in the contact [Pa s].
+    pub max_effective_viscosity: f64,
+}
+
+/// The mesh state at one phase.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct MeshPoint {
+    /// Mesh stiffness k = T1 / (r1 (e_hat - e)) [N/m] (MODEL.md sec. 1).
+    pub stiffness: f64,
+    /// Unloaded static transmission error e(t) [m].
+    pub ste: f64,
+    /// Loaded static transmission error e_hat(t) at the table's torque [m].
+    pub loaded_ste: f64,
+    pub pairs: [PairPoint; MAX_PAIRS],
+}
+
+impl MeshPoint {
+    /// Number of pairs in contact.
+    pub fn pair_count(&self) -> usize {
+        self.pairs.iter().filter(|p| p.in_contact).count()
+    }
+
+    /// sum_n D_n [N s/m].
+    pub fn total_damping(&self) -> f64 {
+        self.pairs.iter().map(|p| p.damping).sum()
+    }
+
+    /// Linear blend `(1 - f) a + f b`; contact flags come from `a` (the left
+    /// knot of the interval, i.e. the right limit at a jump).
+    fn lerp(a: &MeshPoint, b: &MeshPoint, f: f64) -> MeshPoint {
+        let l = |x: f64, y: f64| x + f * (y - x);
+        let mut out = *a;
+        out.stiffness = l(a.stiffness, b.stiffness);
+        out.ste = l(a.ste, b.ste);
+        out.loaded_ste = l(a.loaded_ste, b.loaded_ste);
+        for (o, (pa, pb)) in out.pairs.iter_mut().zip(a.pairs.iter().zip(b.pairs.iter())) {
+            o.position = l(pa.position, pb.position);
+            o.load = l(pa.load, pb.load);
+            o.radius1 = l(pa.radius1, pb.radius1);
+            o.radius2 = l(pa.radius2, pb.radius2);
+            o.damping = l(pa.damping, pb.damping);
+            o.sliding_traction = l(pa.sliding_traction, pb.sliding_traction);
+            o.rolling_traction = l(pa.rolling_traction, pb.rolling_traction);
+            o.central_film = l(pa.central_film, pb.central_film);
+            o.max_effective_viscosity = l(pa.max_effective_viscosity, pb.max_effective_viscosity);
+        }
+        out
+    }
+}
+
+/// Error building a table from knots.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TableError(pub String);
+
+impl std::fmt::Display for TableError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "mesh table: {}", self.0)
+    }
+}
+
+impl std::error::Error for TableError {}
+
+/// A periodic, piecewise-linear table of `MeshPoint`s over one mesh period.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct MeshTable {
+    /// Period = base pitch p_b [m].
+    period: f64,
+    /// Knot phases, non-decreasing, first 0, last `period`; a repeated phase
+    /// marks a jump (left limit first).
+    phases: Vec<f64>,
+    points: Vec<MeshPoint>,
+    /// Accelerator: for each of `buckets.len()` equal cells of the period,
+    /// the index of the last knot at or before the cell's start.
+    buckets: Vec<u32>,
+}
+
+impl MeshTable {
+    /// Builds a table from knots. Requirements: at least 2 knots, phases
+    /// finite and non-decreasing from exactly 0 to exactly `period`, at most
+    /// two knots at one phase, all values finite.
+    pub fn new(period: f64, knots: Vec<(f64, MeshPoint)>) -> Result<MeshTable, TableError> {
+        if !(period.is_finite() && period > 0.0) {
+            return Err(TableError(format!("period {period} must be positive")));
+        }
+        if knots.len() < 2 {
+            return Err(TableError("needs at least two knots".into()));
+        }
+        if knots[0].0 != 0.0 || knots[knots.len() - 1].0 != period {
+            return Err(TableError("knots must start at phase 0 and end at the period".into()));
+        }
+        for w in knots.windows(2) {
+            if !(w[1].0 >= w[0].0) {
+                return Err(TableError(format!(
+                    "knot phases must not decrease ({} then {})",
+                    w[0].0, w[1].0
+                )));
+            }
+        }
+        for w in knots.windows(3) {
+            if w[0].0 == w[2].0 {
+                return Err(TableError(format!("three knots at phase {}", w[0].0)));
+            }
+        }
+        for (s, p) in &knots {
+            let finite = [p.stiffness, p.ste, p.loaded_ste].iter().all(|v| v.is_finite())
+                && p.pairs.iter().all(|q| {
+                    [
+                        q.position,
+                        q.load,
+                        q.radius1,
+                        q.radius2,
+                        q.damping,
+                        q.sliding_traction,
+                        q.rolling_traction,
+                        q.central_film,
+                        q.max_effective_viscosity,
+                    ]
+                    .iter()
+                    .all(|v| v.is_finite())
+                });
+            if !finite {
+                return Err(TableError(format!("non-finite value at phase {s}")));
+            }
+        }
+        let (phases, points): (Vec<f64>, Vec<MeshPoint>) = knots.into_iter().unzip();
+        let n_buckets = 4 * phases.len();
+        let mut buckets = Vec::with_capacity(n_buckets);
+        let mut k = 0usize;
+        for b in 0..n_buckets {
+            let start = period * b as f64 / n_buckets as f64;
+            while k + 1 < phases.len() - 1 && phases[k + 1] <= start {
+                k += 1;
+            }
+            buckets.push(k as u32);
+        }
+        Ok(MeshTable {
+            period,
+            phases,
+            points,
+            buckets,
+        })
+    }
+
+    pub fn period(&self) -> f64 {
+        self.period
+    }
+
+    pub fn knots(&self) -> impl Iterator<Item = (f64, &MeshPoint)> {
+        self.phases.iter().copied().zip(self.points.iter())
+    }
+
+    /// Mutable access to the knot values (e.g. for the damping module to fill
+    /// D_n after the load distribution built the table).
+    pub fn points_mut(&mut self) -> &mut [MeshPoint] {
+        &mut self.points
+    }
+
+    /// Wraps any phase (even negative) into `[0, period)`.
+    pub fn wrap(&self, phase: f64) -> f64 {
+        let r = phase.rem_euclid(self.period);
+        if r >= self.period { 0.0 } else { r }
+    }
+
+    /// The mesh state at `phase` (any real; wrapped). O(1) on average, no allocation.
+    pub fn eval(&self, phase: f64) -> MeshPoint {
+        let s = self.wrap(phase);
+        let nb = self.buckets.len();
+        let b = ((s / self.period) * nb as f64) as usize;
+        let mut k = self.buckets[b.min(nb - 1)] as usize;
+        let last = self.phases.len() - 2;
+        while k < last && self.phases[k + 1] <= s {
+            k += 1;
+        }
+        let (s0, s1) = (self.phases[k], self.phases[k + 1]);
+        let f = if s1 > s0 { ((s - s0) / (s1 - s0)).clamp(0.0, 1.0) } else { 0.0 };
+        MeshPoint::lerp(&self.points[k], &self.points[k + 1], f)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn point(k: f64) -> MeshPoint {
+        MeshPoint {
+            stiffness: k,
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn interpolates_linearly_and_keeps_jumps() {
+        // A unit-period table: k rises 1 -> 2 on [0, 0.5], jumps to 5, flat to 1.
+        let t = MeshTable::new(
+            1.0,
+            vec![(0.0, point(1.0)), (0.5, point(2.0)), (0.5, point(5.0)), (1.0, point(5.0))],
+        )
+        .unwrap();
+        assert!((t.eval(0.25).stiffness - 1.5).abs() < 1e-15);
+        assert!((t.eval(0.4999999).stiffness - 2.0).abs() < 1e-6);
+        assert_eq!(t.eval(0.5).stiffness, 5.0);
+        assert_eq!(t.eval(0.75).stiffness, 5.0);
+        // periodic wrap
+        assert!((t.eval(1.25).stiffness - 1.5).abs() < 1e-12);
+        assert!((t.eval(-0.75).stiffness - 1.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn rejects_bad_knots() {
+        assert!(MeshTable::new(1.0, vec![(0.0, point(1.0))]).is_err());
+        assert!(MeshTable::new(1.0, vec![(0.0, point(1.0)), (0.9, point(1.0))]).is_err());
+        assert!(MeshTable::new(1.0, vec![(0.0, point(f64::NAN)), (1.0, point(1.0))]).is_err());
+    }
+}

@@ -1,0 +1,413 @@
+//! Model parameters: the physics inputs of one gear-pair instance, in SI units.
+//!
+//! This struct is the contract between the FMI layer (which fills it from the
+//! variable table) and the physics core (which validates and uses it). The
+//! defaults are the example pair of LK2011 Tables 1 and 2 (MODEL.md sec. 7);
+//! every value that LK2011 does not give is documented at its constant.
+//!
+//! Validation of individual modules lives with the module (geometry in
+//! `gear`, lubricant in `lubricant`); `ModelParameters::check_finite` only
+//! rejects NaN and infinities so that no module ever sees them.
+
+use serde::{Deserialize, Serialize};
+
+/// Steel density used to derive the default gear inertias [kg/m^3]
+/// (typical carbon / case-hardening steel, e.g. 16MnCr5: 7850 kg/m^3).
+pub const STEEL_DENSITY: f64 = 7850.0;
+
+/// Default bore diameter of both gear bodies [m]. Not given by LK2011; a
+/// 50 mm bore is a plausible shaft seat for a 150 mm pitch-diameter gear and
+/// gives m_e = 0.776 kg, the value quoted in shared/notes/gear-stiffness.md.
+pub const DEFAULT_BORE_DIAMETER: f64 = 0.050;
+
+/// Young's modulus of steel [Pa]. MODEL.md sec. 7: 206-207 GPa reproduce the
+/// pitch-line Hertz pressures of LK2011; VALIDATION.md sec. 1 uses 207 GPa.
+pub const DEFAULT_YOUNGS_MODULUS: f64 = 207.0e9;
+
+/// Poisson's ratio of steel [-] (MODEL.md sec. 7).
+pub const DEFAULT_POISSON_RATIO: f64 = 0.3;
+
+/// Eyring reference stress tau0 [Pa]. No published value exists for the
+/// LK2011 ATF (shared/notes/ehl-solvers.md sec. 1); a few MPa is typical of
+/// mineral oils and ATFs. We take 5 MPa, the middle of that range; it is a
+/// parameter so a user with measured traction data can set it.
+pub const DEFAULT_EYRING_STRESS: f64 = 5.0e6;
+
+/// Baseline pinion speed: 2000 rpm (MODEL.md sec. 7) in rad/s.
+pub const DEFAULT_NOMINAL_SPEED: f64 = 2000.0 * std::f64::consts::PI / 30.0;
+
+/// Baseline pinion torque [N m] (MODEL.md sec. 7).
+pub const DEFAULT_TORQUE: f64 = 300.0;
+
+/// Baseline oil temperature: 50 degC in K (MODEL.md sec. 7).
+pub const DEFAULT_OIL_TEMPERATURE: f64 = 323.15;
+
+/// How the mesh damping is modelled (FMU.md `dampingModel`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum DampingModel {
+    /// 0: classical constant damping ratio on the LOA, c = 2 zeta sqrt(k_m m_e).
+    ConstantZeta,
+    /// 1: EHL damping with pitch-point radii, LK2011 eq. (11c).
+    EhlPitch,
+    /// 2: EHL damping with the actual radii of each pair, LK2011 eq. (10c).
+    EhlFull,
+}
+
+impl DampingModel {
+    /// Maps the FMU Integer to the enum; `None` for an unknown code.
+    pub fn from_code(code: i32) -> Option<Self> {
+        match code {
+            0 => Some(Self::ConstantZeta),
+            1 => Some(Self::EhlPitch),
+            2 => Some(Self::EhlFull),
+            _ => None,
+        }
+    }
+    pub fn code(self) -> i32 {
+        match self {
+            Self::ConstantZeta => 0,
+            Self::EhlPitch => 1,
+            Self::EhlFull => 2,
+        }
+    }
+}
+
+/// Which tooth-pair stiffness model feeds the load distribution (MODEL.md sec. 5).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum StiffnessModel {
+    /// 0: potential energy method with the Sainsot fillet-foundation term and Hertz.
+    PotentialEnergy,
+    /// 1: ISO 6336-1 method B single-pair stiffness c' (constant along the path).
+    Iso6336,
+}
+
+impl StiffnessModel {
+    pub fn from_code(code: i32) -> Option<Self> {
+        match code {
+            0 => Some(Self::PotentialEnergy),
+            1 => Some(Self::Iso6336),
+            _ => None,
+        }
+    }
+    pub fn code(self) -> i32 {
+        match self {
+            Self::PotentialEnergy => 0,
+            Self::Iso6336 => 1,
+        }
+    }
+}
+
+/// Shape of a profile relief (MODEL.md sec. 5).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ReliefShape {
+    /// 0: relief grows linearly with roll angle from its start.
+    Linear,
+    /// 1: relief grows with the square of the roll angle from its start.
+    Parabolic,
+}
+
+impl ReliefShape {
+    pub fn from_code(code: i32) -> Option<Self> {
+        match code {
+            0 => Some(Self::Linear),
+            1 => Some(Self::Parabolic),
+            _ => None,
+        }
+    }
+    pub fn code(self) -> i32 {
+        match self {
+            Self::Linear => 0,
+            Self::Parabolic => 1,
+        }
+    }
+}
+
+/// A tip or root relief of one gear's profile.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Relief {
+    /// Amount of material removed at the tip (or at the SAP for root relief),
+    /// measured along the LOA [m]. 0 = no relief.
+    pub amount: f64,
+    /// Roll angle of this gear at which the relief starts [rad].
+    pub start_roll_angle: f64,
+    pub shape: ReliefShape,
+}
+
+impl Relief {
+    pub const NONE: Relief = Relief {
+        amount: 0.0,
+        start_roll_angle: 0.0,
+        shape: ReliefShape::Linear,
+    };
+}
+
+/// Lubricant values a user set explicitly; `None` = take it from the ATF
+/// table at the oil temperature (MODEL.md sec. 7, FMU.md).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct LubricantOverrides {
+    pub eta0: Option<f64>,
+    pub rho0: Option<f64>,
+    pub alpha1: Option<f64>,
+    pub alpha2: Option<f64>,
+    pub pa: Option<f64>,
+    pub pb: Option<f64>,
+    pub pt: Option<f64>,
+}
+
+/// Form of the Eyring effective viscosity (MODEL.md sec. 2).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum EyringForm {
+    /// 0: eta* = eta / cosh(tau_m / tau0) (tangent; default).
+    Cosh,
+    /// 1: eta_s = tau_m h / |u1 - u2| (secant).
+    Secant,
+}
+
+impl EyringForm {
+    pub fn from_code(code: i32) -> Option<Self> {
+        match code {
+            0 => Some(Self::Cosh),
+            1 => Some(Self::Secant),
+            _ => None,
+        }
+    }
+    pub fn code(self) -> i32 {
+        match self {
+            Self::Cosh => 0,
+            Self::Secant => 1,
+        }
+    }
+}
+
+/// Every physics parameter of one gear-pair instance, SI units.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ModelParameters {
+    // --- gear geometry (MODEL.md sec. 4, 7) ---
+    pub z1: i32,
+    pub z2: i32,
+    /// Normal module [m].
+    pub module: f64,
+    /// Standard (generating) pressure angle [rad].
+    pub pressure_angle: f64,
+    pub face_width: f64,
+    /// Operating centre distance [m].
+    pub center_distance: f64,
+    pub outside_diameter1: f64,
+    pub outside_diameter2: f64,
+    pub root_diameter1: f64,
+    pub root_diameter2: f64,
+    /// Circular tooth thickness at the standard pitch circle [m].
+    pub tooth_thickness1: f64,
+    pub tooth_thickness2: f64,
+    /// Bore diameter of each gear body [m] (fillet foundation, inertia).
+    pub bore_diameter1: f64,
+    pub bore_diameter2: f64,
+    // --- material ---
+    pub youngs_modulus: f64,
+    pub poisson_ratio: f64,
+    // --- inertias [kg m^2] (default: steel disk, pitch circle to bore) ---
+    pub j1: f64,
+    pub j2: f64,
+    // --- tooth stiffness and micro-geometry (MODEL.md sec. 5) ---
+    pub stiffness_model: StiffnessModel,
+    pub tip_relief1: Relief,
+    pub tip_relief2: Relief,
+    pub root_relief1: Relief,
+    pub root_relief2: Relief,
+    /// Amplitude of a sinusoidal per-tooth pitch error (adjacent pitch
+    /// deviation), pinion and gear [m]; 0 = none.
+    pub pitch_error1: f64,
+    pub pitch_error2: f64,
+    // --- lubricant (MODEL.md sec. 2, 7) ---
+    /// Oil temperature [K]; selects / interpolates the ATF table.
+    pub oil_temperature: f64,
+    pub lubricant_overrides: LubricantOverrides,
+    /// Eyring reference stress tau0 [Pa].
+    pub tau0: f64,
+    pub eyring_form: EyringForm,
+    // --- operating point ---
+    /// Pinion speed for the kinematic surface velocities and the initial
+    /// rigid-body speed [rad/s].
+    pub nominal_speed: f64,
+    /// Pinion torque at which the load distribution and EHL tables are built
+    /// [N m] (the start value of the input T1).
+    pub nominal_torque: f64,
+    // --- damping ---
+    pub damping_model: DampingModel,
+    /// Damping ratio for `DampingModel::ConstantZeta` [-].
+    pub zeta_constant: f64,
+    // --- numerics ---
+    /// Number of EHL grid nodes per contact.
+    pub ehl_nodes: usize,
+    /// Samples of the mesh-cycle tables over one base pitch.
+    pub mesh_samples: usize,
+    /// Largest internal integrator step as a fraction of the mesh period.
+    pub max_step_mesh_fraction: f64,
+}
+
+/// Polar moment of inertia of a steel disk [kg m^2]:
+/// J = rho pi b (r_o^4 - r_i^4) / 2, the annulus between the bore and the
+/// pitch circle (the teeth and the rim below the pitch circle roughly
+/// balance; an assumption stated in the README).
+pub fn steel_disk_inertia(outer_diameter: f64, bore_diameter: f64, width: f64) -> f64 {
+    let ro = outer_diameter / 2.0;
+    let ri = bore_diameter / 2.0;
+    STEEL_DENSITY * std::f64::consts::PI * width * (ro.powi(4) - ri.powi(4)) / 2.0
+}
+
+impl Default for ModelParameters {
+    /// The LK2011 example pair (MODEL.md sec. 7) at the baseline operating
+    /// point (300 N m, 2000 rpm, 50 degC).
+    fn default() -> Self {
+        let module = 3.0e-3;
+        let z = 50;
+        let pitch_diameter = module * z as f64;
+        let face_width = 20.0e-3;
+        let j = steel_disk_inertia(pitch_diameter, DEFAULT_BORE_DIAMETER, face_width);
+        ModelParameters {
+            z1: z,
+            z2: z,
+            module,
+            pressure_angle: 20.0_f64.to_radians(),
+            face_width,
+            center_distance: 150.0e-3,
+            outside_diameter1: 156.0e-3,
+            outside_diameter2: 156.0e-3,
+            root_diameter1: 140.0e-3,
+            root_diameter2: 140.0e-3,
+            tooth_thickness1: 4.64e-3,
+            tooth_thickness2: 4.64e-3,
+            bore_diameter1: DEFAULT_BORE_DIAMETER,
+            bore_diameter2: DEFAULT_BORE_DIAMETER,
+            youngs_modulus: DEFAULT_YOUNGS_MODULUS,
+            poisson_ratio: DEFAULT_POISSON_RATIO,
+            j1: j,
+            j2: j,
+            stiffness_model: StiffnessModel::PotentialEnergy,
+            tip_relief1: Relief::NONE,
+            tip_relief2: Relief::NONE,
+            root_relief1: Relief::NONE,
+            root_relief2: Relief::NONE,
+            pitch_error1: 0.0,
+            pitch_error2: 0.0,
+            oil_temperature: DEFAULT_OIL_TEMPERATURE,
+            lubricant_overrides: LubricantOverrides::default(),
+            tau0: DEFAULT_EYRING_STRESS,
+            eyring_form: EyringForm::Cosh,
+            nominal_speed: DEFAULT_NOMINAL_SPEED,
+            nominal_torque: DEFAULT_TORQUE,
+            damping_model: DampingModel::EhlFull,
+            zeta_constant: 0.05,
+            ehl_nodes: 257,
+            mesh_samples: 400,
+            max_step_mesh_fraction: 1.0 / 200.0,
+        }
+    }
+}
+
+/// A parameter outside its allowed range: names the field, the value and the range.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamError {
+    pub field: &'static str,
+    pub value: f64,
+    pub allowed: String,
+}
+
+impl std::fmt::Display for ParamError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "parameter {} = {} is out of range: {}",
+            self.field, self.value, self.allowed
+        )
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+impl ModelParameters {
+    /// Rejects NaN and infinite reals (every real field), naming the first one.
+    pub fn check_finite(&self) -> Result<(), ParamError> {
+        let o = &self.lubricant_overrides;
+        let reals: [(&'static str, f64); 37] = [
+            ("module", self.module),
+            ("pressureAngle", self.pressure_angle),
+            ("faceWidth", self.face_width),
+            ("centerDistance", self.center_distance),
+            ("outsideDiameter1", self.outside_diameter1),
+            ("outsideDiameter2", self.outside_diameter2),
+            ("rootDiameter1", self.root_diameter1),
+            ("rootDiameter2", self.root_diameter2),
+            ("toothThickness1", self.tooth_thickness1),
+            ("toothThickness2", self.tooth_thickness2),
+            ("boreDiameter1", self.bore_diameter1),
+            ("boreDiameter2", self.bore_diameter2),
+            ("youngsModulus", self.youngs_modulus),
+            ("poissonRatio", self.poisson_ratio),
+            ("J1", self.j1),
+            ("J2", self.j2),
+            ("tipRelief1", self.tip_relief1.amount),
+            ("tipReliefStart1", self.tip_relief1.start_roll_angle),
+            ("tipRelief2", self.tip_relief2.amount),
+            ("tipReliefStart2", self.tip_relief2.start_roll_angle),
+            ("rootRelief1", self.root_relief1.amount),
+            ("rootReliefStart1", self.root_relief1.start_roll_angle),
+            ("rootRelief2", self.root_relief2.amount),
+            ("rootReliefStart2", self.root_relief2.start_roll_angle),
+            ("pitchError1", self.pitch_error1),
+            ("pitchError2", self.pitch_error2),
+            ("oilTemperature", self.oil_temperature),
+            ("eta0", o.eta0.unwrap_or(1.0)),
+            ("rho0", o.rho0.unwrap_or(1.0)),
+            ("alpha1", o.alpha1.unwrap_or(1.0)),
+            ("alpha2", o.alpha2.unwrap_or(1.0)),
+            ("pa", o.pa.unwrap_or(1.0)),
+            ("pb", o.pb.unwrap_or(1.0)),
+            ("pt", o.pt.unwrap_or(1.0)),
+            ("tau0", self.tau0),
+            ("nominalSpeed", self.nominal_speed),
+            ("zetaConstant", self.zeta_constant),
+        ];
+        for (field, value) in reals {
+            if !value.is_finite() {
+                return Err(ParamError {
+                    field,
+                    value,
+                    allowed: "a finite number".into(),
+                });
+            }
+        }
+        if !self.nominal_torque.is_finite() {
+            return Err(ParamError {
+                field: "T1",
+                value: self.nominal_torque,
+                allowed: "a finite number".into(),
+            });
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// shared/notes/gear-stiffness.md sec. 7: m_e = 0.776 kg for the example
+    /// pair with a 50 mm bore; m_e = J/(2 rb^2) for identical gears.
+    #[test]
+    fn default_inertia_gives_documented_equivalent_mass() {
+        let p = ModelParameters::default();
+        let rb = 0.075 * 20.0_f64.to_radians().cos();
+        let me = p.j1 * p.j2 / (p.j1 * rb * rb + p.j2 * rb * rb);
+        assert!((me - 0.776).abs() < 0.005, "m_e = {me}");
+    }
+
+    #[test]
+    fn nan_is_rejected_by_name() {
+        let p = ModelParameters {
+            tau0: f64::NAN,
+            ..Default::default()
+        };
+        assert_eq!(p.check_finite().unwrap_err().field, "tau0");
+    }
+}
