@@ -1,3 +1,109 @@
 //! Involute geometry, kinematics along the line of action, tooth-pair
 //! stiffness and the quasi-static load distribution (MODEL.md secs. 4-5).
-//! (issue 3; being written)
+//!
+//! - `geometry`: involute pair along the LOA, contact points, backlash, checks (G1-G8)
+//! - `kinematics`: radii of curvature, surface / sliding speeds, SRR, Hertz (K1-K5)
+//! - `stiffness`: potential energy method with the Sainsot fillet term and
+//!   Yang-Sun Hertz (P1-P7), ISO 6336-1 method B (I1-I4)
+//! - `modifications`: tip / root relief, pitch errors -> pair separations (M1-M4)
+//! - `load_distribution`: compatibility, e(t), e_hat(t), k(t), the mesh table (L1-L5)
+//!
+//! `mesh_model_from_gear` assembles a complete `MeshModel` (damping fields zero)
+//! from the parameters; the FMU calls it at initialization.
+
+pub mod geometry;
+pub mod kinematics;
+pub mod load_distribution;
+pub mod modifications;
+pub mod stiffness;
+
+pub use geometry::{Gear, GearPair, involute};
+pub use kinematics::{HertzLineContact, contact_modulus, hertz_line_contact};
+pub use load_distribution::{
+    LoadSharing, MeshSummary, build_mesh_table, mean_mesh_stiffness, share_load, summarize,
+};
+pub use modifications::ProfileModifications;
+pub use stiffness::{
+    ComplianceTable, IsoStiffness, PairCompliance, PlaneState, PotentialEnergyModel,
+    ToothCompliance, iso6336,
+};
+
+use crate::mesh_model::MeshModel;
+use crate::params::ModelParameters;
+
+/// A geometry (or gear-related) parameter for which the pair cannot work.
+/// `field` is the FMU variable name (FMU.md), e.g. "outsideDiameter1".
+#[derive(Clone, Debug, PartialEq)]
+pub struct GeometryError {
+    pub field: &'static str,
+    pub value: f64,
+    pub reason: String,
+}
+
+impl std::fmt::Display for GeometryError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "parameter {} = {} is invalid: {}",
+            self.field, self.value, self.reason
+        )
+    }
+}
+
+impl std::error::Error for GeometryError {}
+
+impl From<GeometryError> for crate::cosim::ModelError {
+    fn from(e: GeometryError) -> Self {
+        crate::cosim::ModelError(e.to_string())
+    }
+}
+
+/// Equivalent mass along the LOA, m_e = J1 J2 / (J1 r2^2 + J2 r1^2) [kg]
+/// (LK2011 eq. 12a); J [kg m^2], r base radii [m].
+pub fn equivalent_mass(j1: f64, j2: f64, r1: f64, r2: f64) -> f64 {
+    j1 * j2 / (j1 * r2 * r2 + j2 * r1 * r1)
+}
+
+/// Builds the complete mesh model from the parameters: geometry
+/// (`GearPair::new`), the load-distribution table at `params.nominal_torque`
+/// with `params.mesh_samples` samples, k_m (L5), m_e (LK2011 eq. 12a) and the
+/// pitch-point Hertz pressure of a single pair carrying W = |T1| / r_b1
+/// (K5; the back flank is loaded for T1 < 0, with the same geometry).
+/// The damping fields of the table stay zero.
+pub fn mesh_model_from_gear(params: &ModelParameters) -> Result<MeshModel, GeometryError> {
+    let gears = GearPair::new(params)?;
+    for (name, j) in [("J1", params.j1), ("J2", params.j2)] {
+        if !(j.is_finite() && j > 0.0) {
+            return Err(GeometryError {
+                field: name,
+                value: j,
+                reason: "an inertia must be positive".into(),
+            });
+        }
+    }
+    let table = build_mesh_table(&gears, params, params.nominal_torque, params.mesh_samples)?;
+    let mean_stiffness = mean_mesh_stiffness(&table);
+    let pitch = gears.hertz(
+        gears.pitch_point,
+        gears.normal_load(params.nominal_torque.abs()),
+    );
+    Ok(MeshModel {
+        table,
+        base_radius1: gears.pinion.base_radius,
+        base_radius2: gears.gear.base_radius,
+        operating_pressure_angle: gears.operating_pressure_angle,
+        base_pitch: gears.base_pitch,
+        contact_ratio: gears.contact_ratio,
+        backlash: gears.backlash,
+        line_of_action_length: gears.line_of_action_length,
+        sap_position: gears.sap,
+        pitch_hertz_pressure: pitch.max_pressure,
+        mean_stiffness,
+        equivalent_mass: equivalent_mass(
+            params.j1,
+            params.j2,
+            gears.pinion.base_radius,
+            gears.gear.base_radius,
+        ),
+    })
+}

@@ -1,0 +1,291 @@
+//! Quasi-static load distribution over one mesh cycle and the mesh-cycle
+//! table (MODEL.md secs. 1 and 5).
+//!
+//! Equations, at one mesh position with the pairs n in the path of contact:
+//!
+//! - (L1) compatibility: for each loaded pair, c_n W_n + e_n = e_hat, W_n > 0;
+//!   for an unloaded pair e_n >= e_hat and W_n = 0; sum_n W_n = W = T1 / r_b1.
+//!   c_n = 1/k_n(s_n) the pair compliance (stiffness.rs), e_n the unloaded
+//!   separation (modifications.rs). With k_n linear in the deflection
+//!   (Yang-Sun Hertz, stiffness.rs P6) this is solved exactly: sorting the
+//!   pairs by e_n, the first m carry load and
+//!   e_hat = (W + sum_{n<m} k_n e_n) / sum_{n<m} k_n, with m the smallest count
+//!   for which the next pair's separation exceeds e_hat.
+//! - (L2) unloaded STE e = min_n e_n; loaded STE e_hat.
+//! - (L3) mesh stiffness k = T1 / (r_b1 (e_hat - e)) = W / (e_hat - e)
+//!   (LK2011, MODEL.md sec. 1).
+//! - (L4) linear limit for T1 <= 0 (choice): the table must still give a
+//!   finite k, so e_hat = e, all W_n = 0 and k = sum of k_n over the pairs
+//!   whose separation equals e (within `SEPARATION_TOLERANCE`) - the slope
+//!   dW/de_hat of (L1) at zero load.
+//! - (L5) mean mesh stiffness k_m = (1/p_b) int_0^{p_b} k d(phase)
+//!   (trapezoidal rule, exact for the piecewise-linear table).
+//!
+//! Table layout: see `crate::mesh_table` (phase 0 = a new pair enters at
+//! s_A, slot j at s_A + phase + j p_b, in contact while s <= s_E). A pair
+//! leaves at phase (eps - j) p_b: there the table has two knots, the left
+//! limit (pair still in contact at s_E) and the right limit (pair gone). The
+//! pair entering at phase 0 is the right limit of the wrap, the knot at
+//! phase p_b its left limit. Relief start points (kinks of e_n) get knots too.
+
+use super::modifications::ProfileModifications;
+use super::stiffness::ComplianceTable;
+use super::{GearPair, GeometryError};
+use crate::mesh_table::{MAX_PAIRS, MeshPoint, MeshTable, PairPoint};
+use crate::params::ModelParameters;
+
+/// Two separations closer than this count as equal in the linear limit (L4) [m]
+/// (1 pm: far below any profile modification, far above rounding of um values).
+pub const SEPARATION_TOLERANCE: f64 = 1.0e-12;
+
+/// Fewest uniform samples accepted for a mesh table (a base pitch must at
+/// least resolve the single- and double-contact zones a few times).
+pub const MIN_SAMPLES: usize = 8;
+
+/// Relative tolerance on phases (fraction of the base pitch) to decide that a
+/// knot coincides with a jump or kink.
+const PHASE_TOLERANCE: f64 = 1.0e-9;
+
+/// Load sharing at one mesh position (L1-L4).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LoadSharing {
+    /// e_hat [m].
+    pub loaded_ste: f64,
+    /// e [m].
+    pub ste: f64,
+    /// k [N/m].
+    pub stiffness: f64,
+    /// W_n per pair, in the order given [N].
+    pub loads: [f64; MAX_PAIRS],
+}
+
+/// Solves (L1-L4) for up to `MAX_PAIRS` pairs with stiffnesses `k` [N/m]
+/// and separations `e` [m] under total normal load `total_load` [N].
+/// Pairs beyond `k.len()` get zero load. `k` must be non-empty and positive.
+pub fn share_load(k: &[f64], e: &[f64], total_load: f64) -> LoadSharing {
+    let n = k.len().min(e.len()).min(MAX_PAIRS);
+    let mut order: [usize; MAX_PAIRS] = [0, 1, 2];
+    order[..n].sort_by(|&a, &b| e[a].total_cmp(&e[b]));
+    let ste = e[order[0]];
+    let mut out = LoadSharing {
+        ste,
+        loaded_ste: ste,
+        ..Default::default()
+    };
+    if !(total_load > 0.0) {
+        // (L4) linear limit.
+        out.stiffness = order[..n]
+            .iter()
+            .filter(|&&i| e[i] - ste <= SEPARATION_TOLERANCE)
+            .map(|&i| k[i])
+            .sum();
+        return out;
+    }
+    let (mut sum_k, mut sum_ke) = (0.0, 0.0);
+    let mut e_hat = ste;
+    let mut loaded = 0;
+    for m in 0..n {
+        let i = order[m];
+        sum_k += k[i];
+        sum_ke += k[i] * e[i];
+        e_hat = (total_load + sum_ke) / sum_k;
+        loaded = m + 1;
+        if m + 1 == n || e_hat <= e[order[m + 1]] {
+            break;
+        }
+    }
+    for &i in &order[..loaded] {
+        out.loads[i] = (k[i] * (e_hat - e[i])).max(0.0);
+    }
+    out.loaded_ste = e_hat;
+    out.stiffness = total_load / (e_hat - ste);
+    out
+}
+
+/// Which side of a jump a knot represents.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Side {
+    /// Left limit: a pair exactly at s_E is still in contact.
+    Left,
+    /// Right limit (or an ordinary point): a pair at s_E has left.
+    Right,
+}
+
+/// Everything needed to evaluate the mesh state at a phase.
+struct MeshCycle<'a> {
+    gears: &'a GearPair,
+    compliance: ComplianceTable,
+    modifications: ProfileModifications,
+    total_load: f64,
+}
+
+impl MeshCycle<'_> {
+    fn point(&self, phase: f64, side: Side) -> MeshPoint {
+        let g = self.gears;
+        let tol = PHASE_TOLERANCE * g.base_pitch;
+        let mut k = [0.0; MAX_PAIRS];
+        let mut e = [0.0; MAX_PAIRS];
+        let mut slot_of = [0usize; MAX_PAIRS];
+        let mut s_of = [0.0; MAX_PAIRS];
+        let mut n = 0;
+        for j in 0..MAX_PAIRS {
+            let s = g.sap + phase + j as f64 * g.base_pitch;
+            let inside = s < g.pinion_tip - tol || (side == Side::Left && s <= g.pinion_tip + tol);
+            if !inside {
+                continue;
+            }
+            let s = s.min(g.pinion_tip);
+            k[n] = self.compliance.stiffness(s);
+            let tooth = -(j as i64);
+            e[n] = self.modifications.separation(g, s, tooth, tooth);
+            slot_of[n] = j;
+            s_of[n] = s;
+            n += 1;
+        }
+        let sharing = share_load(&k[..n], &e[..n], self.total_load);
+        let mut point = MeshPoint {
+            stiffness: sharing.stiffness,
+            ste: sharing.ste,
+            loaded_ste: sharing.loaded_ste,
+            ..Default::default()
+        };
+        for i in 0..n {
+            let s = s_of[i];
+            point.pairs[slot_of[i]] = PairPoint {
+                in_contact: true,
+                position: s,
+                load: sharing.loads[i],
+                radius1: g.radius1(s),
+                radius2: g.radius2(s),
+                ..Default::default()
+            };
+        }
+        point
+    }
+}
+
+/// Builds the mesh-cycle table at pinion torque `torque` [N m] with
+/// `samples` uniform intervals over one base pitch, plus the jump and kink
+/// knots (see the module doc). Uses `params.stiffness_model` and the
+/// reliefs / pitch errors of `params` (checked here; errors name the field).
+/// Damping fields stay zero (the `damping` module fills them).
+pub fn build_mesh_table(
+    gear: &GearPair,
+    params: &ModelParameters,
+    torque: f64,
+    samples: usize,
+) -> Result<MeshTable, GeometryError> {
+    if samples < MIN_SAMPLES {
+        return Err(GeometryError {
+            field: "meshSamples",
+            value: samples as f64,
+            reason: format!("at least {MIN_SAMPLES} samples per mesh cycle are needed"),
+        });
+    }
+    if !torque.is_finite() {
+        return Err(GeometryError {
+            field: "T1",
+            value: torque,
+            reason: "the table torque must be finite".into(),
+        });
+    }
+    let modifications = ProfileModifications::new(gear, params)?;
+    let cycle = MeshCycle {
+        gears: gear,
+        compliance: ComplianceTable::new(gear, params.stiffness_model),
+        modifications,
+        total_load: gear.normal_load(torque),
+    };
+    let pb = gear.base_pitch;
+    let tol = PHASE_TOLERANCE * pb;
+    let inside = |x: f64| x > tol && x < pb - tol;
+    // Jumps: pair j leaves at phase (eps - j) p_b.
+    let path = gear.path_length();
+    let jumps: Vec<f64> = (1..=MAX_PAIRS)
+        .map(|j| path - j as f64 * pb)
+        .filter(|&x| inside(x))
+        .collect();
+    // Kinks: a slot passes a relief start.
+    let mut special: Vec<(f64, bool)> = jumps.iter().map(|&x| (x, true)).collect();
+    for s_r in modifications.relief_starts(gear) {
+        for j in 0..MAX_PAIRS {
+            let x = s_r - gear.sap - j as f64 * pb;
+            if inside(x) && !jumps.iter().any(|&y| (y - x).abs() <= tol) {
+                special.push((x, false));
+            }
+        }
+    }
+    let mut phases: Vec<(f64, bool)> = (0..=samples)
+        .map(|i| {
+            if i == samples {
+                pb
+            } else {
+                pb * i as f64 / samples as f64
+            }
+        })
+        .filter(|&x| !special.iter().any(|&(y, _)| (y - x).abs() <= tol))
+        .map(|x| (x, false))
+        .collect();
+    phases.extend(special);
+    phases.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut knots = Vec::with_capacity(phases.len() + jumps.len());
+    for (x, is_jump) in phases {
+        if is_jump {
+            knots.push((x, cycle.point(x, Side::Left)));
+            knots.push((x, cycle.point(x, Side::Right)));
+        } else if x == pb {
+            knots.push((x, cycle.point(x, Side::Left)));
+        } else {
+            knots.push((x, cycle.point(x, Side::Right)));
+        }
+    }
+    MeshTable::new(pb, knots).map_err(|err| GeometryError {
+        field: "meshSamples",
+        value: samples as f64,
+        reason: err.to_string(),
+    })
+}
+
+/// Mean mesh stiffness k_m over one period (L5) [N/m].
+pub fn mean_mesh_stiffness(table: &MeshTable) -> f64 {
+    let knots: Vec<(f64, f64)> = table.knots().map(|(x, p)| (x, p.stiffness)).collect();
+    let integral: f64 = knots
+        .windows(2)
+        .map(|w| 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0))
+        .sum();
+    integral / table.period()
+}
+
+/// Figures of a mesh table (SI).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MeshSummary {
+    /// k_m (L5) [N/m].
+    pub mean_stiffness: f64,
+    pub min_stiffness: f64,
+    pub max_stiffness: f64,
+    /// Peak-to-peak of the unloaded STE e [m].
+    pub ste_peak_to_peak: f64,
+    /// Peak-to-peak of the loaded STE e_hat [m].
+    pub loaded_ste_peak_to_peak: f64,
+}
+
+/// k_m, k range and STE peak-to-peak values of a table.
+pub fn summarize(table: &MeshTable) -> MeshSummary {
+    let range = |f: &dyn Fn(&MeshPoint) -> f64| {
+        table
+            .knots()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), (_, p)| {
+                (lo.min(f(p)), hi.max(f(p)))
+            })
+    };
+    let (kmin, kmax) = range(&|p| p.stiffness);
+    let (emin, emax) = range(&|p| p.ste);
+    let (ehmin, ehmax) = range(&|p| p.loaded_ste);
+    MeshSummary {
+        mean_stiffness: mean_mesh_stiffness(table),
+        min_stiffness: kmin,
+        max_stiffness: kmax,
+        ste_peak_to_peak: emax - emin,
+        loaded_ste_peak_to_peak: ehmax - ehmin,
+    }
+}

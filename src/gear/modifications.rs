@@ -1,0 +1,249 @@
+//! Profile modifications and pitch errors: the unloaded separation of a tooth
+//! pair along the line of action (MODEL.md sec. 5).
+//!
+//! Roll angles are each gear's own: theta1 = s / r_b1 for the pinion and
+//! theta2 = (T1T2 - s) / r_b2 for the gear (s from T1). A separation is the
+//! gap, measured along the LOA, that the pair must close before it carries
+//! load (positive = material removed / tooth behind its nominal position).
+//!
+//! - (M1) tip relief of amount C_a starting at roll angle theta_s:
+//!   Delta(theta) = C_a ((theta - theta_s) / (theta_a - theta_s))^n for theta > theta_s,
+//!   theta_a the gear's tip roll angle sqrt(r_a^2 - r_b^2)/r_b; so C_a is the
+//!   material removed at the tip circle. n = 1 linear, n = 2 parabolic.
+//! - (M2) root relief of amount C_f starting at theta_s, growing towards the
+//!   gear's lowest contact point theta_low (its SAP):
+//!   Delta(theta) = C_f ((theta_s - theta) / (theta_s - theta_low))^n for theta < theta_s.
+//! - (M3) pitch error (choice): the position of tooth k of gear i along the
+//!   LOA deviates from nominal by the sinusoid over the tooth number
+//!   epsilon_i(k) = f_i sin(2 pi k / z_i), f_i = params.pitch_error_i
+//!   (positive = tooth behind nominal, i.e. a larger separation). The
+//!   adjacent pitch deviation is epsilon_i(k) - epsilon_i(k-1), at most
+//!   2 f_i sin(pi / z_i). The pair made of pinion tooth k1 and gear tooth k2
+//!   has the extra separation epsilon_1(k1) + epsilon_2(k2).
+//! - (M4) pair separation = sum of the reliefs of both flanks at the contact
+//!   point (M1, M2) + (M3); the unloaded STE e(t) is the smallest separation
+//!   of the pairs in the path of contact.
+//!
+//! The mesh table covers ONE mesh period, so it can hold only one tooth
+//! combination: it uses the cycle in which pinion tooth 0 meets gear tooth 0
+//! at the SAP (phase 0) and the older pairs are teeth -1, -2 (where the
+//! sinusoid's slope, i.e. the adjacent pitch deviation, is largest). The
+//! once-per-revolution modulation of a real pitch error is therefore not in
+//! the FMU; the table jumps at phase 0 / period when a pitch error is set.
+
+use super::{GearPair, GeometryError};
+use crate::params::{ModelParameters, Relief, ReliefShape};
+
+/// Which end of the profile a relief acts on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum End {
+    Tip,
+    Root,
+}
+
+/// A checked relief on one gear: its amount, the roll angle where it starts
+/// and the roll angle of the profile end where the amount is reached.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CheckedRelief {
+    /// Amount at the end of the profile [m].
+    pub amount: f64,
+    /// Start roll angle theta_s [rad].
+    pub start: f64,
+    /// Roll angle where the full amount is reached (tip or SAP) [rad].
+    pub end: f64,
+    pub shape: ReliefShape,
+}
+
+impl CheckedRelief {
+    /// Relief Delta at roll angle theta (M1, M2) [m].
+    pub fn at(&self, theta: f64) -> f64 {
+        if self.amount == 0.0 {
+            return 0.0;
+        }
+        // Normalised distance into the relief zone, 0 at its start, 1 at the end.
+        let u = (theta - self.start) / (self.end - self.start);
+        if u <= 0.0 {
+            return 0.0;
+        }
+        let u = u.min(1.0);
+        match self.shape {
+            ReliefShape::Linear => self.amount * u,
+            ReliefShape::Parabolic => self.amount * u * u,
+        }
+    }
+}
+
+/// All profile modifications and pitch errors of the pair.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ProfileModifications {
+    pub tip_relief1: CheckedRelief,
+    pub tip_relief2: CheckedRelief,
+    pub root_relief1: CheckedRelief,
+    pub root_relief2: CheckedRelief,
+    /// Pitch error amplitudes f_1, f_2 (M3) [m].
+    pub pitch_error1: f64,
+    pub pitch_error2: f64,
+}
+
+fn check_relief(
+    relief: &Relief,
+    end: End,
+    low: f64,
+    tip: f64,
+    amount_name: &'static str,
+    start_name: &'static str,
+) -> Result<CheckedRelief, GeometryError> {
+    if !(relief.amount.is_finite() && relief.amount >= 0.0) {
+        return Err(GeometryError {
+            field: amount_name,
+            value: relief.amount,
+            reason: "a relief amount must be finite and >= 0".into(),
+        });
+    }
+    let target = match end {
+        End::Tip => tip,
+        End::Root => low,
+    };
+    if relief.amount > 0.0 {
+        let s = relief.start_roll_angle;
+        if !(s.is_finite() && s > low && s < tip) {
+            return Err(GeometryError {
+                field: start_name,
+                value: s,
+                reason: format!(
+                    "the relief must start inside the active profile, between the roll angles {low} (SAP) \
+                     and {tip} (tip) rad"
+                ),
+            });
+        }
+    }
+    Ok(CheckedRelief {
+        amount: relief.amount,
+        start: relief.start_roll_angle,
+        end: target,
+        shape: relief.shape,
+    })
+}
+
+impl ProfileModifications {
+    /// Checks the reliefs against the active profile of each gear and the
+    /// pitch errors (finite).
+    pub fn new(g: &GearPair, p: &ModelParameters) -> Result<Self, GeometryError> {
+        // Active profile of each gear in its own roll angles.
+        let low1 = g.pinion_roll_angle(g.sap);
+        let tip1 = g.pinion_roll_angle(g.pinion_tip);
+        let low2 = g.gear_roll_angle(g.pinion_tip);
+        let tip2 = g.gear_roll_angle(g.sap);
+        for (name, v) in [
+            ("pitchError1", p.pitch_error1),
+            ("pitchError2", p.pitch_error2),
+        ] {
+            if !v.is_finite() {
+                return Err(GeometryError {
+                    field: name,
+                    value: v,
+                    reason: "must be a finite number".into(),
+                });
+            }
+        }
+        Ok(ProfileModifications {
+            tip_relief1: check_relief(
+                &p.tip_relief1,
+                End::Tip,
+                low1,
+                tip1,
+                "tipRelief1",
+                "tipReliefStart1",
+            )?,
+            tip_relief2: check_relief(
+                &p.tip_relief2,
+                End::Tip,
+                low2,
+                tip2,
+                "tipRelief2",
+                "tipReliefStart2",
+            )?,
+            root_relief1: check_relief(
+                &p.root_relief1,
+                End::Root,
+                low1,
+                tip1,
+                "rootRelief1",
+                "rootReliefStart1",
+            )?,
+            root_relief2: check_relief(
+                &p.root_relief2,
+                End::Root,
+                low2,
+                tip2,
+                "rootRelief2",
+                "rootReliefStart2",
+            )?,
+            pitch_error1: p.pitch_error1,
+            pitch_error2: p.pitch_error2,
+        })
+    }
+
+    /// No modification at all.
+    pub fn none() -> Self {
+        let zero = CheckedRelief {
+            amount: 0.0,
+            start: 0.0,
+            end: 1.0,
+            shape: ReliefShape::Linear,
+        };
+        ProfileModifications {
+            tip_relief1: zero,
+            tip_relief2: zero,
+            root_relief1: zero,
+            root_relief2: zero,
+            pitch_error1: 0.0,
+            pitch_error2: 0.0,
+        }
+    }
+
+    /// Relief separation of both flanks at contact position s (M1, M2, M4) [m].
+    pub fn relief_separation(&self, g: &GearPair, s: f64) -> f64 {
+        let th1 = g.pinion_roll_angle(s);
+        let th2 = g.gear_roll_angle(s);
+        self.tip_relief1.at(th1)
+            + self.root_relief1.at(th1)
+            + self.tip_relief2.at(th2)
+            + self.root_relief2.at(th2)
+    }
+
+    /// Pitch-error separation of the pair of pinion tooth k1 and gear tooth k2 (M3) [m].
+    pub fn pitch_separation(&self, g: &GearPair, k1: i64, k2: i64) -> f64 {
+        let tooth = |f: f64, k: i64, z: i32| {
+            if f == 0.0 {
+                0.0
+            } else {
+                f * (2.0 * std::f64::consts::PI * k as f64 / z as f64).sin()
+            }
+        };
+        tooth(self.pitch_error1, k1, g.pinion.teeth) + tooth(self.pitch_error2, k2, g.gear.teeth)
+    }
+
+    /// Unloaded separation of the pair (k1, k2) at s (M4) [m].
+    pub fn separation(&self, g: &GearPair, s: f64, k1: i64, k2: i64) -> f64 {
+        self.relief_separation(g, s) + self.pitch_separation(g, k1, k2)
+    }
+
+    /// Positions along the LOA [m] where a relief starts (kinks of the separation).
+    pub fn relief_starts(&self, g: &GearPair) -> Vec<f64> {
+        let rb1 = g.pinion.base_radius;
+        let rb2 = g.gear.base_radius;
+        let mut out = Vec::new();
+        for r in [&self.tip_relief1, &self.root_relief1] {
+            if r.amount > 0.0 {
+                out.push(r.start * rb1);
+            }
+        }
+        for r in [&self.tip_relief2, &self.root_relief2] {
+            if r.amount > 0.0 {
+                out.push(g.line_of_action_length - r.start * rb2);
+            }
+        }
+        out
+    }
+}

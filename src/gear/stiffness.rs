@@ -1,0 +1,409 @@
+//! Tooth-pair stiffness versus contact position (MODEL.md sec. 5):
+//! the potential energy method (PEM) and ISO 6336-1 method B.
+//!
+//! ## Potential energy method (shared/notes/gear-stiffness.md sec. 2)
+//!
+//! A tooth is a cantilever on the tooth centre line, coordinate y from the
+//! gear centre, half thickness x(y), face width L, area A = 2 x L, second
+//! moment I = (2x)^3 L / 12. The normal load F acts along the LOA at the
+//! contact point (x_c, y_c) on the involute:
+//!
+//! - (P1) contact point at roll length l (this gear's distance from its own
+//!   tangency point along the LOA): r_c = sqrt(r_b^2 + l^2),
+//!   alpha_c = atan(l / r_b), psi_c = theta_b - inv(alpha_c),
+//!   y_c = r_c cos(psi_c), x_c = r_c sin(psi_c); load angle to the normal of
+//!   the centre line beta = alpha_c - psi_c = tan(alpha_c) - theta_b.
+//! - (P2) bending 1/k_b = int [cos(beta)(y_c - y) - x_c sin(beta)]^2 / (E_t I) dy
+//! - (P3) shear 1/k_s = int 1.2 cos^2(beta) / (G A) dy, G = E / (2 (1 + nu))
+//! - (P4) axial compression 1/k_a = int sin^2(beta) / (E_t A) dy
+//!   (integrals from the root circle to the contact point; Yang and Lin
+//!   1987, Tian 2004)
+//! - (P5) fillet foundation (Sainsot, Velex and Duverger, J. Mech. Des.
+//!   126(4):748, 2004):
+//!   1/k_f = cos^2(beta)/(E_t L) [L*(u_f/S_f)^2 + M*(u_f/S_f) + P*(1 + Q* tan^2(beta))],
+//!   u_f = y_c - x_c tan(beta) - r_f (root circle to the crossing of the load
+//!   line with the centre line), S_f = 2 r_f theta_f, and for
+//!   X* in {L*, M*, P*, Q*}: X* = A/theta_f^2 + B h_f^2 + C h_f/theta_f + D/theta_f + E h_f + F
+//!   with h_f = r_f / r_int and theta_f the half tooth angle at the root circle.
+//! - (P6) Hertz (Yang and Sun 1985): 1/k_h = 4 (1 - nu^2) / (pi E L),
+//!   constant along the path (a linearised line contact).
+//! - (P7) pair: 1/k_pair(s) = 1/k_h + sum over both teeth of
+//!   (1/k_b + 1/k_s + 1/k_a + 1/k_f), the gear tooth at roll length T1T2 - s.
+//!
+//! **Gear body and state of stress (choices).** Each gear is a solid disk
+//! with a bore of radius r_int (params.bore_diameter); the bore enters only
+//! through h_f in (P5). The tooth is taken in **plane strain**,
+//! E_t = E / (1 - nu^2), because the face is wide: b / m = 6.7 for the example
+//! (the usual criterion for plane strain is a face width above about five
+//! times the tooth thickness or module, e.g. Chen and Shao, Mech. Mach. Theory
+//! 46:1424, 2011; Sainsot et al. also give their fillet law for wide teeth).
+//! G stays E / (2 (1 + nu)) in both states.
+//!
+//! **Root below the base circle (choice).** When r_f < r_b (the example:
+//! r_f = 70 mm < r_b = 70.48 mm) the flank between the root and the base
+//! circle is taken **radial** (x = y tan(theta_b)), so theta_f = theta_b
+//! (the "simple PEM" of the notes, sec. 4). The rack-generated trochoidal
+//! fillet would add a little material at the root; the radial flank is the
+//! simpler, slightly softer choice and brackets the result together with
+//! ISO (see docs/load_distribution.md). When r_f > r_b the integration starts
+//! at the root circle on the involute and theta_f = theta_b - inv(acos(r_b/r_f)).
+//!
+//! Integration: Gauss-Legendre, `GAUSS_POINTS` per segment (radial root part
+//! and involute part), as the notes recommend (sec. 6).
+//!
+//! ## ISO 6336-1:2019 method B (notes sec. 3, VALIDATION.md sec. 2)
+//!
+//! - (I1) q' = C1 + C2/z_n1 + C3/z_n2 + C4 x1 + C5 x1/z_n1 + C6 x2 + C7 x2/z_n2 + C8 x1^2 + C9 x2^2
+//!   [mm um / N], c'_th = 1/q', z_n = z for spur gears
+//! - (I2) c' = c'_th C_M C_R C_B cos(beta), C_M = 0.8, C_R = 1 (solid disks), beta = 0
+//! - (I3) C_B = [1 + 0.5 (1.2 - h_fP/m)] [1 - 0.02 (20 deg - alpha_Pn)], mean of both gears
+//! - (I4) c_gamma_alpha = c' (0.75 eps + 0.25)
+//!
+//! The ISO low-load correction (c' scaled by (F_t/b / 100 N/mm)^0.25 below
+//! 100 N/mm) is NOT applied: the notes mark it as an unverified recollection.
+
+use super::GearPair;
+use super::geometry::{Gear, involute};
+
+/// Gauss-Legendre points per integration segment (notes sec. 6: 25).
+pub const GAUSS_POINTS: usize = 25;
+
+/// Timoshenko shear correction factor of a rectangular section, 1.2 (P3).
+const SHEAR_FACTOR: f64 = 1.2;
+
+/// Sainsot et al. (2004) coefficients A..F of L*, M*, P*, Q* (P5), as
+/// tabulated in shared/notes/gear-stiffness.md sec. 2 (verified there
+/// against three independent codes).
+const SAINSOT: [[f64; 6]; 4] = [
+    [-5.574e-5, -1.9986e-3, -2.3015e-4, 4.7702e-3, 0.0271, 6.8045],
+    [60.111e-5, 28.100e-3, -83.431e-4, -9.9256e-3, 0.1624, 0.9086],
+    [-50.952e-5, 185.50e-3, 0.0538e-4, 53.300e-3, 0.2895, 0.9236],
+    [
+        -6.2042e-5, 9.0889e-3, -4.0964e-4, 7.8297e-3, -0.1472, 0.6904,
+    ],
+];
+
+/// ISO 6336-1 method B coefficients C1..C9 of q' (I1), [mm um / N].
+const ISO_Q_COEFFICIENTS: [f64; 9] = [
+    0.04723, 0.15551, 0.25791, -0.00635, -0.11654, -0.00193, -0.24188, 0.00529, 0.00182,
+];
+
+/// ISO 6336-1 theoretical-to-real correction C_M = 0.8 (I2).
+const ISO_CM: f64 = 0.8;
+/// ISO 6336-1 gear blank factor C_R = 1 for solid disk gears (I2).
+const ISO_CR: f64 = 1.0;
+/// ISO reference dedendum factor 1.2 in C_B (I3).
+const ISO_CB_DEDENDUM_REF: f64 = 1.2;
+/// ISO slope 0.5 of C_B in the dedendum (I3).
+const ISO_CB_DEDENDUM_SLOPE: f64 = 0.5;
+/// ISO slope 0.02 per degree of C_B in the pressure angle (I3).
+const ISO_CB_ANGLE_SLOPE: f64 = 0.02;
+/// ISO reference pressure angle 20 deg in C_B (I3).
+const ISO_CB_ANGLE_REF_DEG: f64 = 20.0;
+/// c_gamma_alpha = c' (0.75 eps + 0.25) (I4).
+const ISO_MESH_SLOPE: f64 = 0.75;
+const ISO_MESH_OFFSET: f64 = 0.25;
+/// 1 N/(mm um) = 1e9 N/m^2 (ISO stiffness per face width to SI).
+const N_PER_MM_UM: f64 = 1.0e9;
+
+/// Gauss-Legendre nodes and weights on [-1, 1], n points (Newton on P_n;
+/// Press et al., Numerical Recipes 3rd ed., sec. 4.6, routine gauleg).
+pub fn gauss_legendre(n: usize) -> (Vec<f64>, Vec<f64>) {
+    let mut x = vec![0.0; n];
+    let mut w = vec![0.0; n];
+    let m = n.div_ceil(2);
+    for i in 0..m {
+        // Initial guess (Numerical Recipes): cos(pi (i + 0.75) / (n + 0.5)).
+        let mut z = (std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
+        let mut dp = 1.0;
+        for _ in 0..100 {
+            let (mut p1, mut p2) = (1.0, 0.0);
+            for j in 0..n {
+                let p3 = p2;
+                p2 = p1;
+                p1 = ((2.0 * j as f64 + 1.0) * z * p2 - j as f64 * p3) / (j as f64 + 1.0);
+            }
+            dp = n as f64 * (z * p1 - p2) / (z * z - 1.0);
+            let dz = p1 / dp;
+            z -= dz;
+            if dz.abs() < 1e-15 {
+                break;
+            }
+        }
+        x[i] = -z;
+        x[n - 1 - i] = z;
+        w[i] = 2.0 / ((1.0 - z * z) * dp * dp);
+        w[n - 1 - i] = w[i];
+    }
+    (x, w)
+}
+
+/// Compliance contributions of one tooth loaded at one position [m/N]
+/// (for the whole face width).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ToothCompliance {
+    pub bending: f64,
+    pub shear: f64,
+    pub axial: f64,
+    pub fillet: f64,
+}
+
+impl ToothCompliance {
+    pub fn total(&self) -> f64 {
+        self.bending + self.shear + self.axial + self.fillet
+    }
+}
+
+/// Compliance of a tooth pair at one contact position, split by mechanism [m/N].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PairCompliance {
+    pub pinion: ToothCompliance,
+    pub gear: ToothCompliance,
+    pub hertz: f64,
+}
+
+impl PairCompliance {
+    /// 1/k_pair (P7) [m/N].
+    pub fn total(&self) -> f64 {
+        self.pinion.total() + self.gear.total() + self.hertz
+    }
+}
+
+/// State of stress of the tooth slices (see the module doc).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PlaneState {
+    /// E_t = E (thin disks).
+    Stress,
+    /// E_t = E / (1 - nu^2) (wide faces; the default).
+    Strain,
+}
+
+/// Tooth beam integrator of the PEM for a given material and face width.
+#[derive(Clone, Debug)]
+pub struct PotentialEnergyModel {
+    /// E_t: plane-strain modulus E / (1 - nu^2) [Pa].
+    tooth_modulus: f64,
+    shear_modulus: f64,
+    face_width: f64,
+    /// Hertz compliance 1/k_h (P6) [m/N].
+    hertz: f64,
+    nodes: Vec<f64>,
+    weights: Vec<f64>,
+}
+
+impl PotentialEnergyModel {
+    /// The model used by the FMU: plane strain (module doc).
+    pub fn new(gears: &GearPair) -> Self {
+        Self::with_plane_state(gears, PlaneState::Strain)
+    }
+
+    pub fn with_plane_state(gears: &GearPair, state: PlaneState) -> Self {
+        let (e, nu, l) = (gears.youngs_modulus, gears.poisson_ratio, gears.face_width);
+        let (nodes, weights) = gauss_legendre(GAUSS_POINTS);
+        let tooth_modulus = match state {
+            PlaneState::Stress => e,
+            PlaneState::Strain => e / (1.0 - nu * nu),
+        };
+        PotentialEnergyModel {
+            tooth_modulus,
+            shear_modulus: e / (2.0 * (1.0 + nu)),
+            face_width: l,
+            hertz: hertz_compliance(e, nu, l),
+            nodes,
+            weights,
+        }
+    }
+
+    /// Compliance of one tooth loaded at roll length `l` [m] (P1-P5).
+    pub fn tooth(&self, g: &Gear, l: f64) -> ToothCompliance {
+        let rb = g.base_radius;
+        let theta_b = g.base_half_angle;
+        // (P1) contact point and load angle.
+        let alpha_c = (l / rb).atan();
+        let r_c = rb.hypot(l);
+        let psi_c = theta_b - involute(alpha_c);
+        let (y_c, x_c) = (r_c * psi_c.cos(), r_c * psi_c.sin());
+        let beta = alpha_c - psi_c;
+        let (cb, sb) = (beta.cos(), beta.sin());
+        let (et, gs, lw) = (self.tooth_modulus, self.shear_modulus, self.face_width);
+        let mut out = ToothCompliance::default();
+        // Integrand at a section (y, half thickness x), times dy.
+        let mut add = |y: f64, x: f64, dy: f64| {
+            let area = 2.0 * x * lw;
+            let inertia = (2.0 * x).powi(3) * lw / 12.0;
+            let arm = cb * (y_c - y) - x_c * sb;
+            out.bending += arm * arm / (et * inertia) * dy;
+            out.shear += SHEAR_FACTOR * cb * cb / (gs * area) * dy;
+            out.axial += sb * sb / (et * area) * dy;
+        };
+        let rf = g.root_radius;
+        // Segment 1: radial flank from the root circle to the base circle.
+        let (alpha_start, theta_f) = if rf < rb {
+            let (y0, y1) = (rf * theta_b.cos(), rb * theta_b.cos());
+            let (half, mid) = (0.5 * (y1 - y0), 0.5 * (y1 + y0));
+            for (t, w) in self.nodes.iter().zip(&self.weights) {
+                let y = mid + half * t;
+                add(y, y * theta_b.tan(), w * half);
+            }
+            (0.0, theta_b)
+        } else {
+            let a = (rb / rf).acos();
+            (a, theta_b - involute(a))
+        };
+        // Segment 2: involute from alpha_start to alpha_c, parametrised by the
+        // profile pressure angle alpha: r = r_b / cos(alpha), psi = theta_b - inv(alpha),
+        // dy/dalpha = (r_b / cos(alpha)) tan(alpha) (sin(psi) tan(alpha) + cos(psi)).
+        let (half, mid) = (0.5 * (alpha_c - alpha_start), 0.5 * (alpha_c + alpha_start));
+        for (t, w) in self.nodes.iter().zip(&self.weights) {
+            let alpha = mid + half * t;
+            let (ca, ta) = (alpha.cos(), alpha.tan());
+            let psi = theta_b - involute(alpha);
+            let r = rb / ca;
+            let dy_dalpha = r * ta * (psi.sin() * ta + psi.cos());
+            add(r * psi.cos(), r * psi.sin(), dy_dalpha * w * half);
+        }
+        // (P5) fillet foundation.
+        let h_f = rf / g.bore_radius;
+        let s_f = 2.0 * rf * theta_f;
+        let u_f = y_c - x_c * beta.tan() - rf;
+        let c = sainsot_coefficients(h_f, theta_f);
+        let ratio = u_f / s_f;
+        out.fillet = cb * cb / (et * lw)
+            * (c[0] * ratio * ratio + c[1] * ratio + c[2] * (1.0 + c[3] * beta.tan().powi(2)));
+        out
+    }
+
+    /// Pair compliance at contact position s from T1 (P7).
+    pub fn pair(&self, gears: &GearPair, s: f64) -> PairCompliance {
+        PairCompliance {
+            pinion: self.tooth(&gears.pinion, s),
+            gear: self.tooth(&gears.gear, gears.line_of_action_length - s),
+            hertz: self.hertz,
+        }
+    }
+}
+
+/// Sainsot L*, M*, P*, Q* at h_f = r_f / r_int and theta_f [rad] (P5).
+pub fn sainsot_coefficients(h_f: f64, theta_f: f64) -> [f64; 4] {
+    SAINSOT.map(|[a, b, c, d, e, f]| {
+        a / (theta_f * theta_f) + b * h_f * h_f + c * h_f / theta_f + d / theta_f + e * h_f + f
+    })
+}
+
+/// Hertz compliance of Yang and Sun, 1/k_h = 4 (1 - nu^2) / (pi E L) [m/N] (P6).
+pub fn hertz_compliance(youngs_modulus: f64, poisson_ratio: f64, face_width: f64) -> f64 {
+    4.0 * (1.0 - poisson_ratio * poisson_ratio)
+        / (std::f64::consts::PI * youngs_modulus * face_width)
+}
+
+/// ISO 6336-1 method B stiffness values, per unit face width [N/m^2]
+/// (multiply by the face width for N/m).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IsoStiffness {
+    /// Theoretical single-pair stiffness c'_th (I1).
+    pub theoretical_single: f64,
+    /// Basic rack factor C_B, mean of both gears (I3).
+    pub basic_rack_factor: f64,
+    /// Single-pair stiffness c' (I2).
+    pub single: f64,
+    /// Mean mesh stiffness c_gamma_alpha (I4).
+    pub mesh: f64,
+}
+
+/// ISO 6336-1 method B for the pair (I1-I4). Profile shifts come from the
+/// outside diameters (`Gear::profile_shift`), the rack dedendum from the root
+/// diameters: h_fP = r - r_f + x m.
+pub fn iso6336(gears: &GearPair) -> IsoStiffness {
+    let c = ISO_Q_COEFFICIENTS;
+    let (g1, g2) = (&gears.pinion, &gears.gear);
+    let (z1, z2) = (g1.teeth as f64, g2.teeth as f64);
+    let (x1, x2) = (g1.profile_shift, g2.profile_shift);
+    let q = c[0]
+        + c[1] / z1
+        + c[2] / z2
+        + c[3] * x1
+        + c[4] * x1 / z1
+        + c[5] * x2
+        + c[6] * x2 / z2
+        + c[7] * x1 * x1
+        + c[8] * x2 * x2;
+    let theoretical = 1.0 / q;
+    let cb = |g: &Gear| {
+        let dedendum = (g.pitch_radius - g.root_radius) / gears.module + g.profile_shift;
+        (1.0 + ISO_CB_DEDENDUM_SLOPE * (ISO_CB_DEDENDUM_REF - dedendum))
+            * (1.0
+                - ISO_CB_ANGLE_SLOPE * (ISO_CB_ANGLE_REF_DEG - gears.pressure_angle.to_degrees()))
+    };
+    let basic_rack_factor = 0.5 * (cb(g1) + cb(g2));
+    let single = theoretical * ISO_CM * ISO_CR * basic_rack_factor;
+    let mesh = single * (ISO_MESH_SLOPE * gears.contact_ratio + ISO_MESH_OFFSET);
+    IsoStiffness {
+        theoretical_single: theoretical * N_PER_MM_UM,
+        basic_rack_factor,
+        single: single * N_PER_MM_UM,
+        mesh: mesh * N_PER_MM_UM,
+    }
+}
+
+/// Pair compliance 1/k_pair along the path, tabulated on a uniform grid over
+/// [s_A, s_E] and interpolated linearly (fast lookups during the load
+/// distribution). For `Iso6336` the compliance is the constant 1/(c' b).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ComplianceTable {
+    start: f64,
+    step: f64,
+    values: Vec<f64>,
+}
+
+/// Intervals of the compliance grid over the path of contact. The pair
+/// compliance is smooth, so linear interpolation on 256 intervals (about
+/// 60 um apart for the example) is within a few 1e-6 of the direct
+/// evaluation (test `compliance_table_interpolates_direct_pem`).
+pub const COMPLIANCE_GRID_INTERVALS: usize = 256;
+
+impl ComplianceTable {
+    pub fn potential_energy(gears: &GearPair) -> Self {
+        let pem = PotentialEnergyModel::new(gears);
+        let n = COMPLIANCE_GRID_INTERVALS;
+        let start = gears.sap;
+        let step = gears.path_length() / n as f64;
+        let values = (0..=n)
+            .map(|i| pem.pair(gears, start + step * i as f64).total())
+            .collect();
+        ComplianceTable {
+            start,
+            step,
+            values,
+        }
+    }
+
+    pub fn iso6336(gears: &GearPair) -> Self {
+        let c = 1.0 / (iso6336(gears).single * gears.face_width);
+        ComplianceTable {
+            start: gears.sap,
+            step: gears.path_length(),
+            values: vec![c, c],
+        }
+    }
+
+    pub fn new(gears: &GearPair, model: crate::params::StiffnessModel) -> Self {
+        match model {
+            crate::params::StiffnessModel::PotentialEnergy => Self::potential_energy(gears),
+            crate::params::StiffnessModel::Iso6336 => Self::iso6336(gears),
+        }
+    }
+
+    /// Pair compliance at s [m/N] (clamped to the path ends).
+    pub fn compliance(&self, s: f64) -> f64 {
+        let n = self.values.len() - 1;
+        let u = ((s - self.start) / self.step).clamp(0.0, n as f64);
+        let i = (u as usize).min(n - 1);
+        let f = u - i as f64;
+        self.values[i] + f * (self.values[i + 1] - self.values[i])
+    }
+
+    /// Pair stiffness 1/compliance at s [N/m].
+    pub fn stiffness(&self, s: f64) -> f64 {
+        1.0 / self.compliance(s)
+    }
+}
