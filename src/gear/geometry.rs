@@ -189,6 +189,7 @@ fn build_gear(
     bore_diameter: f64,
 ) -> Result<Gear, GeometryError> {
     let n = &NAMES[index];
+    let k = index + 1;
     if z < MIN_TEETH {
         return Err(invalid(
             n.z,
@@ -206,14 +207,14 @@ fn build_gear(
         return Err(invalid(
             n.root,
             root_diameter,
-            format!("root circle at or above the tip circle (r_f = {rf} >= r_a = {ra})"),
+            format!("root circle at or above the tip circle (r_f{k} = {rf} >= r_a{k} = {ra})"),
         ));
     }
     if r_int >= rf {
         return Err(invalid(
             n.bore,
             bore_diameter,
-            format!("bore reaches the root circle (r_int = {r_int} >= r_f = {rf})"),
+            format!("bore reaches the root circle (r_int{k} = {r_int} >= r_f{k} = {rf})"),
         ));
     }
     let angular_pitch = 2.0 * PI / z as f64;
@@ -231,7 +232,7 @@ fn build_gear(
         return Err(invalid(
             n.outside,
             outside_diameter,
-            format!("tip circle below the base circle (r_a = {ra} < r_b = {rb})"),
+            format!("tip circle below the base circle (r_a{k} = {ra} < r_b{k} = {rb})"),
         ));
     }
     let base_half_angle = s0 / (2.0 * r) + involute(alpha0);
@@ -266,7 +267,7 @@ fn build_gear(
         return Err(invalid(
             n.outside,
             outside_diameter,
-            format!("pointed tooth: tip thickness s_a = {tip_thickness} <= 0 at r_a = {ra}"),
+            format!("pointed tooth: tip thickness s_a{k} = {tip_thickness} <= 0 at r_a{k} = {ra}"),
         ));
     }
     // (G8) form circle of the rack-generated flank.
@@ -364,19 +365,6 @@ impl GearPair {
         // (G3)
         let t1t2 = a * phi.sin();
         let base_pitch = PI * module * alpha0.cos();
-        // Tip-to-root clearance: a tip must not reach the mating root circle.
-        for (tip, root, name_tip) in [(&g1, &g2, NAMES[0].outside), (&g2, &g1, NAMES[1].outside)] {
-            let clearance = a - tip.outside_radius - root.root_radius;
-            if clearance <= 0.0 {
-                return Err(invalid(
-                    name_tip,
-                    2.0 * tip.outside_radius,
-                    format!(
-                        "tip circle reaches the mating root circle (tip clearance a - r_a - r_f = {clearance} <= 0)"
-                    ),
-                ));
-            }
-        }
         // (G4)
         let s_e = g1.tip_roll_length;
         let s_a = t1t2 - g2.tip_roll_length;
@@ -399,6 +387,19 @@ impl GearPair {
                      (s_E = {s_e} >= T1T2 = {t1t2})"
                 ),
             ));
+        }
+        // Tip-to-root clearance: a tip must not reach the mating root circle.
+        for (tip, root, name_tip) in [(&g1, &g2, NAMES[0].outside), (&g2, &g1, NAMES[1].outside)] {
+            let clearance = a - tip.outside_radius - root.root_radius;
+            if clearance <= 0.0 {
+                return Err(invalid(
+                    name_tip,
+                    2.0 * tip.outside_radius,
+                    format!(
+                        "tip circle reaches the mating root circle (tip clearance a - r_a - r_f = {clearance} <= 0)"
+                    ),
+                ));
+            }
         }
         if s_a < g1.form_roll_length {
             return Err(invalid(
