@@ -289,3 +289,41 @@ pub fn summarize(table: &MeshTable) -> MeshSummary {
         loaded_ste_peak_to_peak: ehmax - ehmin,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// (L1) two equal pairs, no separation: each takes W/2, e_hat = W/(2k).
+    #[test]
+    fn equal_pairs_share_equally() {
+        let r = share_load(&[2.0e8, 2.0e8], &[0.0, 0.0], 1000.0);
+        assert!((r.loads[0] - 500.0).abs() < 1e-9 && (r.loads[1] - 500.0).abs() < 1e-9);
+        assert!((r.loaded_ste - 1000.0 / 4.0e8).abs() < 1e-18);
+        assert!((r.stiffness - 4.0e8).abs() < 1e-3);
+    }
+
+    /// (L1) a pair separated by more than the deflection of the other carries nothing;
+    /// a slightly separated one carries k (e_hat - e_n).
+    #[test]
+    fn separated_pair_takes_load_only_after_contact() {
+        let k = [1.0e8, 1.0e8];
+        let far = share_load(&k, &[0.0, 20.0e-6], 1000.0); // deflection 10 um < 20 um
+        assert_eq!(far.loads[1], 0.0);
+        assert!((far.loads[0] - 1000.0).abs() < 1e-9);
+        let near = share_load(&k, &[0.0, 4.0e-6], 1000.0);
+        // e_hat = (W + k e2) / 2k = (1000 + 400) / 2e8 = 7 um
+        assert!((near.loaded_ste - 7.0e-6).abs() < 1e-15);
+        assert!((near.loads[1] - 300.0).abs() < 1e-6);
+        assert!((near.stiffness - 1000.0 / 7.0e-6).abs() < 1e-3);
+    }
+
+    /// (L4) zero load: k = sum over the pairs at the smallest separation.
+    #[test]
+    fn linear_limit_counts_closest_pairs() {
+        let r = share_load(&[1.0e8, 3.0e8, 5.0e8], &[1.0e-6, 1.0e-6, 2.0e-6], 0.0);
+        assert_eq!(r.stiffness, 4.0e8);
+        assert_eq!(r.loaded_ste, 1.0e-6);
+        assert_eq!(r.loads, [0.0; MAX_PAIRS]);
+    }
+}

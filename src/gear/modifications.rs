@@ -247,3 +247,76 @@ impl ProfileModifications {
         out
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn example() -> (ModelParameters, GearPair) {
+        let p = ModelParameters::default();
+        let g = GearPair::new(&p).unwrap();
+        (p, g)
+    }
+
+    /// (M1) tip relief: 0 at the start, C at the tip; halfway in roll
+    /// angle C/2 (linear) and C/4 (parabolic).
+    #[test]
+    fn tip_relief_shapes() {
+        let (p, g) = example();
+        let c = 10.0e-6;
+        let start = g.pinion_roll_angle(g.hpstc);
+        let tip = g.pinion_roll_angle(g.pinion_tip);
+        for (shape, half) in [(ReliefShape::Linear, 0.5), (ReliefShape::Parabolic, 0.25)] {
+            let q = ModelParameters {
+                tip_relief1: Relief {
+                    amount: c,
+                    start_roll_angle: start,
+                    shape,
+                },
+                ..p.clone()
+            };
+            let m = ProfileModifications::new(&g, &q).unwrap();
+            let at = |theta: f64| m.relief_separation(&g, theta * g.pinion.base_radius);
+            assert_eq!(at(start - 0.01), 0.0);
+            assert!(at(start).abs() < 1e-20);
+            assert!((at(tip) - c).abs() < 1e-15);
+            assert!((at(0.5 * (start + tip)) - half * c).abs() < 1e-15);
+        }
+    }
+
+    /// (M2) root relief of the gear: amount at the gear's SAP, which is
+    /// where the pinion tip contacts (s_E); zero beyond its start.
+    #[test]
+    fn root_relief_of_gear_peaks_at_its_sap() {
+        let (p, g) = example();
+        let c = 5.0e-6;
+        let start = g.gear_roll_angle(g.hpstc);
+        let q = ModelParameters {
+            root_relief2: Relief {
+                amount: c,
+                start_roll_angle: start,
+                shape: ReliefShape::Linear,
+            },
+            ..p
+        };
+        let m = ProfileModifications::new(&g, &q).unwrap();
+        assert!((m.relief_separation(&g, g.pinion_tip) - c).abs() < 1e-15);
+        assert_eq!(m.relief_separation(&g, g.pitch_point), 0.0);
+        assert_eq!(m.relief_starts(&g), vec![g.hpstc]);
+    }
+
+    /// (M3) pitch separation: zero for tooth 0, f sin(2 pi k / z) otherwise.
+    #[test]
+    fn pitch_separation_is_sinusoidal() {
+        let (p, g) = example();
+        let q = ModelParameters {
+            pitch_error1: 4.0e-6,
+            ..p
+        };
+        let m = ProfileModifications::new(&g, &q).unwrap();
+        assert_eq!(m.pitch_separation(&g, 0, 7), 0.0);
+        let quarter = (g.pinion.teeth / 4) as i64;
+        let expected = 4.0e-6 * (2.0 * std::f64::consts::PI * quarter as f64 / 50.0).sin();
+        assert!((m.pitch_separation(&g, quarter, 0) - expected).abs() < 1e-20);
+    }
+}

@@ -356,10 +356,12 @@ pub struct ComplianceTable {
 }
 
 /// Intervals of the compliance grid over the path of contact. The pair
-/// compliance is smooth, so linear interpolation on 256 intervals (about
-/// 60 um apart for the example) is within a few 1e-6 of the direct
-/// evaluation (test `compliance_table_interpolates_direct_pem`).
-pub const COMPLIANCE_GRID_INTERVALS: usize = 256;
+/// compliance is smooth, so linear interpolation on 512 intervals (30 um
+/// apart for the example) stays within 2.4e-6 (relative) of the direct
+/// evaluation, largest near the path ends where the bending term curves most
+/// (test `compliance_table_interpolates_direct_pem`; 256 intervals gave
+/// 9.5e-6, the O(h^2) behaviour of linear interpolation).
+pub const COMPLIANCE_GRID_INTERVALS: usize = 512;
 
 impl ComplianceTable {
     pub fn potential_energy(gears: &GearPair) -> Self {
@@ -405,5 +407,91 @@ impl ComplianceTable {
     /// Pair stiffness 1/compliance at s [N/m].
     pub fn stiffness(&self, s: f64) -> f64 {
         1.0 / self.compliance(s)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::ModelParameters;
+
+    /// An n-point Gauss-Legendre rule integrates polynomials up to degree
+    /// 2n - 1 exactly: int_{-1}^{1} x^k dx = 2/(k+1) for even k, 0 for odd
+    /// (rounding tolerance 1e-13).
+    #[test]
+    fn gauss_legendre_is_exact_to_degree_2n_minus_1() {
+        let (x, w) = gauss_legendre(GAUSS_POINTS);
+        for k in 0..(2 * GAUSS_POINTS) {
+            let q: f64 = x.iter().zip(&w).map(|(x, w)| w * x.powi(k as i32)).sum();
+            let exact = if k % 2 == 0 {
+                2.0 / (k as f64 + 1.0)
+            } else {
+                0.0
+            };
+            assert!((q - exact).abs() < 1e-13, "degree {k}: {q} vs {exact}");
+        }
+    }
+
+    /// Sainsot coefficients of the example (h_f = 70/25 = 2.8, theta_f =
+    /// theta_b = 0.045838): L* 6.928, M* 1.144, P* 4.109, Q* 0.466 (notes
+    /// sec. 2, computed independently; 3-decimal rounding).
+    #[test]
+    fn sainsot_coefficients_match_notes() {
+        let c = sainsot_coefficients(2.8, 0.045838);
+        for (v, e) in c.iter().zip([6.928, 1.144, 4.109, 0.466]) {
+            assert!((v - e).abs() < 1e-3, "{v} vs {e}");
+        }
+    }
+
+    /// theta_b of the example: s_t / (2 r) + inv(20 deg) = 0.045838 rad (notes sec. 2).
+    #[test]
+    fn base_half_angle_matches_notes() {
+        let g = GearPair::new(&ModelParameters::default()).unwrap();
+        assert!((g.pinion.base_half_angle - 0.045838).abs() < 1e-6);
+    }
+
+    /// The tabulated compliance equals the direct PEM at the grid nodes and
+    /// stays within 1e-5 (relative) between them; the linear interpolation
+    /// error h^2 |c''| / 8 is measured at 2.4e-6 for h = 30 um (and 9.5e-6 at
+    /// h = 61 um, confirming the h^2 order), so 1e-5 leaves a 4x margin.
+    #[test]
+    fn compliance_table_interpolates_direct_pem() {
+        let g = GearPair::new(&ModelParameters::default()).unwrap();
+        let pem = PotentialEnergyModel::new(&g);
+        let t = ComplianceTable::potential_energy(&g);
+        let n = COMPLIANCE_GRID_INTERVALS;
+        let h = g.path_length() / n as f64;
+        let mut worst: f64 = 0.0;
+        for i in 0..n {
+            let s = g.sap + h * (i as f64 + 0.5);
+            let direct = pem.pair(&g, s).total();
+            worst = worst.max((t.compliance(s) / direct - 1.0).abs());
+        }
+        eprintln!("worst interpolation error {worst:e}");
+        assert!(worst < 1e-5, "worst interpolation error {worst}");
+        let s = g.sap + 7.0 * h;
+        assert!((t.compliance(s) / pem.pair(&g, s).total() - 1.0).abs() < 1e-12);
+    }
+
+    /// Symmetric pair (identical gears): k_pair(s) = k_pair(T1T2 - s), so
+    /// the compliance at s_A equals that at s_E and LPSTC equals HPSTC.
+    #[test]
+    fn identical_gears_give_symmetric_pair_stiffness() {
+        let g = GearPair::new(&ModelParameters::default()).unwrap();
+        let pem = PotentialEnergyModel::new(&g);
+        let c = |s: f64| pem.pair(&g, s).total();
+        assert!((c(g.sap) / c(g.pinion_tip) - 1.0).abs() < 1e-12);
+        assert!((c(g.lpstc) / c(g.hpstc) - 1.0).abs() < 1e-12);
+    }
+
+    /// Plane strain is stiffer than plane stress by less than 1/(1 - nu^2)
+    /// (the shear and Hertz terms do not change).
+    #[test]
+    fn plane_strain_is_stiffer_than_plane_stress() {
+        let g = GearPair::new(&ModelParameters::default()).unwrap();
+        let strain = PotentialEnergyModel::with_plane_state(&g, PlaneState::Strain);
+        let stress = PotentialEnergyModel::with_plane_state(&g, PlaneState::Stress);
+        let ratio = stress.pair(&g, g.pitch_point).total() / strain.pair(&g, g.pitch_point).total();
+        assert!(ratio > 1.0 && ratio < 1.0 / (1.0 - 0.3 * 0.3), "{ratio}");
     }
 }
