@@ -5,9 +5,7 @@
 //! Run: `cargo run --release --example load_distribution -- [out.csv]`
 //! (default out: target/load_distribution.csv).
 
-use gearpair::gear::{
-    ComplianceTable, GearPair, PotentialEnergyModel, build_mesh_table, iso6336, summarize,
-};
+use gearpair::gear::{GearPair, PotentialEnergyModel, build_mesh_table, iso6336, summarize};
 use gearpair::params::{ModelParameters, Relief, ReliefShape, StiffnessModel};
 use std::fmt::Write as _;
 use std::time::Instant;
@@ -20,8 +18,6 @@ const UM: f64 = 1.0e6;
 const TIP_RELIEF: f64 = 10.0e-6;
 /// Mesh cycles in the plot.
 const CYCLES: usize = 2;
-/// Points per cycle in the CSV.
-const CSV_POINTS: usize = 400;
 
 fn with_tip_relief(p: &ModelParameters, g: &GearPair) -> ModelParameters {
     // Start at the HPSTC for the pinion tip and at the LPSTC for the gear tip,
@@ -129,8 +125,25 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         s.ste_peak_to_peak * UM,
         s.loaded_ste_peak_to_peak * UM
     );
+    // Sampling convergence of k_m and the STE p-p (the corners are exact knots).
+    println!("\n# Sampling convergence at 300 N m (PEM)");
+    println!(
+        "| samples | k_m N/(mm um) | e_hat p-p um | tip relief: k_m | tip relief: e_hat p-p um |"
+    );
+    println!("|---|---|---|---|---|");
+    for samples in [16, 64, 100, 400, 1600] {
+        let a = summarize(&build_mesh_table(&g, &p, 300.0, samples)?);
+        let b = summarize(&build_mesh_table(&g, &relieved, 300.0, samples)?);
+        println!(
+            "| {samples} | {:.5} | {:.5} | {:.5} | {:.5} |",
+            per_width(a.mean_stiffness),
+            a.loaded_ste_peak_to_peak * UM,
+            per_width(b.mean_stiffness),
+            b.loaded_ste_peak_to_peak * UM
+        );
+    }
     // Timing of the table build at the default 400 samples (indicative; the
-    // benchmark is benches/mesh_table.rs).
+    // benchmark is benches/mesh_table.rs: cargo bench --bench mesh_table).
     let n = 20;
     let t0 = Instant::now();
     for _ in 0..n {
@@ -140,12 +153,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "\nbuild_mesh_table (400 samples): {:.2} ms per call",
         t0.elapsed().as_secs_f64() * 1e3 / n as f64
     );
-    let c = ComplianceTable::new(&g, StiffnessModel::PotentialEnergy);
-    let _ = c;
 
     // CSV: two mesh cycles, both cases, at the nominal torque.
     let mut csv = String::from(
-        "case,phase_m,roll_angle_rad,k_N_per_m,ste_m,loaded_ste_m,load0_N,load1_N,load2_N,pos0_m,pos1_m,pos2_m\n",
+        "case,cycle,phase_m,roll_angle_rad,k_N_per_m,ste_m,loaded_ste_m,load0_N,load1_N,load2_N,pos0_m,pos1_m,pos2_m\n",
     );
     for (name, params) in [("unmodified", &p), ("tip_relief", &relieved)] {
         let t = build_mesh_table(&g, params, p.nominal_torque, p.mesh_samples)?;
@@ -155,7 +166,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 let phase = x + c as f64 * g.base_pitch;
                 writeln!(
                     csv,
-                    "{name},{phase:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e}",
+                    "{name},{c},{phase:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e}",
                     g.pinion_roll_angle(g.sap + phase),
                     m.stiffness,
                     m.ste,
@@ -169,7 +180,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 )?;
             }
         }
-        let _ = CSV_POINTS;
     }
     std::fs::write(&out, csv)?;
     println!("wrote {out}");

@@ -215,6 +215,8 @@ pub fn build_mesh_table(
             }
         }
     }
+    special.sort_by(|a, b| a.0.total_cmp(&b.0));
+    special.dedup_by(|a, b| (a.0 - b.0).abs() <= tol);
     let mut phases: Vec<(f64, bool)> = (0..=samples)
         .map(|i| {
             if i == samples {
