@@ -6,7 +6,7 @@ use gearpair::gear::{
     ComplianceTable, GearPair, PlaneState, PotentialEnergyModel, build_mesh_table, iso6336,
     mean_mesh_stiffness, mesh_model_from_gear, share_load, summarize,
 };
-use gearpair::mesh_table::{MAX_PAIRS, MeshTable};
+use gearpair::mesh_table::MeshTable;
 use gearpair::params::{ModelParameters, Relief, ReliefShape, StiffnessModel};
 
 const MM: f64 = 1.0e-3;
@@ -258,11 +258,11 @@ fn single_pair_zone_carries_everything() {
     assert_eq!(at_jump, 2, "the LPSTC/HPSTC jump must be a duplicate knot");
     let mut singles = 0;
     for (x, m) in t.knots() {
-        let slot0 = m.pairs[0].position;
-        if slot0 > g.lpstc - g.base_pitch + 1e-12 && x > jump && x < g.base_pitch {
+        if x > jump && x < g.base_pitch {
             singles += 1;
             assert_eq!(m.pair_count(), 1, "phase {x}");
-            assert!(slot0 > g.sap + jump && slot0 < g.hpstc + 1e-12);
+            let s = m.pairs[0].position;
+            assert!(s > g.lpstc && s < g.hpstc, "single pair at {s}");
             assert!((m.pairs[0].load / w - 1.0).abs() < 1e-12);
         } else if x < jump {
             assert_eq!(m.pair_count(), 2, "phase {x}");
@@ -476,7 +476,11 @@ fn mesh_model_is_complete() {
     assert_eq!(m.sap_position, g.sap);
     assert_eq!(m.line_of_action_length, g.line_of_action_length);
     for (_, k) in m.table.knots() {
-        assert!(k.pairs.iter().take(MAX_PAIRS).all(|q| q.damping == 0.0));
+        assert!(
+            k.pairs
+                .iter()
+                .all(|q| q.damping == 0.0 && q.sliding_traction == 0.0)
+        );
         for q in k.pairs.iter().filter(|q| q.in_contact) {
             assert!((q.radius1 + q.radius2 - g.line_of_action_length).abs() < 1e-15);
             assert_eq!(q.radius1, q.position);

@@ -47,6 +47,7 @@ pub fn hertz_line_contact(
             half_width: 0.0,
         };
     }
+    // (K5): a = sqrt(8 w R / (pi E'))
     let half_width =
         (8.0 * load_per_width * reduced_radius / (std::f64::consts::PI * contact_modulus)).sqrt();
     HertzLineContact {

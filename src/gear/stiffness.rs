@@ -116,6 +116,8 @@ pub fn gauss_legendre(n: usize) -> (Vec<f64>, Vec<f64>) {
         // Initial guess (Numerical Recipes): cos(pi (i + 0.75) / (n + 0.5)).
         let mut z = (std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
         let mut dp = 1.0;
+        // Newton converges quadratically from this guess in a handful of
+        // steps; 100 is only a safety cap, 1e-15 is machine precision on [-1, 1].
         for _ in 0..100 {
             let (mut p1, mut p2) = (1.0, 0.0);
             for j in 0..n {
@@ -230,6 +232,7 @@ impl PotentialEnergyModel {
         // Integrand at a section (y, half thickness x), times dy.
         let mut add = |y: f64, x: f64, dy: f64| {
             let area = 2.0 * x * lw;
+            // rectangular section I = (2x)^3 L / 12 (module doc)
             let inertia = (2.0 * x).powi(3) * lw / 12.0;
             let arm = cb * (y_c - y) - x_c * sb;
             out.bending += arm * arm / (et * inertia) * dy;
