@@ -489,3 +489,102 @@ fn mesh_model_is_complete() {
     // Natural frequency near 3.5-3.8 kHz for k_m ~ 4e8 (VALIDATION.md
     // sec. 4); our softer k_m ~ 3.0e8 gives ~3.1 kHz: reported, not asserted.
 }
+
+/// Standard full-depth pair of z1, z2 teeth (ISO 53 proportions: addendum
+/// 1 m, dedendum 1.25 m, zero backlash allowance reduced by 0.05 m on each
+/// thickness so the mesh has backlash), module 3 mm.
+fn standard_pair(z1: i32, z2: i32, alpha_deg: f64) -> ModelParameters {
+    let m = 3.0 * MM;
+    let thickness = std::f64::consts::PI * m / 2.0 - 0.05 * m;
+    let d = |z: i32| z as f64 * m;
+    ModelParameters {
+        z1,
+        z2,
+        pressure_angle: alpha_deg.to_radians(),
+        center_distance: 0.5 * (d(z1) + d(z2)),
+        outside_diameter1: d(z1) + 2.0 * m,
+        outside_diameter2: d(z2) + 2.0 * m,
+        root_diameter1: d(z1) - 2.5 * m,
+        root_diameter2: d(z2) - 2.5 * m,
+        tooth_thickness1: thickness,
+        tooth_thickness2: thickness,
+        bore_diameter1: 0.4 * d(z1),
+        bore_diameter2: 0.4 * d(z2),
+        ..Default::default()
+    }
+}
+
+/// Sweep over standard pairs (z1 = 18..60, ratios 1..4, 20 and 25 deg):
+/// every pair builds, the contact ratio obeys (G5) computed here
+/// independently from the textbook formula
+/// eps = [sqrt(ra1^2 - rb1^2) + sqrt(ra2^2 - rb2^2) - a sin(alpha)] / (pi m cos(alpha)),
+/// the loads sum to W at every knot, k > 0, and ISO 6336 c' b agrees with
+/// the PEM single-pair mesh stiffness k_min within the +-25 % spread the
+/// notes give for stiffness models (sec. 4: "min ~ ISO c'"). The ratio is
+/// printed (0.97-1.16 over this sweep: ISO is stiffer for large gears).
+#[test]
+fn sweep_of_standard_pairs_is_consistent() {
+    for alpha in [20.0, 25.0] {
+        for z1 in [18, 25, 40, 60] {
+            for ratio in [1, 2, 4] {
+                let z2 = z1 * ratio;
+                let p = standard_pair(z1, z2, alpha);
+                let g =
+                    GearPair::new(&p).unwrap_or_else(|e| panic!("z {z1}/{z2} {alpha} deg: {e}"));
+                let m = p.module;
+                let (ra1, ra2) = (p.outside_diameter1 / 2.0, p.outside_diameter2 / 2.0);
+                let (rb1, rb2) = (g.pinion.base_radius, g.gear.base_radius);
+                let a = alpha.to_radians();
+                let eps = ((ra1 * ra1 - rb1 * rb1).sqrt() + (ra2 * ra2 - rb2 * rb2).sqrt()
+                    - p.center_distance * a.sin())
+                    / (std::f64::consts::PI * m * a.cos());
+                assert!((g.contact_ratio / eps - 1.0).abs() < 1e-12);
+                let t = build_mesh_table(&g, &p, p.nominal_torque, 64).unwrap();
+                check_sum(&t, g.normal_load(p.nominal_torque));
+                assert!(t.knots().all(|(_, k)| k.stiffness > 0.0));
+                let iso = iso6336(&g).single;
+                let s = summarize(&t);
+                eprintln!(
+                    "{alpha} deg z {z1}/{z2}: eps {:.3}, ISO c' b / PEM k_min = {:.3}",
+                    g.contact_ratio,
+                    iso * g.face_width / s.min_stiffness
+                );
+                assert!(
+                    (0.75..=1.25).contains(&(iso * g.face_width / s.min_stiffness)),
+                    "z {z1}/{z2}: ISO c' b {} vs PEM k_min {}",
+                    iso * g.face_width,
+                    s.min_stiffness
+                );
+            }
+        }
+    }
+}
+
+/// A high contact ratio pair (eps > 2: 100/100 teeth, 14.5 deg, long
+/// 1.25 m addendum) uses three slots; loads still sum to W and up to three
+/// pairs share it.
+#[test]
+fn contact_ratio_above_two_uses_three_slots() {
+    let m = 3.0 * MM;
+    let d = 100.0 * m;
+    let p = ModelParameters {
+        z1: 100,
+        z2: 100,
+        pressure_angle: 14.5f64.to_radians(),
+        center_distance: d,
+        outside_diameter1: d + 2.5 * m,
+        outside_diameter2: d + 2.5 * m,
+        root_diameter1: d - 3.0 * m,
+        root_diameter2: d - 3.0 * m,
+        tooth_thickness1: std::f64::consts::PI * m / 2.0 - 0.05 * m,
+        tooth_thickness2: std::f64::consts::PI * m / 2.0 - 0.05 * m,
+        ..Default::default()
+    };
+    let g = GearPair::new(&p).unwrap();
+    assert!(g.contact_ratio > 2.0, "eps = {}", g.contact_ratio);
+    let t = build_mesh_table(&g, &p, 300.0, 100).unwrap();
+    check_sum(&t, g.normal_load(300.0));
+    assert_eq!(t.eval(0.0).pair_count(), 3);
+    let counts: Vec<usize> = t.knots().map(|(_, k)| k.pair_count()).collect();
+    assert!(counts.contains(&2) && counts.contains(&3));
+}

@@ -236,15 +236,18 @@ fn build_gear(
         ));
     }
     let base_half_angle = s0 / (2.0 * r) + involute(alpha0);
-    // The tooth may not fill the whole angular pitch at the base circle
-    // (below it the flank is continued radially, see stiffness.rs).
-    if 2.0 * base_half_angle >= angular_pitch {
+    // The tooth may not fill the whole angular pitch at its lowest point:
+    // the root circle, or the base circle if the root lies below it (where
+    // the flank is continued radially, see stiffness.rs).
+    let r_low = rf.max(rb);
+    let low_half_angle = base_half_angle - involute((rb / r_low).acos());
+    if 2.0 * low_half_angle >= angular_pitch {
         return Err(invalid(
             n.thickness,
             s0,
             format!(
-                "no tooth space left at the base circle (tooth angle 2 theta_b = {} >= angular pitch {})",
-                2.0 * base_half_angle,
+                "no tooth space left at the root (tooth angle {} at r = {r_low} >= angular pitch {})",
+                2.0 * low_half_angle,
                 angular_pitch
             ),
         ));

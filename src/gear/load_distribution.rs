@@ -42,6 +42,10 @@ pub const SEPARATION_TOLERANCE: f64 = 1.0e-12;
 /// least resolve the single- and double-contact zones a few times).
 pub const MIN_SAMPLES: usize = 8;
 
+/// Most uniform samples accepted: beyond this the table only costs memory
+/// (k_m changes by < 1e-6 from 400 samples on, docs/load_distribution.md).
+pub const MAX_SAMPLES: usize = 100_000;
+
 /// Relative tolerance on phases (fraction of the base pitch) to decide that a
 /// knot coincides with a jump or kink.
 const PHASE_TOLERANCE: f64 = 1.0e-9;
@@ -175,11 +179,11 @@ pub fn build_mesh_table(
     torque: f64,
     samples: usize,
 ) -> Result<MeshTable, GeometryError> {
-    if samples < MIN_SAMPLES {
+    if !(MIN_SAMPLES..=MAX_SAMPLES).contains(&samples) {
         return Err(GeometryError {
             field: "meshSamples",
             value: samples as f64,
-            reason: format!("at least {MIN_SAMPLES} samples per mesh cycle are needed"),
+            reason: format!("must lie in [{MIN_SAMPLES}, {MAX_SAMPLES}] samples per mesh cycle"),
         });
     }
     if !torque.is_finite() {
