@@ -1,0 +1,157 @@
+//! Banded LU factorisation with partial pivoting (the scheme of LAPACK dgbtrf,
+//! Anderson et al., LAPACK Users' Guide, 3rd ed., 1999): O(N kl (kl + ku)) work.
+//!
+//! Used as the preconditioner of the Newton-Krylov EHL solver: the exact
+//! Jacobian truncated to the diagonals |i - j| <= m.
+
+/// An N x N band matrix with kl sub- and ku super-diagonals, factorised in place.
+#[derive(Clone, Debug)]
+pub struct BandedLu {
+    n: usize,
+    kl: usize,
+    ku: usize,
+    /// Row-major storage: row i holds columns i - kl ..= i + kl + ku (pivoting fill included).
+    width: usize,
+    data: Vec<f64>,
+    pivots: Vec<usize>,
+}
+
+impl BandedLu {
+    pub fn new(n: usize, kl: usize, ku: usize) -> Self {
+        let width = 2 * kl + ku + 1;
+        BandedLu {
+            n,
+            kl,
+            ku,
+            width,
+            data: vec![0.0; n * width],
+            pivots: vec![0; n],
+        }
+    }
+
+    pub fn half_bands(&self) -> (usize, usize) {
+        (self.kl, self.ku)
+    }
+
+    /// Sets every entry to zero (before assembling a new matrix).
+    pub fn clear(&mut self) {
+        self.data.iter_mut().for_each(|v| *v = 0.0);
+    }
+
+    #[inline]
+    fn index(&self, i: usize, j: usize) -> usize {
+        i * self.width + (j + self.kl - i)
+    }
+
+    /// Adds `v` to entry (i, j); entries outside the band (|i-j| beyond kl, ku) are dropped.
+    #[inline]
+    pub fn add(&mut self, i: usize, j: usize, v: f64) {
+        if j + self.kl >= i && j <= i + self.ku && j < self.n {
+            let k = self.index(i, j);
+            self.data[k] += v;
+        }
+    }
+
+    /// Factorises A = P L U in place. Returns false for an exactly singular pivot.
+    pub fn factor(&mut self) -> bool {
+        let (n, kl, ku) = (self.n, self.kl, self.ku);
+        for k in 0..n {
+            let last_row = (k + kl).min(n - 1);
+            let mut piv = k;
+            let mut best = self.data[self.index(k, k)].abs();
+            for r in k + 1..=last_row {
+                let v = self.data[self.index(r, k)].abs();
+                if v > best {
+                    best = v;
+                    piv = r;
+                }
+            }
+            self.pivots[k] = piv;
+            if best == 0.0 {
+                return false;
+            }
+            let last_col = (k + kl + ku).min(n - 1);
+            if piv != k {
+                for j in k..=last_col {
+                    let (a, b) = (self.index(k, j), self.index(piv, j));
+                    self.data.swap(a, b);
+                }
+            }
+            let d = self.data[self.index(k, k)];
+            for r in k + 1..=last_row {
+                let ir = self.index(r, k);
+                let l = self.data[ir] / d;
+                self.data[ir] = l;
+                if l != 0.0 {
+                    for j in k + 1..=last_col {
+                        let (a, b) = (self.index(r, j), self.index(k, j));
+                        self.data[a] -= l * self.data[b];
+                    }
+                }
+            }
+        }
+        true
+    }
+
+    /// Solves A x = b in place after [`factor`](Self::factor).
+    pub fn solve(&self, b: &mut [f64]) {
+        let (n, kl, ku) = (self.n, self.kl, self.ku);
+        for k in 0..n {
+            let piv = self.pivots[k];
+            if piv != k {
+                b.swap(k, piv);
+            }
+            let bk = b[k];
+            if bk != 0.0 {
+                for r in k + 1..=(k + kl).min(n - 1) {
+                    b[r] -= self.data[self.index(r, k)] * bk;
+                }
+            }
+        }
+        for k in (0..n).rev() {
+            let mut s = b[k];
+            for j in k + 1..=(k + kl + ku).min(n - 1) {
+                s -= self.data[self.index(k, j)] * b[j];
+            }
+            b[k] = s / self.data[self.index(k, k)];
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A band matrix that needs pivoting (zero diagonal) is solved to round-off
+    /// (oracle: the residual A x - b, tolerance 1e-12).
+    #[test]
+    fn solves_a_band_system_that_needs_pivoting() {
+        let n = 12;
+        let (kl, ku) = (2, 3);
+        let entry = |i: usize, j: usize| -> f64 {
+            if i == j {
+                if i % 3 == 0 { 0.0 } else { 1.5 }
+            } else {
+                ((i * 5 + j * 3) % 7) as f64 / 7.0 - 0.4
+            }
+        };
+        let mut lu = BandedLu::new(n, kl, ku);
+        let mut dense = vec![vec![0.0; n]; n];
+        for i in 0..n {
+            for j in 0..n {
+                if j + kl >= i && j <= i + ku {
+                    dense[i][j] = entry(i, j);
+                    lu.add(i, j, entry(i, j));
+                }
+            }
+        }
+        assert!(lu.factor());
+        let b: Vec<f64> = (0..n).map(|i| (i as f64).cos()).collect();
+        let mut x = b.clone();
+        lu.solve(&mut x);
+        for i in 0..n {
+            let r: f64 = (0..n).map(|j| dense[i][j] * x[j]).sum::<f64>() - b[i];
+            assert!(r.abs() < 1e-12, "row {i}: residual {r}");
+        }
+    }
+}

@@ -1,0 +1,839 @@
+//! The discrete EHL system and its semismooth Newton-Krylov solver.
+//!
+//! **Scaling.** Reference scales fixed for a solve (or a whole transient pass):
+//! half-width a [m], pressure p_s [Pa], radius R_ref [m], speed u_ref [m/s];
+//! x = a X, p = p_s P, h = h_s H with h_s = a^2/R_ref, t = (a/u_ref) T. The
+//! equations of [`super`] become
+//!
+//! ```text
+//! (R)  d/dX( eps dP/dX ) - c_u d(rho H)/dX - d(rho H)/dT = 0,
+//!      eps = rho H^3/(eta_f lambda),  lambda = 12 eta0 u_ref R_ref^2/(a^3 p_s),  c_u = u_r/u_ref
+//! (F)  H = H0 + g X^2/2 + kappa sum_j K_{i-j} P_j,  g = R_ref/R,  kappa = 4 p_s R_ref/(pi E' a)
+//! (W)  dX sum_i P_i = w/(p_s a)
+//! ```
+//!
+//! rho = rho/rho0 and eta = eta/eta0 (dimensionless), with the Hertz scales
+//! of the conditions (a = b, p_s = p_h, R_ref = R, u_ref = u_r) giving the
+//! classical form of Venner and Lubrecht (2000): kappa = 1/pi, load pi/2.
+//!
+//! **Discretisation** (finite volume on a uniform grid): Poiseuille flux
+//! eps_{i+1/2} (P_{i+1} - P_i)/dX with eps_{i+1/2} = (eps_i + eps_{i+1})/2
+//! (second order); wedge term by second-order upwind differences
+//! (3 q_i - 4 q_{i-1} + q_{i-2})/(2 dX), q = rho H (first order at i = 1);
+//! squeeze term by implicit Euler or variable-step BDF2 on q. Each Reynolds
+//! row is multiplied by dX, so F_i is a flux balance of cell i.
+//!
+//! **Cavitation** as a complementarity problem (the Reynolds / Swift-Stieber
+//! exit condition): P_i >= 0, F_i <= 0, P_i F_i = 0, written with the
+//! semismooth function Phi_i = min(P_i, -s F_i) = 0, s = 1/(dX H_c0) making
+//! both arguments O(1) (H_c0 the initial central film). The reported
+//! **residual** is max_i |Phi_i| over the interior nodes, the **load error**
+//! |dX sum P - W|/W.
+//!
+//! **Newton-Krylov.** Unknowns [P_0..P_{N-1}, H0]; semismooth Newton on
+//! (Phi, load), each linear system solved by restarted GMRES with an exact
+//! Jacobian-vector product (the deformation part by FFT, O(N log N)) and a
+//! right preconditioner: the exact Jacobian truncated to the diagonals
+//! |i-j| <= m, bordered by the H0 column and the load row, factorised by
+//! banded LU in O(N m^2). Steps are damped by backtracking on ||Phi||_2 and
+//! projected on P >= 0.
+
+use super::banded::BandedLu;
+use super::deformation::Deformation;
+use super::film_formulas;
+use super::grid::Grid;
+use super::krylov::{Gmres, LinearOperator};
+use super::{ContactConditions, EhlError, EhlOptions, EhlSolution};
+use crate::lubricant::Lubricant;
+
+/// Second-order upwind weights of q_i, q_{i-1}, q_{i-2} (times 1/dX).
+const UPWIND2: [f64; 3] = [1.5, -2.0, 0.5];
+/// First-order upwind weights used at the first interior node.
+const UPWIND1: [f64; 3] = [1.0, -1.0, 0.0];
+/// Weight sigma of the Reynolds residual inside the Fischer-Burmeister function,
+/// s = sigma/(dX H_c0). At the root the weight is immaterial (complementarity is
+/// scale invariant); away from it a small weight keeps nodes whose pressure is
+/// positive on the Reynolds side of the complementarity, instead of letting a
+/// large transient flux imbalance (e.g. near the pressure spike after a grid
+/// refinement) switch them to p = 0. Chosen from trials at the example pitch
+/// point (sigma = 1: 14 Newton steps at N = 257; 1e-1: 11; 1e-2: 17; 1e-3: 5).
+const COMPLEMENTARITY_WEIGHT: f64 = 1.0e-3;
+/// GMRES restart length (Krylov vectors kept).
+const GMRES_RESTART: usize = 40;
+/// GMRES inner iterations allowed per Newton step.
+const GMRES_MAX_ITERATIONS: usize = 200;
+/// Loosest GMRES relative tolerance (early Newton steps; Eisenstat-Walker style forcing).
+const GMRES_TOL_MAX: f64 = 1.0e-2;
+/// Tightest GMRES relative tolerance (final Newton steps).
+const GMRES_TOL_MIN: f64 = 1.0e-10;
+/// Backtracking halvings tried per Newton step.
+const MAX_BACKTRACKS: usize = 12;
+/// Armijo sufficient-decrease constant of the backtracking line search.
+const ARMIJO: f64 = 1.0e-4;
+/// Memory of the nonmonotone line search (Grippo, Lampariello and Lucidi,
+/// SIAM J. Numer. Anal. 23:707 (1986)): a step must decrease the largest of
+/// the last NONMONOTONE_MEMORY merits.
+const NONMONOTONE_MEMORY: usize = 1;
+
+/// Reference scales of the dimensionless problem.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Scales {
+    /// x scale a [m].
+    pub a: f64,
+    /// Pressure scale p_s [Pa].
+    pub ps: f64,
+    /// Radius scale R_ref [m].
+    pub r_ref: f64,
+    /// Speed scale u_ref [m/s].
+    pub u_ref: f64,
+}
+
+impl Scales {
+    /// The Hertz scales of one contact: a = b, p_s = p_h, R_ref = R, u_ref = u_r.
+    pub fn hertz(c: &ContactConditions) -> Self {
+        Scales {
+            a: c.hertz_half_width(),
+            ps: c.hertz_pressure(),
+            r_ref: c.reduced_radius,
+            u_ref: c.rolling_speed(),
+        }
+    }
+    /// Film scale h_s = a^2/R_ref [m].
+    pub fn hs(&self) -> f64 {
+        self.a * self.a / self.r_ref
+    }
+}
+
+/// Coefficients of one instant (see the module header).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Instant {
+    geometry: f64,
+    kappa: f64,
+    lambda: f64,
+    speed_ratio: f64,
+    load: f64,
+    sliding: f64,
+}
+
+/// The squeeze term of one time step: (dX/dT)(beta0 q - hist).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Squeeze {
+    /// Time step in units of a/u_ref.
+    pub dt: f64,
+    /// Coefficient of q^{n+1}.
+    pub beta0: f64,
+    /// History part (the BDF combination of earlier q).
+    pub hist: Vec<f64>,
+}
+
+/// Newton outcome.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NewtonStats {
+    pub iterations: usize,
+    pub residual: f64,
+    pub load_error: f64,
+    pub krylov_iterations: usize,
+}
+
+/// The discrete system, its state and all workspace (allocated once).
+#[derive(Clone, Debug)]
+pub struct EhlSystem {
+    lub: Lubricant,
+    opts: EhlOptions,
+    pub grid: Grid,
+    deformation: Deformation,
+    pub scales: Scales,
+    inst: Instant,
+    /// Pressure P (dimensionless).
+    pub p: Vec<f64>,
+    /// Rigid-body film constant H0.
+    pub h0: f64,
+    /// Film H (dimensionless), consistent with p and h0 after `evaluate`.
+    pub h: Vec<f64>,
+    /// q = rho H at the last evaluation.
+    pub q: Vec<f64>,
+    eps: Vec<f64>,
+    deps_dp: Vec<f64>,
+    deps_dh: Vec<f64>,
+    rho: Vec<f64>,
+    dq_dp: Vec<f64>,
+    f: Vec<f64>,
+    phi: Vec<f64>,
+    active: Vec<bool>,
+    fb_da: Vec<f64>,
+    fb_db: Vec<f64>,
+    l_stencil: Vec<[f64; 4]>,
+    b_stencil: Vec<[f64; 4]>,
+    s_scale: f64,
+    residual_scale: f64,
+    pub squeeze: Option<Squeeze>,
+    band: BandedLu,
+    band_ok: bool,
+    h0_column: Vec<f64>,
+    h0_column_solved: Vec<f64>,
+    load_row_dot_h0: f64,
+    gmres: Gmres,
+    dh: Vec<f64>,
+    kv: Vec<f64>,
+    rhs: Vec<f64>,
+    step: Vec<f64>,
+    trial_p: Vec<f64>,
+    saved_p: Vec<f64>,
+}
+
+impl EhlSystem {
+    /// Grid, kernel and workspace for `opts.nodes` nodes on [inlet, outlet] (units of `scales.a`).
+    pub fn new(lub: &Lubricant, opts: &EhlOptions, scales: Scales) -> Self {
+        let n = opts.nodes;
+        let grid = Grid::new(n, opts.inlet, opts.outlet);
+        let deformation = Deformation::new(n, grid.dx);
+        let m = opts.preconditioner_half_band.min(n - 1);
+        let inst = Instant {
+            geometry: 1.0,
+            kappa: 0.0,
+            lambda: 1.0,
+            speed_ratio: 1.0,
+            load: 1.0,
+            sliding: 0.0,
+        };
+        EhlSystem {
+            lub: lub.clone(),
+            opts: *opts,
+            deformation,
+            scales,
+            inst,
+            p: vec![0.0; n],
+            h0: 0.0,
+            h: vec![0.0; n],
+            q: vec![0.0; n],
+            eps: vec![0.0; n],
+            deps_dp: vec![0.0; n],
+            deps_dh: vec![0.0; n],
+            rho: vec![1.0; n],
+            dq_dp: vec![0.0; n],
+            f: vec![0.0; n],
+            phi: vec![0.0; n + 1],
+            active: vec![false; n],
+            fb_da: vec![0.0; n],
+            fb_db: vec![1.0; n],
+            l_stencil: vec![[0.0; 4]; n],
+            b_stencil: vec![[0.0; 4]; n],
+            s_scale: 1.0,
+            residual_scale: 1.0,
+            squeeze: None,
+            band: BandedLu::new(n, m, m),
+            band_ok: false,
+            h0_column: vec![0.0; n],
+            h0_column_solved: vec![0.0; n],
+            load_row_dot_h0: 0.0,
+            gmres: Gmres::new(n + 1, GMRES_RESTART),
+            dh: vec![0.0; n],
+            kv: vec![0.0; n],
+            rhs: vec![0.0; n + 1],
+            step: vec![0.0; n + 1],
+            trial_p: vec![0.0; n],
+            saved_p: vec![0.0; n],
+            grid,
+        }
+    }
+
+    /// Sets the conditions of the current instant (coefficients of the module header).
+    pub fn set_conditions(&mut self, c: &ContactConditions) {
+        let s = &self.scales;
+        let kappa = if self.opts.elastic {
+            4.0 * s.ps * s.r_ref / (std::f64::consts::PI * c.e_prime * s.a)
+        } else {
+            0.0
+        };
+        self.inst = Instant {
+            geometry: s.r_ref / c.reduced_radius,
+            kappa,
+            lambda: 12.0 * self.lub.eta0 * s.u_ref * s.r_ref * s.r_ref / (s.a.powi(3) * s.ps),
+            speed_ratio: c.rolling_speed() / s.u_ref,
+            load: c.load_per_length / (s.ps * s.a),
+            sliding: c.sliding_speed(),
+        };
+    }
+
+    /// Initial guess: the Hertz pressure of `c` and h0 from the Moes central film
+    /// (film_formulas::moes_central_film); sets the complementarity scale s.
+    pub fn initialize(&mut self, c: &ContactConditions) {
+        self.set_conditions(c);
+        let (bt, pht) = (c.hertz_half_width(), c.hertz_pressure());
+        let s = self.scales;
+        for (pi, &xi) in self.p.iter_mut().zip(&self.grid.x) {
+            let r = xi * s.a / bt;
+            *pi = if r.abs() < 1.0 {
+                pht / s.ps * (1.0 - r * r).sqrt()
+            } else {
+                0.0
+            };
+        }
+        let n = self.p.len();
+        self.p[0] = 0.0;
+        self.p[n - 1] = 0.0;
+        let alpha = if self.opts.piezoviscous {
+            self.lub.alpha1
+        } else {
+            0.0
+        };
+        let hc = film_formulas::moes_central_film(c, self.lub.eta0, alpha);
+        let hc_bar = hc / s.hs();
+        self.deformation.apply(&self.p, &mut self.kv);
+        let def0 = self.inst.kappa * self.grid.interpolate(&self.kv, 0.0);
+        self.h0 = hc_bar - def0;
+        self.residual_scale = 1.0 / (self.grid.dx * hc_bar);
+        self.s_scale = COMPLEMENTARITY_WEIGHT * self.residual_scale;
+    }
+
+    /// Fills H, node coefficients, F, Phi, the active set and the stencils.
+    /// Returns ||Phi||_2 (infinite if some H <= 0 or a value is not finite).
+    pub fn evaluate(&mut self) -> f64 {
+        let n = self.p.len();
+        let dx = self.grid.dx;
+        let inst = self.inst;
+        let s = self.scales;
+        if inst.kappa != 0.0 {
+            self.deformation.apply(&self.p, &mut self.kv);
+        } else {
+            self.kv.iter_mut().for_each(|v| *v = 0.0);
+        }
+        let hs = s.hs();
+        let lub = &self.lub;
+        for i in 0..n {
+            let x = self.grid.x[i];
+            let h = self.h0 + inst.geometry * x * x / 2.0 + inst.kappa * self.kv[i];
+            self.h[i] = h;
+            if !(h > 0.0) {
+                return f64::INFINITY;
+            }
+            let pd = s.ps * self.p[i].max(0.0);
+            let positive = self.p[i] > 0.0;
+            let (ln_eta, dln_eta) = if self.opts.piezoviscous {
+                let d = if positive {
+                    lub.log_viscosity_slope(pd) * s.ps
+                } else {
+                    0.0
+                };
+                (lub.log_viscosity_ratio(pd), d)
+            } else {
+                (0.0, 0.0)
+            };
+            let (rho, dln_rho) = if self.opts.compressible {
+                let d = if positive {
+                    lub.log_density_slope(pd) * s.ps
+                } else {
+                    0.0
+                };
+                (lub.density_ratio(pd), d)
+            } else {
+                (1.0, 0.0)
+            };
+            let eta = ln_eta.exp();
+            // Eyring X = eta |du| / (tau0 h); chi = X^2/(1 + X^2) without overflow.
+            let xe = lub.eta0 * eta * inst.sliding.abs() / (lub.tau0 * hs * h);
+            let chi = if xe > 1.0 {
+                1.0 / (1.0 + 1.0 / (xe * xe))
+            } else {
+                xe * xe / (1.0 + xe * xe)
+            };
+            let eta_flow = eta / 1.0_f64.hypot(xe);
+            let eps = rho * h * h * h / (eta_flow * inst.lambda);
+            self.eps[i] = eps;
+            self.deps_dp[i] = eps * (dln_rho - dln_eta * (1.0 - chi));
+            self.deps_dh[i] = eps * (3.0 - chi) / h;
+            self.rho[i] = rho;
+            self.q[i] = rho * h;
+            self.dq_dp[i] = rho * dln_rho * h;
+        }
+        let (sq_coef, hist) = match &self.squeeze {
+            Some(sq) => (dx * sq.beta0 / sq.dt, Some((&sq.hist, dx / sq.dt))),
+            None => (0.0, None),
+        };
+        let cu = inst.speed_ratio;
+        let ss = self.s_scale;
+        let mut norm2 = 0.0;
+        self.phi[0] = self.p[0];
+        self.phi[n - 1] = self.p[n - 1];
+        for i in 1..n - 1 {
+            let w = if i >= 2 { UPWIND2 } else { UPWIND1 };
+            let dpp = self.p[i + 1] - self.p[i];
+            let dpm = self.p[i] - self.p[i - 1];
+            let ep = 0.5 * (self.eps[i] + self.eps[i + 1]);
+            let em = 0.5 * (self.eps[i] + self.eps[i - 1]);
+            let q2 = if i >= 2 { self.q[i - 2] } else { 0.0 };
+            let wedge = w[0] * self.q[i] + w[1] * self.q[i - 1] + w[2] * q2;
+            let squeeze = match hist {
+                Some((h, c)) => {
+                    c * (self.squeeze.as_ref().map_or(0.0, |s| s.beta0) * self.q[i] - h[i])
+                }
+                None => 0.0,
+            };
+            let fi = (ep * dpp - em * dpm) / dx - cu * wedge - squeeze;
+            self.f[i] = fi;
+            // Fischer-Burmeister: phi(a, b) = a + b - sqrt(a^2 + b^2), a = P, b = -s F.
+            let (a, b) = (self.p[i], -ss * fi);
+            let r = a.hypot(b);
+            self.phi[i] = a + b - r;
+            let (da, db) = if r > 0.0 {
+                (1.0 - a / r, 1.0 - b / r)
+            } else {
+                (
+                    1.0 - std::f64::consts::FRAC_1_SQRT_2,
+                    1.0 - std::f64::consts::FRAC_1_SQRT_2,
+                )
+            };
+            self.fb_da[i] = da;
+            self.fb_db[i] = db;
+            self.active[i] = db == 0.0;
+            // Stencils (offsets -2, -1, 0, +1) of dF_i/dP and dF_i/dH.
+            let qp2 = if i >= 2 { self.dq_dp[i - 2] } else { 0.0 };
+            let r2 = if i >= 2 { self.rho[i - 2] } else { 0.0 };
+            let c0 = cu * w[0] + sq_coef;
+            self.l_stencil[i] = [
+                -cu * w[2] * qp2,
+                em / dx - self.deps_dp[i - 1] * dpm / (2.0 * dx) - cu * w[1] * self.dq_dp[i - 1],
+                -(ep + em) / dx + self.deps_dp[i] * (dpp - dpm) / (2.0 * dx) - c0 * self.dq_dp[i],
+                ep / dx + self.deps_dp[i + 1] * dpp / (2.0 * dx),
+            ];
+            self.b_stencil[i] = [
+                -cu * w[2] * r2,
+                -self.deps_dh[i - 1] * dpm / (2.0 * dx) - cu * w[1] * self.rho[i - 1],
+                self.deps_dh[i] * (dpp - dpm) / (2.0 * dx) - c0 * self.rho[i],
+                self.deps_dh[i + 1] * dpp / (2.0 * dx),
+            ];
+        }
+        let load: f64 = dx * self.p.iter().sum::<f64>();
+        self.phi[n] = (load - inst.load) / inst.load;
+        for v in &self.phi {
+            norm2 += v * v;
+        }
+        let norm = norm2.sqrt();
+        if norm.is_finite() {
+            norm
+        } else {
+            f64::INFINITY
+        }
+    }
+
+    /// The reported residual: max over the interior nodes of |min(P_i, -F_i/(dX H_c0))|,
+    /// the complementarity residual with the Reynolds flux imbalance of each cell
+    /// relative to the convected flux scale dX H_c0 (H_c0 the initial central film).
+    pub fn residual(&self) -> f64 {
+        let n = self.p.len();
+        (1..n - 1).fold(0.0, |m, i| {
+            m.max(self.p[i].min(-self.residual_scale * self.f[i]).abs())
+        })
+    }
+
+    /// |dX sum P - W| / W.
+    pub fn load_error(&self) -> f64 {
+        self.phi[self.p.len()].abs()
+    }
+
+    /// Assembles and factorises the bordered banded preconditioner.
+    fn build_preconditioner(&mut self) {
+        let n = self.p.len();
+        let (m, _) = self.band.half_bands();
+        let kappa = self.inst.kappa;
+        let s_scale = self.s_scale;
+        self.band.clear();
+        for i in 0..n {
+            let reynolds = i > 0 && i < n - 1 && !self.active[i];
+            if !reynolds {
+                self.band.add(i, i, 1.0);
+                self.h0_column[i] = 0.0;
+                continue;
+            }
+            self.band.add(i, i, self.fb_da[i]);
+            let ss = s_scale * self.fb_db[i];
+            let l = self.l_stencil[i];
+            let b = self.b_stencil[i];
+            let mut col = 0.0;
+            for (o, (&lo, &bo)) in l.iter().zip(b.iter()).enumerate() {
+                let k = i + o;
+                if k < 2 || k - 2 >= n {
+                    continue;
+                }
+                let k = k - 2;
+                self.band.add(i, k, -ss * lo);
+                col += bo;
+                if kappa != 0.0 && bo != 0.0 {
+                    let lo_j = i.saturating_sub(m);
+                    let hi_j = (i + m).min(n - 1);
+                    for j in lo_j..=hi_j {
+                        let kij = self.deformation.kernel(k as isize - j as isize);
+                        self.band.add(i, j, -ss * kappa * bo * kij);
+                    }
+                }
+            }
+            self.h0_column[i] = -ss * col;
+        }
+        self.band_ok = self.band.factor();
+        self.h0_column_solved.copy_from_slice(&self.h0_column);
+        if self.band_ok {
+            self.band.solve(&mut self.h0_column_solved);
+        }
+        let wl = self.grid.dx / self.inst.load;
+        self.load_row_dot_h0 = wl * self.h0_column_solved.iter().sum::<f64>();
+        if !(self.load_row_dot_h0.abs() > 0.0) || !self.load_row_dot_h0.is_finite() {
+            self.band_ok = false;
+        }
+    }
+
+    /// One semismooth Newton solve from the current state.
+    pub fn newton(&mut self) -> Result<NewtonStats, EhlError> {
+        let n = self.p.len();
+        let mut merit = self.evaluate();
+        let mut krylov = 0;
+        if !merit.is_finite() {
+            return Err(EhlError::NotConverged {
+                iterations: 0,
+                residual: f64::INFINITY,
+                load_error: f64::INFINITY,
+            });
+        }
+        let mut history = [merit; NONMONOTONE_MEMORY];
+        for it in 0..self.opts.max_iterations {
+            let reference = history.iter().cloned().fold(0.0, f64::max);
+            let (res, lerr) = (self.residual(), self.load_error());
+            if res <= self.opts.residual_tolerance && lerr <= self.opts.load_tolerance {
+                return Ok(NewtonStats {
+                    iterations: it,
+                    residual: res,
+                    load_error: lerr,
+                    krylov_iterations: krylov,
+                });
+            }
+            self.build_preconditioner();
+            for k in 0..=n {
+                self.rhs[k] = -self.phi[k];
+            }
+            let tol = (0.1 * merit).clamp(GMRES_TOL_MIN, GMRES_TOL_MAX);
+            let rhs = std::mem::take(&mut self.rhs);
+            let mut step = std::mem::take(&mut self.step);
+            let mut gmres = std::mem::replace(&mut self.gmres, Gmres::new(0, 0));
+            let stats = gmres.solve(self, &rhs, &mut step, tol, GMRES_MAX_ITERATIONS);
+            self.gmres = gmres;
+            self.rhs = rhs;
+            krylov += stats.iterations;
+            // Backtracking line search on ||Phi||, with projection on P >= 0.
+            self.saved_p.copy_from_slice(&self.p);
+            let saved_h0 = self.h0;
+            let mut best = (f64::INFINITY, 0.0);
+            let mut alpha = 1.0;
+            let mut accepted = false;
+            for _ in 0..=MAX_BACKTRACKS {
+                for k in 0..n {
+                    self.trial_p[k] = self.saved_p[k] + alpha * step[k];
+                }
+                self.p.copy_from_slice(&self.trial_p);
+                self.h0 = saved_h0 + alpha * step[n];
+                let trial = self.evaluate();
+                if trial < best.0 {
+                    best = (trial, alpha);
+                }
+                if trial <= (1.0 - ARMIJO * alpha) * reference {
+                    accepted = true;
+                    merit = trial;
+                    break;
+                }
+                alpha *= 0.5;
+            }
+            if !accepted {
+                if !best.0.is_finite() {
+                    self.step = step;
+                    self.p.copy_from_slice(&self.saved_p);
+                    self.h0 = saved_h0;
+                    self.evaluate();
+                    return Err(EhlError::NotConverged {
+                        iterations: it + 1,
+                        residual: self.residual(),
+                        load_error: self.load_error(),
+                    });
+                }
+                let a = best.1;
+                for k in 0..n {
+                    self.p[k] = self.saved_p[k] + a * step[k];
+                }
+                self.h0 = saved_h0 + a * step[n];
+                merit = self.evaluate();
+            }
+            history[it % NONMONOTONE_MEMORY] = merit;
+            history[it % NONMONOTONE_MEMORY] = merit;
+            if std::env::var("EHL_DEBUG").is_ok() && it < 3 {
+                let mut idx: Vec<usize> = (0..n).collect();
+                idx.sort_by(|&a, &b| step[b].abs().total_cmp(&step[a].abs()));
+                eprintln!("  dH0 {:.3e} H0 {:.3e}", step[n], self.h0);
+                for &k in idx.iter().take(4) {
+                    eprintln!(
+                        "   step node {k} X {:.3} dP {:.3e} P {:.3e} eps {:.2e} da {:.2} db {:.2}",
+                        self.grid.x[k],
+                        step[k],
+                        self.saved_p[k],
+                        self.eps[k],
+                        self.fb_da[k],
+                        self.fb_db[k]
+                    );
+                }
+                let mut idx: Vec<usize> = (0..n).collect();
+                idx.sort_by(|&a, &b| self.phi[b].abs().total_cmp(&self.phi[a].abs()));
+                for &k in idx.iter().take(6) {
+                    eprintln!(
+                        "   node {k} X {:.3} phi {:.3e} P {:.3e} H {:.3e} eps {:.2e} F {:.2e}",
+                        self.grid.x[k], self.phi[k], self.p[k], self.h[k], self.eps[k], self.f[k]
+                    );
+                }
+            }
+            if std::env::var("EHL_DEBUG").is_ok() {
+                eprintln!(
+                    "it {it} merit {merit:.3e} res {:.3e} alpha {} gmres {} rel {:.1e} nact {}",
+                    self.residual(),
+                    if accepted { alpha } else { -best.1 },
+                    stats.iterations,
+                    stats.relative_residual,
+                    self.active.iter().filter(|a| **a).count()
+                );
+            }
+            self.step = step;
+        }
+        Err(EhlError::NotConverged {
+            iterations: self.opts.max_iterations,
+            residual: self.residual(),
+            load_error: self.load_error(),
+        })
+    }
+
+    /// Dimensional values at node i: (x [m], p [Pa], h [m], eta* [Pa s], dp/dx [Pa/m]).
+    fn node_values(&self, du: f64, i: usize) -> (f64, f64, f64, f64, f64) {
+        let s = self.scales;
+        let n = self.p.len();
+        let p = self.p[i] * s.ps;
+        let h = self.h[i] * s.hs();
+        let eta = if self.opts.piezoviscous {
+            self.lub.viscosity(p)
+        } else {
+            self.lub.eta0
+        };
+        let eta_star = self.lub.effective_viscosity(eta, h, du);
+        let (a, b) = (i.saturating_sub(1), (i + 1).min(n - 1));
+        let dpdx = (self.p[b] - self.p[a]) * s.ps / ((self.grid.x[b] - self.grid.x[a]) * s.a);
+        (self.grid.x[i] * s.a, p, h, eta_star, dpdx)
+    }
+
+    /// Scalar outputs of the current state at conditions `c` (no allocation).
+    pub fn summary(&self, c: &ContactConditions) -> Summary {
+        let n = self.p.len();
+        let dx = self.grid.dx * self.scales.a;
+        let du = c.sliding_speed();
+        let mut out = Summary {
+            central_film: self.grid.interpolate(&self.h, 0.0) * self.scales.hs(),
+            min_film: f64::INFINITY,
+            max_pressure: 0.0,
+            damping_per_length: 0.0,
+            sliding_traction_per_length: 0.0,
+            rolling_traction_per_length: 0.0,
+            max_effective_viscosity: 0.0,
+        };
+        for i in 0..n {
+            let (_, p, h, eta_star, dpdx) = self.node_values(du, i);
+            // LK2011 eqs. (8), (9) per unit face width; MODEL.md eq. (4) Couette part.
+            out.damping_per_length += dx * eta_star / h;
+            out.sliding_traction_per_length += dx * eta_star * (-du) / h;
+            out.rolling_traction_per_length += dx * h / 2.0 * dpdx;
+            out.min_film = out.min_film.min(h);
+            out.max_pressure = out.max_pressure.max(p);
+            out.max_effective_viscosity = out.max_effective_viscosity.max(eta_star);
+        }
+        out
+    }
+
+    /// The dimensional solution at conditions `c` (after a converged `newton`).
+    pub fn solution(&self, c: &ContactConditions, stats: &NewtonStats) -> EhlSolution {
+        let n = self.p.len();
+        let du = c.sliding_speed();
+        let mut x = Vec::with_capacity(n);
+        let mut p = Vec::with_capacity(n);
+        let mut h = Vec::with_capacity(n);
+        let mut eta_star = Vec::with_capacity(n);
+        let mut tau1 = Vec::with_capacity(n);
+        let mut tau2 = Vec::with_capacity(n);
+        for i in 0..n {
+            let (xi, pi, hi, ei, dpdx) = self.node_values(du, i);
+            // MODEL.md eq. (4): tau(x,z) = eta*(u2 - u1)/h + (z - h/2) dp/dx at z = 0 and z = h.
+            let couette = ei * (-du) / hi;
+            x.push(xi);
+            p.push(pi);
+            h.push(hi);
+            eta_star.push(ei);
+            tau1.push(couette - hi / 2.0 * dpdx);
+            tau2.push(couette + hi / 2.0 * dpdx);
+        }
+        let s = self.summary(c);
+        EhlSolution {
+            central_film: s.central_film,
+            min_film: s.min_film,
+            max_pressure: s.max_pressure,
+            hertz_pressure: c.hertz_pressure(),
+            hertz_half_width: c.hertz_half_width(),
+            damping_per_length: s.damping_per_length,
+            sliding_traction_per_length: s.sliding_traction_per_length,
+            rolling_traction_per_length: s.rolling_traction_per_length,
+            max_effective_viscosity: s.max_effective_viscosity,
+            iterations: stats.iterations,
+            residual: stats.residual,
+            load_error: stats.load_error,
+            converged: true,
+            x,
+            p,
+            h,
+            eta_star,
+            tau1,
+            tau2,
+        }
+    }
+}
+
+/// Scalar outputs of one state (SI, per unit face width).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Summary {
+    pub central_film: f64,
+    pub min_film: f64,
+    pub max_pressure: f64,
+    pub damping_per_length: f64,
+    pub sliding_traction_per_length: f64,
+    pub rolling_traction_per_length: f64,
+    pub max_effective_viscosity: f64,
+}
+
+impl LinearOperator for EhlSystem {
+    /// y = J_Phi v for v = [dP; dH0].
+    fn apply(&mut self, v: &[f64], y: &mut [f64]) {
+        let n = self.p.len();
+        let kappa = self.inst.kappa;
+        if kappa != 0.0 {
+            self.deformation.apply(&v[..n], &mut self.dh);
+            for d in self.dh.iter_mut() {
+                *d = kappa * *d + v[n];
+            }
+        } else {
+            self.dh.iter_mut().for_each(|d| *d = v[n]);
+        }
+        let ss = self.s_scale;
+        y[0] = v[0];
+        y[n - 1] = v[n - 1];
+        for i in 1..n - 1 {
+            if self.active[i] {
+                y[i] = v[i];
+                continue;
+            }
+            let (da, db) = (self.fb_da[i], self.fb_db[i]);
+            let l = &self.l_stencil[i];
+            let b = &self.b_stencil[i];
+            let mut acc = l[1] * v[i - 1] + l[2] * v[i] + l[3] * v[i + 1];
+            acc += b[1] * self.dh[i - 1] + b[2] * self.dh[i] + b[3] * self.dh[i + 1];
+            if i >= 2 {
+                acc += l[0] * v[i - 2] + b[0] * self.dh[i - 2];
+            }
+            y[i] = da * v[i] - ss * db * acc;
+        }
+        let wl = self.grid.dx / self.inst.load;
+        y[n] = wl * v[..n].iter().sum::<f64>();
+    }
+
+    /// Bordered banded solve: [M c; r^T 0] [y; z] = [f; g].
+    fn precondition(&mut self, x: &mut [f64]) {
+        if !self.band_ok {
+            return;
+        }
+        let n = self.p.len();
+        let g = x[n];
+        self.band.solve(&mut x[..n]);
+        let wl = self.grid.dx / self.inst.load;
+        let rt = wl * x[..n].iter().sum::<f64>();
+        let z = (rt - g) / self.load_row_dot_h0;
+        for (xi, ui) in x[..n].iter_mut().zip(&self.h0_column_solved) {
+            *xi -= z * ui;
+        }
+        x[n] = z;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::EyringForm;
+
+    /// The Jacobian-vector product equals central finite differences of Phi
+    /// (oracle: (Phi(x + d v) - Phi(x - d v))/(2 d), d = 1e-7; tolerance 1e-5
+    /// relative to max |J v|, the truncation + round-off level of the difference).
+    #[test]
+    fn jacobian_matches_finite_differences() {
+        let lub = Lubricant::new(crate::lubricant::LubricantSpec {
+            eta0: 0.0178,
+            rho0: 849.14,
+            alpha1: 15.6e-9,
+            alpha2: 2.4e-9,
+            pa: 0.406e9,
+            pb: 0.812e9,
+            pt: 0.58e9,
+            tau0: 5.0e6,
+            eyring_form: EyringForm::Cosh,
+        })
+        .unwrap();
+        let c = ContactConditions::from_rolling_sliding(2.128e5, 12.826e-3, 1.343, 0.3, 226.4e9);
+        let opts = EhlOptions {
+            nodes: 65,
+            ..Default::default()
+        };
+        let mut sys = EhlSystem::new(&lub, &opts, Scales::hertz(&c));
+        sys.initialize(&c);
+        let n = sys.p.len();
+        for i in 1..n - 1 {
+            sys.p[i] += 0.05 + 0.02 * (i as f64).sin();
+        }
+        sys.squeeze = Some(Squeeze {
+            dt: 0.1,
+            beta0: 1.5,
+            hist: vec![0.05; n],
+        });
+        sys.evaluate();
+        let v: Vec<f64> = (0..=n)
+            .map(|i| {
+                if i == 0 || i == n - 1 {
+                    0.0
+                } else {
+                    ((i * 13 % 7) as f64 - 3.0) * 1e-2
+                }
+            })
+            .collect();
+        let mut jv = vec![0.0; n + 1];
+        sys.apply(&v, &mut jv);
+        let (p0, h00) = (sys.p.clone(), sys.h0);
+        let d = 1e-7;
+        let mut fd = vec![0.0; n + 1];
+        for (sign, out) in [(1.0, 0), (-1.0, 1)] {
+            for k in 0..n {
+                sys.p[k] = p0[k] + sign * d * v[k];
+            }
+            sys.h0 = h00 + sign * d * v[n];
+            sys.evaluate();
+            for k in 0..=n {
+                if out == 0 {
+                    fd[k] = sys.phi[k];
+                } else {
+                    fd[k] = (fd[k] - sys.phi[k]) / (2.0 * d);
+                }
+            }
+        }
+        let scale = jv.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        for k in 0..=n {
+            assert!(
+                (jv[k] - fd[k]).abs() < 1e-5 * scale,
+                "row {k}: J v = {} vs FD {}",
+                jv[k],
+                fd[k]
+            );
+        }
+    }
+}

@@ -1,0 +1,79 @@
+//! Steady isothermal line-contact EHL (MODEL.md sec. 6 without the squeeze term).
+//!
+//! Nested iteration (grid sequencing): the problem is first solved on a grid of
+//! about half the nodes (recursively, down to [`COARSEST_NODES`]), and the coarse
+//! solution, interpolated linearly, starts Newton on the finer grid. The costly
+//! globalised iterations from the Hertz guess then happen on the coarsest grid
+//! only, and each finer grid needs a few (locally quadratic) Newton steps, so
+//! the total cost stays O(N log N) (the FFT) per solve. If a coarse level fails,
+//! the finer level starts from the Hertz guess instead.
+
+use super::reynolds::{EhlSystem, NewtonStats, Scales};
+use super::{ContactConditions, EhlError, EhlOptions, EhlSolution};
+use crate::lubricant::Lubricant;
+
+/// Grids at or below this size are solved directly from the Hertz guess.
+pub const COARSEST_NODES: usize = 65;
+
+/// Residual and load tolerances of the intermediate (coarse) levels: they only
+/// provide a starting point, so a moderate accuracy suffices.
+const COARSE_TOLERANCE: f64 = 1.0e-4;
+
+/// Solves one steady line contact on the domain [inlet, outlet] x b (b the Hertz
+/// half-width of `conditions`) with `options.nodes` nodes.
+///
+/// Returns the converged solution (residual <= options.residual_tolerance and load
+/// error <= options.load_tolerance) or `EhlError::NotConverged` with the residual
+/// reached; never an unconverged answer.
+///
+/// Example (the pitch point of the LK2011 pair, 300 N m, 500 rpm, ATF at 50 degC):
+/// ```
+/// use gearpair::ehl::{solve_steady, ContactConditions, EhlOptions};
+/// use gearpair::lubricant::Lubricant;
+/// let lub = Lubricant::from_params(&gearpair::params::ModelParameters::default()).unwrap();
+/// let c = ContactConditions::from_rolling_sliding(2.128e5, 12.826e-3, 1.343, 0.0, 226.4e9);
+/// let s = solve_steady(&lub, &c, &EhlOptions::default()).unwrap();
+/// assert!(s.central_film > 0.15e-6 && s.central_film < 0.25e-6);
+/// ```
+pub fn solve_steady(
+    lubricant: &Lubricant,
+    conditions: &ContactConditions,
+    options: &EhlOptions,
+) -> Result<EhlSolution, EhlError> {
+    conditions.validate()?;
+    options.validate()?;
+    let (system, stats) = solve_system(lubricant, conditions, options, Scales::hertz(conditions))?;
+    Ok(system.solution(conditions, &stats))
+}
+
+/// Nested-iteration solve of the steady problem on the scales given; returns the
+/// converged system (state and workspace) and the Newton statistics of the finest level.
+pub(crate) fn solve_system(
+    lubricant: &Lubricant,
+    conditions: &ContactConditions,
+    options: &EhlOptions,
+    scales: Scales,
+) -> Result<(EhlSystem, NewtonStats), EhlError> {
+    let mut system = EhlSystem::new(lubricant, options, scales);
+    system.initialize(conditions);
+    if options.nodes > COARSEST_NODES {
+        let coarse_opts = EhlOptions {
+            nodes: options.nodes.div_ceil(2),
+            residual_tolerance: COARSE_TOLERANCE.max(options.residual_tolerance),
+            load_tolerance: COARSE_TOLERANCE.max(options.load_tolerance),
+            ..*options
+        };
+        if let Ok((coarse, _)) = solve_system(lubricant, conditions, &coarse_opts, scales) {
+            for (p, &x) in system.p.iter_mut().zip(&system.grid.x) {
+                *p = coarse.grid.interpolate_cubic(&coarse.p, x).max(0.0);
+            }
+            system.h0 = coarse.h0;
+            if let Ok(stats) = system.newton() {
+                return Ok((system, stats));
+            }
+            system.initialize(conditions);
+        }
+    }
+    let stats = system.newton()?;
+    Ok((system, stats))
+}

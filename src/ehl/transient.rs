@@ -1,0 +1,213 @@
+//! Transient line-contact EHL along the path of contact (MODEL.md sec. 6):
+//! one tooth pair followed from the SAP to the tip with R(t), u1(t), u2(t), w(t),
+//! including the squeeze term d(rho h)/dt.
+//!
+//! Time discretisation of d(rho h)/dt at t_{n+1} (q = rho h, step dt_n, omega = dt_n/dt_{n-1}):
+//! - implicit Euler: (q^{n+1} - q^n)/dt_n;
+//! - variable-step BDF2 (Hairer, Norsett and Wanner, Solving ODEs I, sec. III.5):
+//!   [ (1+2 omega)/(1+omega) q^{n+1} - (1+omega) q^n + omega^2/(1+omega) q^{n-1} ] / dt_n,
+//!   Euler on the first step.
+//!
+//! The grid is fixed for the whole pass: reference scales from the instant with
+//! the largest Hertz half-width a_max, domain [inlet, outlet] x a_max (default
+//! -2.5 .. 1.5, MODEL.md sec. 6). The pass starts from the steady solution at the
+//! first instant; each step is a Newton solve started from the previous state.
+
+use super::reynolds::{EhlSystem, NewtonStats, Scales, Squeeze};
+use super::{ContactConditions, EhlError, EhlOptions, EhlSolution, TimeScheme};
+use crate::lubricant::Lubricant;
+
+/// Scalar results of one instant of a transient pass (SI, per unit face width).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepSummary {
+    /// Time [s].
+    pub time: f64,
+    /// Load per unit length at this instant [N/m].
+    pub load_per_length: f64,
+    /// D per unit face width, sum dx eta*/h [N s/m per m] (LK2011 eq. 8).
+    pub damping_per_length: f64,
+    /// F_s per unit face width [N/m] (LK2011 eq. 9).
+    pub sliding_traction_per_length: f64,
+    /// F_r per unit face width [N/m] (LK2011 eq. 9).
+    pub rolling_traction_per_length: f64,
+    /// h at x = 0 [m].
+    pub central_film: f64,
+    /// Smallest h [m].
+    pub min_film: f64,
+    /// Largest p [Pa].
+    pub max_pressure: f64,
+    /// Largest eta* [Pa s].
+    pub max_effective_viscosity: f64,
+    /// Newton iterations of this step.
+    pub iterations: usize,
+    /// Final residual and load error of this step.
+    pub residual: f64,
+    pub load_error: f64,
+}
+
+/// A transient solver for one tooth pair: holds the grid, the state and the history.
+#[derive(Clone, Debug)]
+pub struct TransientSolver {
+    system: EhlSystem,
+    scheme: TimeScheme,
+    q_now: Vec<f64>,
+    q_prev: Vec<f64>,
+    dt_prev: Option<f64>,
+    time: f64,
+    conditions: ContactConditions,
+    stats: NewtonStats,
+}
+
+impl TransientSolver {
+    /// Builds the grid from `reference` (the instant with the largest Hertz half-width
+    /// along the path) and solves the steady problem at the first instant (`t0`, `first`).
+    pub fn new(
+        lubricant: &Lubricant,
+        reference: &ContactConditions,
+        t0: f64,
+        first: &ContactConditions,
+        options: &EhlOptions,
+    ) -> Result<Self, EhlError> {
+        reference.validate()?;
+        first.validate()?;
+        options.validate()?;
+        let mut system = EhlSystem::new(lubricant, options, Scales::hertz(reference));
+        system.initialize(first);
+        let stats = system.newton()?;
+        let q_now = system.q.clone();
+        Ok(TransientSolver {
+            q_prev: q_now.clone(),
+            q_now,
+            system,
+            scheme: options.time_scheme,
+            dt_prev: None,
+            time: t0,
+            conditions: *first,
+            stats,
+        })
+    }
+
+    /// Courant-1 time step in the rolling frame, dt = dx/u_r [s] (shared/notes/ehl-solvers.md
+    /// sec. 8), with dx the grid spacing and u_r the reference entrainment speed.
+    pub fn courant_time_step(&self) -> f64 {
+        let s = self.system.scales;
+        self.system.grid.dx * s.a / s.u_ref
+    }
+
+    /// Grid spacing dx [m].
+    pub fn grid_spacing(&self) -> f64 {
+        self.system.grid.dx * self.system.scales.a
+    }
+
+    /// Current time [s].
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Advances to `t_next` with the conditions there (dt = t_next - time > 0).
+    pub fn step(
+        &mut self,
+        t_next: f64,
+        conditions: &ContactConditions,
+    ) -> Result<StepSummary, EhlError> {
+        conditions.validate()?;
+        let dt = t_next - self.time;
+        if !(dt > 0.0) || !dt.is_finite() {
+            return Err(EhlError::InvalidInput {
+                field: "time",
+                value: t_next,
+                allowed: format!("> current time {} s", self.time),
+            });
+        }
+        let s = self.system.scales;
+        let dt_bar = dt * s.u_ref / s.a;
+        let n = self.q_now.len();
+        let mut hist = match self.system.squeeze.take() {
+            Some(sq) => sq.hist,
+            None => vec![0.0; n],
+        };
+        let beta0 = match (self.scheme, self.dt_prev) {
+            (TimeScheme::Bdf2, Some(dtp)) => {
+                let w = dt / dtp;
+                for i in 0..n {
+                    hist[i] = (1.0 + w) * self.q_now[i] - w * w / (1.0 + w) * self.q_prev[i];
+                }
+                (1.0 + 2.0 * w) / (1.0 + w)
+            }
+            _ => {
+                hist.copy_from_slice(&self.q_now);
+                1.0
+            }
+        };
+        self.system.squeeze = Some(Squeeze {
+            dt: dt_bar,
+            beta0,
+            hist,
+        });
+        self.system.set_conditions(conditions);
+        let stats = self.system.newton()?;
+        std::mem::swap(&mut self.q_prev, &mut self.q_now);
+        self.q_now.copy_from_slice(&self.system.q);
+        self.dt_prev = Some(dt);
+        self.time = t_next;
+        self.conditions = *conditions;
+        self.stats = stats;
+        Ok(self.summary())
+    }
+
+    /// Scalar results of the current state.
+    pub fn summary(&self) -> StepSummary {
+        let s = self.system.summary(&self.conditions);
+        StepSummary {
+            time: self.time,
+            load_per_length: self.conditions.load_per_length,
+            damping_per_length: s.damping_per_length,
+            sliding_traction_per_length: s.sliding_traction_per_length,
+            rolling_traction_per_length: s.rolling_traction_per_length,
+            central_film: s.central_film,
+            min_film: s.min_film,
+            max_pressure: s.max_pressure,
+            max_effective_viscosity: s.max_effective_viscosity,
+            iterations: self.stats.iterations,
+            residual: self.stats.residual,
+            load_error: self.stats.load_error,
+        }
+    }
+
+    /// Full profiles of the current state (allocates; for figures).
+    pub fn solution(&self) -> EhlSolution {
+        self.system.solution(&self.conditions, &self.stats)
+    }
+}
+
+/// Follows one tooth pair through the instants `conditions` = [(t_k, conditions_k)]
+/// (t increasing): the steady solution at t_0, then one transient step per instant.
+/// The grid is built on the largest Hertz half-width among the instants.
+/// Returns one summary per instant (the first is the steady start).
+pub fn transient_pass(
+    lubricant: &Lubricant,
+    conditions: &[(f64, ContactConditions)],
+    options: &EhlOptions,
+) -> Result<Vec<StepSummary>, EhlError> {
+    let Some(&(t0, first)) = conditions.first() else {
+        return Err(EhlError::InvalidInput {
+            field: "conditions",
+            value: 0.0,
+            allowed: "at least one instant".into(),
+        });
+    };
+    let mut reference = first;
+    for (_, c) in conditions {
+        c.validate()?;
+        if c.hertz_half_width() > reference.hertz_half_width() {
+            reference = *c;
+        }
+    }
+    let mut solver = TransientSolver::new(lubricant, &reference, t0, &first, options)?;
+    let mut out = Vec::with_capacity(conditions.len());
+    out.push(solver.summary());
+    for (t, c) in &conditions[1..] {
+        out.push(solver.step(*t, c)?);
+    }
+    Ok(out)
+}
