@@ -14,10 +14,46 @@
 //! - `outputs()` / `calculated()` read the state;
 //! - `Clone` is the FMU state; `to_bytes` / `from_bytes` its serialization.
 //!
-//! PLACEHOLDER BODY (skeleton commit): the dynamics below is a rigid-body
-//! stand-in so the FMI layer can be built against this API while the real
-//! two-DOF dynamics (issue 2) lands. It is replaced, API unchanged.
+//! The physics is `dynamics` (eqs. 2, 10-14) stepped by `integrator`.
+//!
+//! **Initial state.** w1 = nominalSpeed, w2 = nominalSpeed z1/z2, mesh
+//! phase 0, the mesh at the quasi-static equilibrium deflection for the
+//! input torques (`Dynamics::initial_state`), so a host starts smoothly.
+//!
+//! **Overload warnings** (`StepReport`, never an error): the tooth strength
+//! criterion is a pitch-point Hertz pressure of `HERTZ_PRESSURE_LIMIT` =
+//! 2.5 GPa for one pair carrying the whole load, i.e. a LOA force
+//! F_lim = pi R b p_lim^2 / E* (Hertz line contact p0 = sqrt(w E*/(pi R)),
+//! w = F/b, R the reduced pitch radius, 1/E* = 2(1 - nu^2)/E). It is checked
+//! for the input torques (|T1|/r1, |T2|/r2) and for the largest dynamic mesh
+//! force of the step; each excursion is reported once.
+//!
+//! **Serialization** (`to_bytes`, little-endian), version `STATE_VERSION`:
+//!
+//! | offset | size | content |
+//! |---|---|---|
+//! | 0 | 8 | magic `b"GEARPAIR"` |
+//! | 8 | 4 | u32 format version |
+//! | 12 | 4 | u32 reserved, 0 |
+//! | 16 | 8 | u64 body length L |
+//! | 24 | 8 | u64 FNV-1a 64 hash of the body |
+//! | 32 | L | body |
+//!
+//! Body: u64 n + n bytes of the parameters as JSON (serde_json, exact f64
+//! round trip); the mesh model scalars (11 f64 in `MeshModel` field order);
+//! the table: f64 period, u64 MAX_PAIRS, u64 knot count N, N knots of
+//! (f64 phase, f64 k, f64 e, f64 e_hat, MAX_PAIRS x (u8 in_contact, 9 f64
+//! in `PairPoint` field order)); inputs (f64 T1, f64 T2); f64 time; the
+//! dynamic state (6 f64, i64 cycles, i32 contact code, u64 segment, f64
+//! origin time); u8 warning flags. The table is rebuilt with
+//! `MeshTable::new` (validated) from exactly the stored knots, so a fresh
+//! instance continues bit-identically without re-running the load
+//! distribution or the EHL.
 
+use crate::dynamics::{Contact, DynState, Dynamics, STATE_LEN};
+use crate::integrator::{Settings, Statistics, advance};
+use crate::mesh_model::MeshModel;
+use crate::mesh_table::{MAX_PAIRS, MeshPoint, MeshTable, PairPoint};
 use crate::params::ModelParameters;
 use serde::{Deserialize, Serialize};
 
@@ -97,30 +133,126 @@ pub struct StepReport {
     pub warnings: Vec<String>,
 }
 
+/// Tooth strength criterion: pitch-point Hertz pressure of one pair
+/// carrying the whole load [Pa] (2.5 GPa: about 1.7x the allowable contact
+/// stress sigma_Hlim ~ 1.5 GPa of case-hardened steel, ISO 6336-5, i.e.
+/// a static overload beyond which flank damage is expected).
+pub const HERTZ_PRESSURE_LIMIT: f64 = 2.5e9;
+
+/// Version of the `to_bytes` layout.
+pub const STATE_VERSION: u32 = 1;
+
+const STATE_MAGIC: &[u8; 8] = b"GEARPAIR";
+
+/// Header size of the `to_bytes` layout [bytes].
+const HEADER_LEN: usize = 32;
+
+/// Tolerance of the communication-point check: a fraction of the step plus
+/// a few ulps of the time (hosts compute t0 + n h in their own way).
+const TIME_MATCH_STEP_FRACTION: f64 = 1.0e-6;
+const TIME_MATCH_ULPS: f64 = 8.0;
+
 /// The co-simulation slave.
 #[derive(Clone, Debug)]
 pub struct Slave {
     params: ModelParameters,
     inputs: Inputs,
     time: f64,
-    omega1: f64,
-    omega2: f64,
+    dynamics: Dynamics,
+    state: DynState,
+    settings: Settings,
     calculated: CalculatedParameters,
+    /// LOA force at the Hertz pressure limit [N].
+    force_limit: f64,
+    /// An input-torque overload / mesh-force overload is being reported.
+    input_overload: bool,
+    force_overload: bool,
+}
+
+fn calculated_parameters(dynamics: &Dynamics) -> CalculatedParameters {
+    let mesh = dynamics.mesh();
+    let (zeta_mean, zeta_max, zeta_min) = dynamics.zeta_statistics();
+    CalculatedParameters {
+        contact_ratio: mesh.contact_ratio,
+        base_pitch: mesh.base_pitch,
+        backlash: mesh.backlash,
+        pitch_hertz_pressure: mesh.pitch_hertz_pressure,
+        mean_mesh_stiffness: mesh.mean_stiffness,
+        equivalent_mass: mesh.equivalent_mass,
+        natural_frequency: (mesh.mean_stiffness / mesh.equivalent_mass).sqrt()
+            / (2.0 * std::f64::consts::PI),
+        zeta_mean,
+        zeta_max,
+        zeta_min,
+    }
+}
+
+/// F_lim = pi R b p_lim^2 / E* (module docs) [N].
+fn hertz_force_limit(params: &ModelParameters, mesh: &MeshModel) -> f64 {
+    let e_star =
+        params.youngs_modulus / (2.0 * (1.0 - params.poisson_ratio * params.poisson_ratio));
+    let tan_phi = mesh.operating_pressure_angle.tan();
+    let (rp1, rp2) = (mesh.base_radius1 * tan_phi, mesh.base_radius2 * tan_phi);
+    let reduced = rp1 * rp2 / (rp1 + rp2);
+    std::f64::consts::PI * reduced * params.face_width * HERTZ_PRESSURE_LIMIT.powi(2) / e_star
+}
+
+fn check_inputs(inputs: &Inputs) -> Result<(), ModelError> {
+    if !inputs.t1.is_finite() {
+        return Err(ModelError(format!(
+            "input T1 = {} must be finite",
+            inputs.t1
+        )));
+    }
+    if !inputs.t2.is_finite() {
+        return Err(ModelError(format!(
+            "input T2 = {} must be finite",
+            inputs.t2
+        )));
+    }
+    Ok(())
 }
 
 impl Slave {
-    pub fn new(params: ModelParameters, inputs: Inputs, start_time: f64) -> Result<Slave, ModelError> {
-        params.check_finite().map_err(|e| ModelError(e.to_string()))?;
-        let mut s = Slave {
-            omega1: params.nominal_speed,
-            omega2: params.nominal_speed * params.z1 as f64 / params.z2 as f64,
+    pub fn new(
+        params: ModelParameters,
+        inputs: Inputs,
+        start_time: f64,
+    ) -> Result<Slave, ModelError> {
+        params
+            .check_finite()
+            .map_err(|e| ModelError(e.to_string()))?;
+        check_inputs(&inputs)?;
+        if !start_time.is_finite() {
+            return Err(ModelError(format!(
+                "start time {start_time} must be finite"
+            )));
+        }
+        let mesh = crate::mesh_model::build(&params)?;
+        let dynamics = Dynamics::new(&params, mesh)?;
+        let state = dynamics.initial_state(&inputs, start_time);
+        Ok(Self::assemble(params, inputs, start_time, dynamics, state))
+    }
+
+    fn assemble(
+        params: ModelParameters,
+        inputs: Inputs,
+        time: f64,
+        dynamics: Dynamics,
+        state: DynState,
+    ) -> Slave {
+        Slave {
+            settings: Settings::new(params.max_step_mesh_fraction),
+            calculated: calculated_parameters(&dynamics),
+            force_limit: hertz_force_limit(&params, dynamics.mesh()),
             params,
             inputs,
-            time: start_time,
-            calculated: CalculatedParameters::default(),
-        };
-        s.set_inputs(inputs)?;
-        Ok(s)
+            time,
+            dynamics,
+            state,
+            input_overload: false,
+            force_overload: false,
+        }
     }
 
     pub fn params(&self) -> &ModelParameters {
@@ -128,12 +260,7 @@ impl Slave {
     }
 
     pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), ModelError> {
-        if !inputs.t1.is_finite() {
-            return Err(ModelError(format!("input T1 = {} must be finite", inputs.t1)));
-        }
-        if !inputs.t2.is_finite() {
-            return Err(ModelError(format!("input T2 = {} must be finite", inputs.t2)));
-        }
+        check_inputs(&inputs)?;
         self.inputs = inputs;
         Ok(())
     }
@@ -146,19 +273,91 @@ impl Slave {
         self.time
     }
 
+    /// The safe physics core (for tests, benches and the study command).
+    pub fn dynamics(&self) -> &Dynamics {
+        &self.dynamics
+    }
+
+    /// The dynamic state (for tests and diagnostics).
+    pub fn state(&self) -> &DynState {
+        &self.state
+    }
+
+    /// LOA force at the tooth-strength limit (module docs) [N].
+    pub fn force_limit(&self) -> f64 {
+        self.force_limit
+    }
+
+    /// Advances from `current_time` (must be the slave's time) to
+    /// `current_time + h`. Allocation-free unless a warning or an error is
+    /// reported.
     pub fn do_step(&mut self, current_time: f64, h: f64) -> Result<StepReport, StepError> {
-        // Placeholder rigid-body stand-in (see module doc).
-        let _ = current_time;
-        self.time += h;
-        Ok(StepReport::default())
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(StepError {
+                last_successful_time: self.time,
+                message: format!("communication step size must be > 0 and finite but was {h}"),
+            });
+        }
+        let tol = TIME_MATCH_STEP_FRACTION * h + TIME_MATCH_ULPS * f64::EPSILON * self.time.abs();
+        if !((current_time - self.time).abs() <= tol) {
+            return Err(StepError {
+                last_successful_time: self.time,
+                message: format!(
+                    "expected currentCommunicationPoint {} but was {current_time}",
+                    self.time
+                ),
+            });
+        }
+        let mut report = StepReport::default();
+        let (r1, r2) = self.dynamics.base_radii();
+        let input_force = (self.inputs.t1 / r1).abs().max((self.inputs.t2 / r2).abs());
+        let input_over = input_force > self.force_limit;
+        if input_over && !self.input_overload {
+            report.warnings.push(format!(
+                "input torques T1 = {} N m, T2 = {} N m give a mesh force of {input_force:.1} N, \
+                 beyond the tooth-strength limit {:.1} N (pitch Hertz pressure {} GPa)",
+                self.inputs.t1,
+                self.inputs.t2,
+                self.force_limit,
+                HERTZ_PRESSURE_LIMIT / 1e9
+            ));
+        }
+        self.input_overload = input_over;
+        let mut stats = Statistics::default();
+        let result = advance(
+            &self.dynamics,
+            &mut self.state,
+            &self.inputs,
+            h,
+            &self.settings,
+            &mut stats,
+        );
+        if let Err(failure) = result {
+            self.time = current_time + failure.elapsed;
+            return Err(StepError {
+                last_successful_time: self.time,
+                message: failure.message,
+            });
+        }
+        self.time = current_time + h;
+        let end = self.dynamics.outputs(self.time, &self.state, &self.inputs);
+        let peak = stats.max_abs_mesh_force.max(end.mesh_force.abs());
+        let force_over = peak > self.force_limit;
+        if force_over && !self.force_overload {
+            report.warnings.push(format!(
+                "dynamic mesh force {peak:.1} N beyond the tooth-strength limit {:.1} N \
+                 (pitch Hertz pressure {} GPa) in the step ending at t = {} s",
+                self.force_limit,
+                HERTZ_PRESSURE_LIMIT / 1e9,
+                self.time
+            ));
+        }
+        self.force_overload = force_over;
+        Ok(report)
     }
 
     pub fn outputs(&self) -> Outputs {
-        Outputs {
-            omega1: self.omega1,
-            omega2: self.omega2,
-            ..Default::default()
-        }
+        self.dynamics.outputs(self.time, &self.state, &self.inputs)
     }
 
     pub fn calculated(&self) -> &CalculatedParameters {
@@ -166,15 +365,320 @@ impl Slave {
     }
 
     /// Serializes the whole slave (parameters, inputs, tables, state) into a
-    /// versioned little-endian byte layout.
+    /// versioned little-endian byte layout (module docs).
     pub fn to_bytes(&self) -> Vec<u8> {
-        Vec::new()
+        let mut w = Writer::default();
+        let json = serde_json::to_vec(&self.params).unwrap_or_default();
+        w.u64(json.len() as u64);
+        w.bytes(&json);
+        let m = self.dynamics.mesh();
+        for v in [
+            m.base_radius1,
+            m.base_radius2,
+            m.operating_pressure_angle,
+            m.base_pitch,
+            m.contact_ratio,
+            m.backlash,
+            m.line_of_action_length,
+            m.sap_position,
+            m.pitch_hertz_pressure,
+            m.mean_stiffness,
+            m.equivalent_mass,
+        ] {
+            w.f64(v);
+        }
+        w.f64(m.table.period());
+        w.u64(MAX_PAIRS as u64);
+        w.u64(m.table.knots().count() as u64);
+        for (phase, p) in m.table.knots() {
+            w.f64(phase);
+            w.f64(p.stiffness);
+            w.f64(p.ste);
+            w.f64(p.loaded_ste);
+            for q in &p.pairs {
+                w.u8(q.in_contact as u8);
+                for v in [
+                    q.position,
+                    q.load,
+                    q.radius1,
+                    q.radius2,
+                    q.damping,
+                    q.sliding_traction,
+                    q.rolling_traction,
+                    q.central_film,
+                    q.max_effective_viscosity,
+                ] {
+                    w.f64(v);
+                }
+            }
+        }
+        w.f64(self.inputs.t1);
+        w.f64(self.inputs.t2);
+        w.f64(self.time);
+        for v in self.state.y {
+            w.f64(v);
+        }
+        w.i64(self.state.cycles);
+        w.i32(self.state.contact.code());
+        w.u64(self.state.segment as u64);
+        w.f64(self.state.origin_time);
+        w.u8(self.input_overload as u8 | (self.force_overload as u8) << 1);
+        let body = w.0;
+        let mut out = Vec::with_capacity(HEADER_LEN + body.len());
+        out.extend_from_slice(STATE_MAGIC);
+        out.extend_from_slice(&STATE_VERSION.to_le_bytes());
+        out.extend_from_slice(&0u32.to_le_bytes());
+        out.extend_from_slice(&(body.len() as u64).to_le_bytes());
+        out.extend_from_slice(&fnv1a64(&body).to_le_bytes());
+        out.extend_from_slice(&body);
+        out
     }
 
     /// Restores a slave from `to_bytes` output; rejects corrupt, truncated or
     /// foreign buffers with an error (never panics).
     pub fn from_bytes(bytes: &[u8]) -> Result<Slave, ModelError> {
-        let _ = bytes;
-        Err(ModelError("FMU state deserialization not implemented yet".into()))
+        let bad = |what: &str| ModelError(format!("FMU state rejected: {what}"));
+        if bytes.len() < HEADER_LEN {
+            return Err(bad(&format!(
+                "{} bytes is shorter than the {HEADER_LEN}-byte header",
+                bytes.len()
+            )));
+        }
+        let mut header = Reader {
+            data: &bytes[..HEADER_LEN],
+            pos: 0,
+        };
+        if header.take(8)? != STATE_MAGIC {
+            return Err(bad("not a gearpair state (wrong magic)"));
+        }
+        let version = header.u32()?;
+        if version != STATE_VERSION {
+            return Err(bad(&format!(
+                "layout version {version}, expected {STATE_VERSION}"
+            )));
+        }
+        let _reserved = header.u32()?;
+        let len = header.u64()?;
+        let hash = header.u64()?;
+        let body = &bytes[HEADER_LEN..];
+        if len != body.len() as u64 {
+            return Err(bad(&format!(
+                "body length {} but the header says {len}",
+                body.len()
+            )));
+        }
+        if fnv1a64(body) != hash {
+            return Err(bad("hash mismatch (corrupt buffer)"));
+        }
+        let mut r = Reader { data: body, pos: 0 };
+        let json_len = r.len_prefix(1)?;
+        let params: ModelParameters = serde_json::from_slice(r.take(json_len)?)
+            .map_err(|e| bad(&format!("parameters: {e}")))?;
+        params.check_finite().map_err(|e| bad(&e.to_string()))?;
+        let mut scalars = [0.0; 11];
+        for v in scalars.iter_mut() {
+            *v = r.f64()?;
+        }
+        let period = r.f64()?;
+        let max_pairs = r.u64()?;
+        if max_pairs != MAX_PAIRS as u64 {
+            return Err(bad(&format!(
+                "{max_pairs} pair slots, this build has {MAX_PAIRS}"
+            )));
+        }
+        let knot_size = 4 * 8 + MAX_PAIRS * (1 + 9 * 8);
+        let n = r.len_prefix(knot_size)?;
+        let mut knots = Vec::with_capacity(n);
+        for _ in 0..n {
+            let phase = r.f64()?;
+            let mut p = MeshPoint {
+                stiffness: r.f64()?,
+                ste: r.f64()?,
+                loaded_ste: r.f64()?,
+                ..Default::default()
+            };
+            for q in p.pairs.iter_mut() {
+                let flag = r.u8()?;
+                if flag > 1 {
+                    return Err(bad("pair contact flag is not 0/1"));
+                }
+                *q = PairPoint {
+                    in_contact: flag == 1,
+                    position: r.f64()?,
+                    load: r.f64()?,
+                    radius1: r.f64()?,
+                    radius2: r.f64()?,
+                    damping: r.f64()?,
+                    sliding_traction: r.f64()?,
+                    rolling_traction: r.f64()?,
+                    central_film: r.f64()?,
+                    max_effective_viscosity: r.f64()?,
+                };
+            }
+            knots.push((phase, p));
+        }
+        let table = MeshTable::new(period, knots).map_err(|e| bad(&e.to_string()))?;
+        let [
+            base_radius1,
+            base_radius2,
+            operating_pressure_angle,
+            base_pitch,
+            contact_ratio,
+            backlash,
+            line_of_action_length,
+            sap_position,
+            pitch_hertz_pressure,
+            mean_stiffness,
+            equivalent_mass,
+        ] = scalars;
+        let mesh = MeshModel {
+            table,
+            base_radius1,
+            base_radius2,
+            operating_pressure_angle,
+            base_pitch,
+            contact_ratio,
+            backlash,
+            line_of_action_length,
+            sap_position,
+            pitch_hertz_pressure,
+            mean_stiffness,
+            equivalent_mass,
+        };
+        if scalars.iter().any(|v| !v.is_finite()) {
+            return Err(bad("non-finite mesh model scalar"));
+        }
+        let dynamics = Dynamics::new(&params, mesh).map_err(|e| bad(&e.0))?;
+        let inputs = Inputs {
+            t1: r.f64()?,
+            t2: r.f64()?,
+        };
+        check_inputs(&inputs).map_err(|e| bad(&e.0))?;
+        let time = r.f64()?;
+        let mut y = [0.0; STATE_LEN];
+        for v in y.iter_mut() {
+            *v = r.f64()?;
+        }
+        let cycles = r.i64()?;
+        let contact = Contact::from_code(r.i32()?).ok_or_else(|| bad("unknown contact code"))?;
+        let segment = r.u64()?;
+        if segment >= dynamics.segment_count() as u64 {
+            return Err(bad(&format!("segment {segment} out of range")));
+        }
+        let origin_time = r.f64()?;
+        let flags = r.u8()?;
+        if r.pos != body.len() {
+            return Err(bad("trailing bytes"));
+        }
+        if !(time.is_finite() && origin_time.is_finite() && y.iter().all(|v| v.is_finite())) {
+            return Err(bad("non-finite time or state"));
+        }
+        let state = DynState {
+            y,
+            cycles,
+            contact,
+            segment: segment as usize,
+            origin_time,
+        };
+        let mut slave = Self::assemble(params, inputs, time, dynamics, state);
+        slave.input_overload = flags & 1 != 0;
+        slave.force_overload = flags & 2 != 0;
+        Ok(slave)
+    }
+}
+
+/// FNV-1a 64-bit hash (Fowler, Noll, Vo; offset basis and prime of the
+/// published 64-bit parameters).
+fn fnv1a64(data: &[u8]) -> u64 {
+    const OFFSET_BASIS: u64 = 0xcbf2_9ce4_8422_2325;
+    const PRIME: u64 = 0x0000_0100_0000_01b3;
+    let mut h = OFFSET_BASIS;
+    for &b in data {
+        h ^= b as u64;
+        h = h.wrapping_mul(PRIME);
+    }
+    h
+}
+
+#[derive(Default)]
+struct Writer(Vec<u8>);
+
+impl Writer {
+    fn bytes(&mut self, b: &[u8]) {
+        self.0.extend_from_slice(b);
+    }
+    fn u8(&mut self, v: u8) {
+        self.0.push(v);
+    }
+    fn i32(&mut self, v: i32) {
+        self.bytes(&v.to_le_bytes());
+    }
+    fn u64(&mut self, v: u64) {
+        self.bytes(&v.to_le_bytes());
+    }
+    fn i64(&mut self, v: i64) {
+        self.bytes(&v.to_le_bytes());
+    }
+    fn f64(&mut self, v: f64) {
+        self.bytes(&v.to_bits().to_le_bytes());
+    }
+}
+
+struct Reader<'a> {
+    data: &'a [u8],
+    pos: usize,
+}
+
+impl<'a> Reader<'a> {
+    fn take(&mut self, n: usize) -> Result<&'a [u8], ModelError> {
+        let end = self
+            .pos
+            .checked_add(n)
+            .filter(|&e| e <= self.data.len())
+            .ok_or_else(|| {
+                ModelError(format!(
+                    "FMU state rejected: truncated ({} bytes needed at offset {}, {} left)",
+                    n,
+                    self.pos,
+                    self.data.len() - self.pos
+                ))
+            })?;
+        let s = &self.data[self.pos..end];
+        self.pos = end;
+        Ok(s)
+    }
+    fn array<const N: usize>(&mut self) -> Result<[u8; N], ModelError> {
+        let mut a = [0u8; N];
+        a.copy_from_slice(self.take(N)?);
+        Ok(a)
+    }
+    fn u8(&mut self) -> Result<u8, ModelError> {
+        Ok(self.array::<1>()?[0])
+    }
+    fn u32(&mut self) -> Result<u32, ModelError> {
+        Ok(u32::from_le_bytes(self.array()?))
+    }
+    fn i32(&mut self) -> Result<i32, ModelError> {
+        Ok(i32::from_le_bytes(self.array()?))
+    }
+    fn u64(&mut self) -> Result<u64, ModelError> {
+        Ok(u64::from_le_bytes(self.array()?))
+    }
+    fn i64(&mut self) -> Result<i64, ModelError> {
+        Ok(i64::from_le_bytes(self.array()?))
+    }
+    fn f64(&mut self) -> Result<f64, ModelError> {
+        Ok(f64::from_bits(u64::from_le_bytes(self.array()?)))
+    }
+    /// A u64 count of items of `item_size` bytes that must fit in the rest.
+    fn len_prefix(&mut self, item_size: usize) -> Result<usize, ModelError> {
+        let n = self.u64()?;
+        let left = (self.data.len() - self.pos) as u64;
+        if n.checked_mul(item_size as u64).is_none_or(|b| b > left) {
+            return Err(ModelError(format!(
+                "FMU state rejected: count {n} of {item_size}-byte items exceeds the {left} bytes left"
+            )));
+        }
+        Ok(n as usize)
     }
 }

@@ -1,2 +1,852 @@
-//! The two-DOF torsional equations of motion with backlash (LK2011 eqs. 1,
-//! 2, 10, 11; MODEL.md secs. 1, 3). (issue 2; being written)
+//! The two-DOF torsional equations of motion of the gear pair with backlash
+//! (LK2011 eqs. 1, 2, 10, 11, 12, 14; MODEL.md secs. 1 and 3).
+//!
+//! # Equations
+//!
+//! Pinion (1) and gear (2) are rigid disks with polar inertias J1, J2 [kg m^2]
+//! and base radii r1, r2 [m], coupled along the line of action (LOA) by the
+//! mesh spring k(s) [N/m] with the unloaded static transmission error e(s)
+//! [m] and a backlash 2b [m]; s is the mesh phase (see below).
+//!
+//! - (2) backlash, x = r1 th1 - r2 th2 - e(s) [m]:
+//!   delta = x - b (x > b, drive side), 0 (|x| <= b, separated), x + b (x < -b, back side).
+//! - (10a) J1 w1' = T1 - r1 k delta + tau1_d + tau1_f
+//! - (10b) J2 w2' = -T2 + r2 k delta + tau2_d + tau2_f
+//!
+//! with the damping torques tau_d [N m]:
+//! - `DampingModel::ConstantZeta` (classical, Kahraman & Singh 1990):
+//!   a dashpot c = 2 zeta sqrt(k_m m_e) [N s/m] on the LOA relative velocity
+//!   v = r1 w1 - r2 w2: tau1_d = -r1 c v, tau2_d = +r2 c v;
+//! - `DampingModel::EhlPitch`, eq. (11c): the same with c = tan^2(phi) sum_n D_n;
+//! - `DampingModel::EhlFull`, eq. (10c): with g_n = R1n th1' - R2n th2',
+//!   tau1_d = -sum_n D_n R1n g_n, tau2_d = +sum_n D_n R2n g_n;
+//!
+//! and the traction torques of eq. (10a,b) (EHL models only, drive-side contact):
+//! tau1_f = sum_n R1n (F_sn - F_rn), tau2_f = -sum_n R2n (F_sn + F_rn)
+//! (`EhlPitch` uses the pitch-point radii R1 = r1 tan(phi), R2 = r2 tan(phi)
+//! as in eq. (12a); `EhlFull` the radii of each pair from the table).
+//!
+//! m_e = J1 J2 / (J1 r2^2 + J2 r1^2) (eq. 12a); zeta(t) = tan^2(phi) sum D_n /
+//! (2 sqrt(k_m m_e)) (eq. 14).
+//!
+//! # Formulation (state vector)
+//!
+//! The alternating rotations th1, th2 [rad] are measured from a rigid
+//! rotation at the nominal speeds: th1 = phi1 - phi1(t_0) - Omega1 (t - t_0),
+//! th2 likewise with Omega2 = Omega1 r1/r2 (= Omega1 z1/z2), so that
+//! r1 th1 - r2 th2 = r1 phi1 - r2 phi2 (+ const) is the dynamic transmission
+//! error (DTE). The state integrated is
+//!
+//! | index | symbol | meaning |
+//! |---|---|---|
+//! | 0 | q = r1 th1 - r2 th2 | DTE [m] |
+//! | 1 | v = q' = r1 w1 - r2 w2 | LOA relative velocity [m/s] |
+//! | 2 | s | pinion base-circle travel within the current mesh cycle [m] |
+//! | 3 | w1 | pinion absolute speed [rad/s] |
+//! | 4 | W_in | work of T1 and T2 since t_0 [J] |
+//! | 5 | W_loss | energy dissipated in the mesh since t_0 [J] |
+//!
+//! plus an integer count of completed mesh cycles. Integrating the relative
+//! coordinate q directly (instead of two absolute angles whose difference is
+//! taken) keeps the DTE at full precision over arbitrarily long runs: q never
+//! suffers the cancellation r1 phi1 - r2 phi2 of two growing numbers.
+//!
+//! **Mesh phase.** The table abscissa is s = r1 phi1 (mod p_b), the
+//! pinion's actual base-circle travel, so k, e, D_n follow the real
+//! rotation when the speed changes (issue 2). s = 0 at t_0 is the table's
+//! phase 0 (a new pair enters at the SAP). s is kept in [0, p_b] and
+//! wrapped by the integrator exactly at the period boundary.
+//!
+//! **Segments.** The table's jumps (LPSTC/HPSTC) and the period boundary
+//! split [0, p_b] into smooth segments. The right-hand side is always
+//! evaluated inside one given segment (the phase is clamped to it), so an
+//! integrator step never straddles a jump; the integrator locates the
+//! crossing and switches segment (see `integrator`).
+//!
+//! **Contact regime.** Likewise the regime of eq. (2) is an explicit part of
+//! the state (`Contact`), and the force law of the current regime is applied
+//! unchanged (extended smoothly) inside a step; the integrator locates the
+//! corners |x| = b.
+//!
+//! # Damping during tooth separation (a choice)
+//!
+//! - `ConstantZeta`: the dashpot stays active for |x| <= b, as in the
+//!   classical model of Kahraman & Singh (JSV 142(1), 1990) and in the
+//!   reference cases of VALIDATION.md sec. 4 (x'' + 2 zeta x' + ... with the
+//!   damping on at all times), so those cases run through this very code.
+//! - `EhlPitch`, `EhlFull`: D_n is the viscous damping of the oil film of a
+//!   loaded contact (LK2011 eq. 8). When the teeth separate the gap is of the
+//!   order of the backlash (tens of um) against a film of < 1 um: the film
+//!   breaks, no EHL film force acts. Damping and tractions are therefore 0
+//!   for |x| <= b. In back-side contact the drive-flank D_n table is used
+//!   (a mirror approximation: the back flanks are not tabulated) and the
+//!   tractions are 0 (they belong to the drive flanks' EHL solution).
+//!
+//! # Mesh power loss (definition)
+//!
+//! P_loss = -(w1 (tau1_d + tau1_f) + w2 (tau2_d + tau2_f)) [W]: minus the
+//! power that the non-elastic mesh forces (damper and tractions) deliver to
+//! the two bodies. For ConstantZeta/EhlPitch it is c v^2 >= 0; for EhlFull
+//! it is sum_n D_n g_n (R1n w1 - R2n w2) + friction power. Its time integral
+//! W_loss closes the energy balance exactly:
+//! W_in = Delta(J1 w1^2/2 + J2 w2^2/2) + Delta(k delta^2/2) + W_loss
+//! (for constant k and e; a varying k(s), e(s) adds the parametric work).
+
+use crate::cosim::{Inputs, ModelError, Outputs};
+use crate::mesh_model::{MeshModel, mean_over_period};
+use crate::mesh_table::MeshPoint;
+use crate::params::{DampingModel, ModelParameters};
+use std::f64::consts::PI;
+
+/// Number of reals in the state vector (see the module docs).
+pub const STATE_LEN: usize = 6;
+/// q = r1 th1 - r2 th2, the DTE [m].
+pub const DTE: usize = 0;
+/// v = q' [m/s].
+pub const DTE_RATE: usize = 1;
+/// s, base-circle travel within the mesh cycle [m].
+pub const PHASE: usize = 2;
+/// w1, pinion speed [rad/s].
+pub const OMEGA1: usize = 3;
+/// W_in, input work [J].
+pub const WORK_IN: usize = 4;
+/// W_loss, mesh dissipation [J].
+pub const WORK_LOSS: usize = 5;
+
+pub type StateVector = [f64; STATE_LEN];
+
+/// Contact regime of eq. (2).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Contact {
+    /// x > b: drive-side flanks in contact.
+    Drive,
+    /// |x| <= b: teeth separated.
+    Separated,
+    /// x < -b: back-side flanks in contact.
+    Back,
+}
+
+impl Contact {
+    /// FMU `contactState`: 1 drive side, 0 separated, -1 back side.
+    pub fn code(self) -> i32 {
+        match self {
+            Contact::Drive => 1,
+            Contact::Separated => 0,
+            Contact::Back => -1,
+        }
+    }
+
+    pub fn from_code(code: i32) -> Option<Contact> {
+        match code {
+            1 => Some(Contact::Drive),
+            0 => Some(Contact::Separated),
+            -1 => Some(Contact::Back),
+            _ => None,
+        }
+    }
+
+    /// The regime of eq. (2) for the relative displacement x [m] and the half backlash b [m].
+    pub fn classify(x: f64, half_backlash: f64) -> Contact {
+        if x > half_backlash {
+            Contact::Drive
+        } else if x < -half_backlash {
+            Contact::Back
+        } else {
+            Contact::Separated
+        }
+    }
+}
+
+/// The complete dynamic state: continuous part, mesh-cycle count, regime, segment.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DynState {
+    pub y: StateVector,
+    /// Completed mesh cycles; total pinion base travel = cycles p_b + y[PHASE] [m].
+    pub cycles: i64,
+    pub contact: Contact,
+    /// Index of the smooth table segment that contains y[PHASE].
+    pub segment: usize,
+    /// t_0 of the nominal rigid rotation that th1, th2 are measured from [s].
+    pub origin_time: f64,
+}
+
+/// Everything the right-hand side computes at one state (SI units).
+#[derive(Clone, Copy, Debug)]
+pub struct MeshForces {
+    /// The interpolated coefficients at the clamped phase.
+    pub coefficients: Coefficients,
+    /// x = q - e [m].
+    pub relative_displacement: f64,
+    /// delta of eq. (2) [m].
+    pub deflection: f64,
+    /// k delta [N].
+    pub spring_force: f64,
+    /// Gear speed w2 = (r1 w1 - v)/r2 [rad/s].
+    pub omega2: f64,
+    /// Damper torques on pinion and gear [N m].
+    pub damping_torque1: f64,
+    pub damping_torque2: f64,
+    /// Traction torques on pinion and gear [N m].
+    pub traction_torque1: f64,
+    pub traction_torque2: f64,
+    /// sum_n D_n of the pairs whose film acts [N s/m] (0 when separated for EHL models).
+    pub acting_damping: f64,
+    /// sum_n F_sn of the acting pairs [N].
+    pub friction_force: f64,
+}
+
+/// Number of interpolated coefficients per knot (`Coefficients`).
+const N_COEF: usize = 10;
+
+/// What the right-hand side needs from the mesh table at one phase, summed
+/// over the pairs in contact (SI units). Tabulated once per knot from the
+/// `MeshTable` and interpolated linearly between knots like the table
+/// itself (products such as D_n R1n^2 are tabulated, then interpolated:
+/// the same O(ds^2) accuracy as the table, and 10 numbers instead of 33).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Coefficients {
+    /// k [N/m].
+    pub stiffness: f64,
+    /// e [m].
+    pub ste: f64,
+    /// tan^2(phi) sum D_n, LOA damping of eq. (11c) [N s/m].
+    pub pitch_damping: f64,
+    /// C_mesh of eq. (10c): sum D_n R1n^2, sum D_n R1n R2n, sum D_n R2n^2 [N m s].
+    pub c11: f64,
+    pub c12: f64,
+    pub c22: f64,
+    /// Traction torques at drive-side contact [N m]: sum R1 (F_s - F_r), -sum R2 (F_s + F_r)
+    /// (EhlPitch: pitch radii; EhlFull: pair radii).
+    pub traction_torque1: f64,
+    pub traction_torque2: f64,
+    /// sum D_n [N s/m] and sum F_sn [N].
+    pub damping_sum: f64,
+    pub sliding_traction_sum: f64,
+}
+
+impl Coefficients {
+    fn to_array(self) -> [f64; N_COEF] {
+        [
+            self.stiffness,
+            self.ste,
+            self.pitch_damping,
+            self.c11,
+            self.c12,
+            self.c22,
+            self.traction_torque1,
+            self.traction_torque2,
+            self.damping_sum,
+            self.sliding_traction_sum,
+        ]
+    }
+
+    fn from_array(a: [f64; N_COEF]) -> Coefficients {
+        Coefficients {
+            stiffness: a[0],
+            ste: a[1],
+            pitch_damping: a[2],
+            c11: a[3],
+            c12: a[4],
+            c22: a[5],
+            traction_torque1: a[6],
+            traction_torque2: a[7],
+            damping_sum: a[8],
+            sliding_traction_sum: a[9],
+        }
+    }
+}
+
+/// The knots of `Coefficients` with a uniform-bucket index (like `MeshTable`).
+#[derive(Clone, Debug, PartialEq)]
+struct CoefficientTable {
+    phases: Vec<f64>,
+    values: Vec<[f64; N_COEF]>,
+    /// For each of `buckets.len()` equal cells of the period: the last knot
+    /// index at or before the cell start.
+    buckets: Vec<u32>,
+    /// buckets.len() / period [1/m].
+    bucket_density: f64,
+}
+
+/// Buckets per knot of the coefficient index (4, as in `MeshTable`).
+const BUCKETS_PER_KNOT: usize = 4;
+
+impl CoefficientTable {
+    fn new(
+        mesh: &MeshModel,
+        model: DampingModel,
+        tan2_phi: f64,
+        pitch_radii: (f64, f64),
+    ) -> CoefficientTable {
+        let mut phases = Vec::new();
+        let mut values = Vec::new();
+        for (phase, p) in mesh.table.knots() {
+            let mut c = Coefficients {
+                stiffness: p.stiffness,
+                ste: p.ste,
+                ..Default::default()
+            };
+            for q in p.pairs.iter().filter(|q| q.in_contact) {
+                c.damping_sum += q.damping;
+                c.sliding_traction_sum += q.sliding_traction;
+                c.c11 += q.damping * q.radius1 * q.radius1;
+                c.c12 += q.damping * q.radius1 * q.radius2;
+                c.c22 += q.damping * q.radius2 * q.radius2;
+                let (ra, rb) = match model {
+                    DampingModel::EhlPitch => pitch_radii,
+                    _ => (q.radius1, q.radius2),
+                };
+                c.traction_torque1 += ra * (q.sliding_traction - q.rolling_traction);
+                c.traction_torque2 -= rb * (q.sliding_traction + q.rolling_traction);
+            }
+            c.pitch_damping = tan2_phi * c.damping_sum;
+            phases.push(phase);
+            values.push(c.to_array());
+        }
+        let period = mesh.table.period();
+        let n_buckets = BUCKETS_PER_KNOT * phases.len();
+        let mut buckets = Vec::with_capacity(n_buckets);
+        let mut k = 0usize;
+        for b in 0..n_buckets {
+            let start = period * b as f64 / n_buckets as f64;
+            while k + 2 < phases.len() && phases[k + 1] <= start {
+                k += 1;
+            }
+            buckets.push(k as u32);
+        }
+        CoefficientTable {
+            phases,
+            values,
+            buckets,
+            bucket_density: n_buckets as f64 / period,
+        }
+    }
+
+    /// Linear interpolation at `phase` in [0, period) (no wrapping: the
+    /// caller clamps into a segment). At a jump the right limit is taken.
+    #[inline]
+    fn eval(&self, phase: f64) -> Coefficients {
+        let nb = self.buckets.len();
+        let b = ((phase * self.bucket_density) as usize).min(nb - 1);
+        let mut k = self.buckets[b] as usize;
+        let last = self.phases.len() - 2;
+        while k < last && self.phases[k + 1] <= phase {
+            k += 1;
+        }
+        let (s0, s1) = (self.phases[k], self.phases[k + 1]);
+        let f = if s1 > s0 {
+            ((phase - s0) / (s1 - s0)).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let (a, c) = (&self.values[k], &self.values[k + 1]);
+        let mut out = [0.0; N_COEF];
+        for i in 0..N_COEF {
+            out[i] = a[i] + f * (c[i] - a[i]);
+        }
+        Coefficients::from_array(out)
+    }
+}
+
+/// The gear-pair dynamics: constants, the mesh model and the segment map.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Dynamics {
+    mesh: MeshModel,
+    model: DampingModel,
+    r1: f64,
+    r2: f64,
+    j1: f64,
+    j2: f64,
+    /// Half backlash b [m].
+    half_backlash: f64,
+    /// Nominal speeds Omega1, Omega2 = Omega1 r1/r2 [rad/s].
+    omega1_nominal: f64,
+    omega2_nominal: f64,
+    /// tan^2(phi) [-].
+    tan2_phi: f64,
+    /// sqrt(k_m m_e) [N s/m].
+    critical_scale: f64,
+    zeta_constant: f64,
+    /// c = 2 zeta sqrt(k_m m_e) for ConstantZeta [N s/m].
+    constant_damping: f64,
+    /// Largest stiffness over the cycle [N/m].
+    max_stiffness: f64,
+    /// Segment boundaries in phase: 0 = b_0 < b_1 < ... < b_n = p_b.
+    boundaries: Vec<f64>,
+    coefficients: CoefficientTable,
+    /// 1/J1, 1/J2 [1/(kg m^2)], 1/r2 [1/m].
+    inv_j1: f64,
+    inv_j2: f64,
+    inv_r2: f64,
+}
+
+fn range_error(field: &str, value: f64, allowed: &str) -> ModelError {
+    ModelError(format!(
+        "parameter {field} = {value} is out of range: {allowed}"
+    ))
+}
+
+impl Dynamics {
+    /// Validates the dynamic parameters and the mesh model and prepares the
+    /// constants. Errors name the field, its value and the allowed range.
+    pub fn new(params: &ModelParameters, mesh: MeshModel) -> Result<Dynamics, ModelError> {
+        params
+            .check_finite()
+            .map_err(|e| ModelError(e.to_string()))?;
+        if !(params.j1 > 0.0) {
+            return Err(range_error("J1", params.j1, "> 0 kg m^2"));
+        }
+        if !(params.j2 > 0.0) {
+            return Err(range_error("J2", params.j2, "> 0 kg m^2"));
+        }
+        if !(params.zeta_constant >= 0.0) {
+            return Err(range_error("zetaConstant", params.zeta_constant, ">= 0"));
+        }
+        let f = params.max_step_mesh_fraction;
+        if !(f > 0.0 && f <= 1.0) {
+            return Err(range_error("maxStepMeshFraction", f, "0 < fraction <= 1"));
+        }
+        let checks = [
+            ("baseRadius1", mesh.base_radius1),
+            ("baseRadius2", mesh.base_radius2),
+            ("meanMeshStiffness", mesh.mean_stiffness),
+            ("equivalentMass", mesh.equivalent_mass),
+            ("basePitch", mesh.base_pitch),
+        ];
+        for (field, v) in checks {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(range_error(field, v, "a finite number > 0 (mesh model)"));
+            }
+        }
+        if !(mesh.backlash.is_finite() && mesh.backlash >= 0.0) {
+            return Err(range_error(
+                "backlash",
+                mesh.backlash,
+                "a finite number >= 0",
+            ));
+        }
+        let phi = mesh.operating_pressure_angle;
+        if !(phi > 0.0 && phi < PI / 2.0) {
+            return Err(range_error(
+                "operatingPressureAngle",
+                phi,
+                "0 < phi < pi/2 rad",
+            ));
+        }
+        if (mesh.table.period() - mesh.base_pitch).abs() > 1e-9 * mesh.base_pitch {
+            return Err(ModelError(format!(
+                "mesh table period {} differs from the base pitch {}",
+                mesh.table.period(),
+                mesh.base_pitch
+            )));
+        }
+        let mut max_stiffness: f64 = 0.0;
+        let mut boundaries = vec![0.0];
+        let mut previous: Option<f64> = None;
+        for (phase, point) in mesh.table.knots() {
+            if !(point.stiffness >= 0.0) {
+                return Err(ModelError(format!(
+                    "mesh table stiffness {} at phase {phase} must be >= 0",
+                    point.stiffness
+                )));
+            }
+            max_stiffness = max_stiffness.max(point.stiffness);
+            if previous == Some(phase) && phase > 0.0 && phase < mesh.base_pitch {
+                boundaries.push(phase);
+            }
+            previous = Some(phase);
+        }
+        boundaries.push(mesh.table.period());
+        let (r1, r2) = (mesh.base_radius1, mesh.base_radius2);
+        let critical_scale = (mesh.mean_stiffness * mesh.equivalent_mass).sqrt();
+        let tan2_phi = phi.tan().powi(2);
+        let pitch_radii = (r1 * phi.tan(), r2 * phi.tan());
+        let coefficients =
+            CoefficientTable::new(&mesh, params.damping_model, tan2_phi, pitch_radii);
+        Ok(Dynamics {
+            coefficients,
+            inv_j1: 1.0 / params.j1,
+            inv_j2: 1.0 / params.j2,
+            inv_r2: 1.0 / r2,
+            model: params.damping_model,
+            r1,
+            r2,
+            j1: params.j1,
+            j2: params.j2,
+            half_backlash: mesh.backlash / 2.0,
+            omega1_nominal: params.nominal_speed,
+            omega2_nominal: params.nominal_speed * r1 / r2,
+            tan2_phi,
+            critical_scale,
+            zeta_constant: params.zeta_constant,
+            constant_damping: 2.0 * params.zeta_constant * critical_scale,
+            max_stiffness,
+            boundaries,
+            mesh,
+        })
+    }
+
+    pub fn mesh(&self) -> &MeshModel {
+        &self.mesh
+    }
+
+    pub fn damping_model(&self) -> DampingModel {
+        self.model
+    }
+
+    /// Half backlash b [m].
+    pub fn half_backlash(&self) -> f64 {
+        self.half_backlash
+    }
+
+    pub fn base_radii(&self) -> (f64, f64) {
+        (self.r1, self.r2)
+    }
+
+    pub fn inertias(&self) -> (f64, f64) {
+        (self.j1, self.j2)
+    }
+
+    /// Nominal speeds (Omega1, Omega2) [rad/s].
+    pub fn nominal_speeds(&self) -> (f64, f64) {
+        (self.omega1_nominal, self.omega2_nominal)
+    }
+
+    /// Shortest undamped natural period 2 pi sqrt(m_e / k_max) [s] (eq. 12a
+    /// with the largest stiffness of the cycle).
+    pub fn shortest_natural_period(&self) -> f64 {
+        2.0 * PI * (self.mesh.equivalent_mass / self.max_stiffness.max(f64::MIN_POSITIVE)).sqrt()
+    }
+
+    /// Segment boundaries (phases of the table jumps plus 0 and p_b) [m].
+    pub fn segment_boundaries(&self) -> &[f64] {
+        &self.boundaries
+    }
+
+    pub fn segment_count(&self) -> usize {
+        self.boundaries.len() - 1
+    }
+
+    /// (lower, upper) phase of a segment [m].
+    pub fn segment_bounds(&self, segment: usize) -> (f64, f64) {
+        (self.boundaries[segment], self.boundaries[segment + 1])
+    }
+
+    /// The segment holding `phase` in [0, p_b]: lower <= phase < upper when
+    /// moving forward, lower < phase <= upper when moving backward.
+    pub fn segment_of(&self, phase: f64, forward: bool) -> usize {
+        let n = self.segment_count();
+        for i in 0..n {
+            let (lo, hi) = self.segment_bounds(i);
+            let inside = if forward {
+                phase >= lo && phase < hi
+            } else {
+                phase > lo && phase <= hi
+            };
+            if inside {
+                return i;
+            }
+        }
+        if forward { n - 1 } else { 0 }
+    }
+
+    /// Moves the state across the upper (forward) or lower (backward)
+    /// boundary of its segment, wrapping the phase at the period boundary
+    /// (the cycle count changes, the travel cycles p_b + s is unchanged).
+    pub fn cross_boundary(&self, state: &mut DynState, forward: bool) {
+        let n = self.segment_count();
+        if forward {
+            if state.segment + 1 >= n {
+                state.segment = 0;
+                state.y[PHASE] -= self.mesh.base_pitch;
+                state.cycles += 1;
+            } else {
+                state.segment += 1;
+            }
+        } else if state.segment == 0 {
+            state.segment = n - 1;
+            state.y[PHASE] += self.mesh.base_pitch;
+            state.cycles -= 1;
+        } else {
+            state.segment -= 1;
+        }
+    }
+
+    /// `phase` clamped into `segment`: [lower, next_down(upper)], so that a
+    /// phase just beyond a jump still gets the segment's own side of it.
+    #[inline]
+    fn clamp_phase(&self, phase: f64, segment: usize) -> f64 {
+        let lo = self.boundaries[segment];
+        let hi = self.boundaries[segment + 1];
+        phase.max(lo).min(hi.next_down())
+    }
+
+    /// The full table point at `phase` in `segment` (outputs only).
+    pub fn mesh_point(&self, phase: f64, segment: usize) -> MeshPoint {
+        self.mesh.table.eval(self.clamp_phase(phase, segment))
+    }
+
+    /// The right-hand-side coefficients at `phase` in `segment`.
+    #[inline]
+    pub fn coefficients(&self, phase: f64, segment: usize) -> Coefficients {
+        self.coefficients.eval(self.clamp_phase(phase, segment))
+    }
+
+    /// x = q - e(s) [m] in the given segment.
+    #[inline]
+    pub fn relative_displacement(&self, y: &StateVector, segment: usize) -> f64 {
+        y[DTE] - self.coefficients(y[PHASE], segment).ste
+    }
+
+    /// All mesh forces at state `y`, with the force law of `contact` (eq. 2,
+    /// applied without re-checking |x| vs b) and the table segment `segment`.
+    #[inline]
+    pub fn forces(&self, y: &StateVector, contact: Contact, segment: usize) -> MeshForces {
+        let c = self.coefficients(y[PHASE], segment);
+        let b = self.half_backlash;
+        let x = y[DTE] - c.ste;
+        let deflection = match contact {
+            Contact::Drive => x - b,
+            Contact::Separated => 0.0,
+            Contact::Back => x + b,
+        };
+        let spring_force = c.stiffness * deflection;
+        let w1 = y[OMEGA1];
+        let v = y[DTE_RATE];
+        let omega2 = (self.r1 * w1 - v) * self.inv_r2;
+        let in_contact = contact != Contact::Separated;
+        let drive = contact == Contact::Drive;
+        let (mut damping_torque1, mut damping_torque2) = (0.0, 0.0);
+        let (mut traction_torque1, mut traction_torque2) = (0.0, 0.0);
+        let (mut acting_damping, mut friction_force) = (0.0, 0.0);
+        match self.model {
+            DampingModel::ConstantZeta => {
+                let f = self.constant_damping * v;
+                damping_torque1 = -self.r1 * f;
+                damping_torque2 = self.r2 * f;
+            }
+            DampingModel::EhlPitch if in_contact => {
+                let f = c.pitch_damping * v;
+                damping_torque1 = -self.r1 * f;
+                damping_torque2 = self.r2 * f;
+                acting_damping = c.damping_sum;
+            }
+            DampingModel::EhlFull if in_contact => {
+                let th1_rate = w1 - self.omega1_nominal;
+                let th2_rate = omega2 - self.omega2_nominal;
+                damping_torque1 = -(c.c11 * th1_rate - c.c12 * th2_rate);
+                damping_torque2 = c.c12 * th1_rate - c.c22 * th2_rate;
+                acting_damping = c.damping_sum;
+            }
+            _ => {}
+        }
+        if drive && self.model != DampingModel::ConstantZeta {
+            traction_torque1 = c.traction_torque1;
+            traction_torque2 = c.traction_torque2;
+            friction_force = c.sliding_traction_sum;
+        }
+        MeshForces {
+            coefficients: c,
+            relative_displacement: x,
+            deflection,
+            spring_force,
+            omega2,
+            damping_torque1,
+            damping_torque2,
+            traction_torque1,
+            traction_torque2,
+            acting_damping,
+            friction_force,
+        }
+    }
+
+    /// The right-hand side dy/dt of eqs. (10a,b) in the state of the module
+    /// docs (derivatives of q, v, s, w1, W_in, W_loss).
+    #[inline]
+    pub fn derivatives(
+        &self,
+        y: &StateVector,
+        contact: Contact,
+        segment: usize,
+        inputs: &Inputs,
+    ) -> StateVector {
+        self.derivatives_and_force(y, contact, segment, inputs).0
+    }
+
+    /// `derivatives` plus the mesh force along the LOA (`mesh_force`) [N].
+    #[inline]
+    pub fn derivatives_and_force(
+        &self,
+        y: &StateVector,
+        contact: Contact,
+        segment: usize,
+        inputs: &Inputs,
+    ) -> (StateVector, f64) {
+        let f = self.forces(y, contact, segment);
+        let w1 = y[OMEGA1];
+        let w2 = f.omega2;
+        let tau1 = f.damping_torque1 + f.traction_torque1;
+        let tau2 = f.damping_torque2 + f.traction_torque2;
+        let w1_dot = (inputs.t1 - self.r1 * f.spring_force + tau1) * self.inv_j1;
+        let w2_dot = (-inputs.t2 + self.r2 * f.spring_force + tau2) * self.inv_j2;
+        let dy = [
+            y[DTE_RATE],
+            self.r1 * w1_dot - self.r2 * w2_dot,
+            self.r1 * w1,
+            w1_dot,
+            inputs.t1 * w1 - inputs.t2 * w2,
+            -(w1 * tau1 + w2 * tau2),
+        ];
+        (dy, self.mesh_force(&f))
+    }
+
+    /// Mesh force along the LOA [N]: spring plus damper, the force that
+    /// gives the pinion its mesh torque, F = k delta - tau1_d / r1
+    /// (= k delta + c v for ConstantZeta and EhlPitch).
+    pub fn mesh_force(&self, f: &MeshForces) -> f64 {
+        f.spring_force - f.damping_torque1 / self.r1
+    }
+
+    /// Mesh power loss [W] (module docs).
+    pub fn power_loss(&self, y: &StateVector, f: &MeshForces) -> f64 {
+        -(y[OMEGA1] * (f.damping_torque1 + f.traction_torque1)
+            + f.omega2 * (f.damping_torque2 + f.traction_torque2))
+    }
+
+    /// The state at rest relative to the nominal rotation, at the quasi-static
+    /// equilibrium deflection for the inputs (no relative acceleration:
+    /// F = m_e [r1 (T1 + tau1_f)/J1 + r2 (T2 - tau2_f)/J2], from eqs. 10a,b
+    /// with r1 w1' = r2 w2'; for balanced T2 = T1 r2/r1 this is F = T1/r1),
+    /// at mesh phase 0, w1 = Omega1, w2 = Omega2.
+    pub fn initial_state(&self, inputs: &Inputs, start_time: f64) -> DynState {
+        let forward = self.omega1_nominal >= 0.0;
+        let segment = self.segment_of(0.0, forward);
+        let mut y = [0.0; STATE_LEN];
+        y[OMEGA1] = self.omega1_nominal;
+        let probe = self.forces(&y, Contact::Drive, segment);
+        let m_e = 1.0 / (self.r1 * self.r1 / self.j1 + self.r2 * self.r2 / self.j2);
+        let force = m_e
+            * (self.r1 * (inputs.t1 + probe.traction_torque1) / self.j1
+                + self.r2 * (inputs.t2 - probe.traction_torque2) / self.j2);
+        let b = self.half_backlash;
+        let k = probe.coefficients.stiffness;
+        let x = if force > 0.0 && k > 0.0 {
+            force / k + b
+        } else if force < 0.0 && k > 0.0 {
+            force / k - b
+        } else {
+            0.0
+        };
+        y[DTE] = x + probe.coefficients.ste;
+        DynState {
+            y,
+            cycles: 0,
+            contact: Contact::classify(x, b),
+            segment,
+            origin_time: start_time,
+        }
+    }
+
+    /// Total pinion base travel cycles p_b + s since the origin [m].
+    pub fn travel(&self, state: &DynState) -> f64 {
+        state.cycles as f64 * self.mesh.base_pitch + state.y[PHASE]
+    }
+
+    /// eq. (14) for a damping sum [-].
+    fn zeta_of(&self, sum_damping: f64) -> f64 {
+        self.tan2_phi * sum_damping / (2.0 * self.critical_scale)
+    }
+
+    /// The FMU outputs at time `time` (FMU.md "Outputs").
+    ///
+    /// - theta1 = phi1 - phi1(t_0) - Omega1 (t - t_0), theta2 = (r1 theta1 - dte)/r2;
+    /// - meshDamping = sum_n D_n acting (for ConstantZeta the equivalent
+    ///   2 zeta sqrt(k_m m_e)/tan^2(phi), so that eq. 14 holds for every model);
+    /// - zeta: eq. (14) (ConstantZeta: zetaConstant);
+    /// - rollAngle = (s_A + s)/r1, the newest pair's pinion roll angle;
+    /// - toothPairs: pairs on the path of contact, 0 while separated;
+    /// - centralFilm / maxEffectiveViscosity from the table, 0 while separated.
+    pub fn outputs(&self, time: f64, state: &DynState, inputs: &Inputs) -> Outputs {
+        let y = &state.y;
+        let f = self.forces(y, state.contact, state.segment);
+        let theta1 =
+            self.travel(state) / self.r1 - self.omega1_nominal * (time - state.origin_time);
+        let theta2 = (self.r1 * theta1 - y[DTE]) / self.r2;
+        let separated = state.contact == Contact::Separated;
+        let (mesh_damping, zeta) = match self.model {
+            DampingModel::ConstantZeta => {
+                (self.constant_damping / self.tan2_phi, self.zeta_constant)
+            }
+            _ => (f.acting_damping, self.zeta_of(f.acting_damping)),
+        };
+        let point = self.mesh_point(y[PHASE], state.segment);
+        let pairs = point.pairs.iter().filter(|p| p.in_contact);
+        let most_loaded = pairs
+            .clone()
+            .max_by(|a, b| a.load.total_cmp(&b.load))
+            .map(|p| p.central_film)
+            .unwrap_or(0.0);
+        let max_visc = pairs.map(|p| p.max_effective_viscosity).fold(0.0, f64::max);
+        let _ = inputs;
+        Outputs {
+            omega1: y[OMEGA1],
+            omega2: f.omega2,
+            theta1,
+            theta2,
+            dte: y[DTE],
+            mesh_deflection: f.deflection,
+            mesh_force: self.mesh_force(&f),
+            mesh_stiffness: f.coefficients.stiffness,
+            ste: f.coefficients.ste,
+            mesh_damping,
+            zeta,
+            roll_angle: (self.mesh.sap_position + y[PHASE]) / self.r1,
+            tooth_pairs: if separated {
+                0
+            } else {
+                point.pair_count() as i32
+            },
+            contact_state: state.contact.code(),
+            friction_force: f.friction_force,
+            mesh_power_loss: self.power_loss(y, &f),
+            central_film: if separated { 0.0 } else { most_loaded },
+            max_effective_viscosity: if separated { 0.0 } else { max_visc },
+        }
+    }
+
+    /// (mean, max, min) of zeta(t) of eq. (14) over one mesh cycle of the
+    /// table (all pairs of the table in contact); ConstantZeta: zetaConstant.
+    pub fn zeta_statistics(&self) -> (f64, f64, f64) {
+        if self.model == DampingModel::ConstantZeta {
+            let z = self.zeta_constant;
+            return (z, z, z);
+        }
+        let sum = |p: &MeshPoint| {
+            p.pairs
+                .iter()
+                .filter(|q| q.in_contact)
+                .map(|q| q.damping)
+                .sum::<f64>()
+        };
+        let mean = self.zeta_of(mean_over_period(&self.mesh.table, sum));
+        let (mut max, mut min) = (f64::NEG_INFINITY, f64::INFINITY);
+        for (_, p) in self.mesh.table.knots() {
+            let z = self.zeta_of(sum(p));
+            max = max.max(z);
+            min = min.min(z);
+        }
+        (mean, max, min)
+    }
+
+    /// Kinetic energy J1 w1^2/2 + J2 w2^2/2 [J].
+    pub fn kinetic_energy(&self, state: &DynState) -> f64 {
+        let f = self.forces(&state.y, state.contact, state.segment);
+        0.5 * self.j1 * state.y[OMEGA1].powi(2) + 0.5 * self.j2 * f.omega2.powi(2)
+    }
+
+    /// Strain energy k delta^2 / 2 of the mesh spring [J].
+    pub fn strain_energy(&self, state: &DynState) -> f64 {
+        let f = self.forces(&state.y, state.contact, state.segment);
+        0.5 * f.coefficients.stiffness * f.deflection * f.deflection
+    }
+}

@@ -1,1 +1,406 @@
-//! The time stepper used inside fmi2DoStep. (issue 2; being written)
+//! The time stepper used inside fmi2DoStep: classical fourth-order
+//! Runge-Kutta (RK4; Hairer, Norsett & Wanner, "Solving ODEs I", 2nd ed.,
+//! Table 1.2 of sec. II.1) with located events.
+//!
+//! # Substep rule
+//!
+//! A communication step H is cut into n = ceil(H / h_max) equal substeps,
+//! re-evaluated after every event, with
+//!
+//!   h_max = min( f_mesh T_mesh, f_nat T_nat ),
+//!   T_mesh = p_b / (r1 max(|w1|, |Omega1|))   (mesh period at the current speed),
+//!   T_nat  = 2 pi sqrt(m_e / k_max)            (shortest natural period),
+//!
+//! f_mesh = `max_step_mesh_fraction` (default 1/200) and f_nat =
+//! `NATURAL_PERIOD_FRACTION` = 1/40 (RK4 phase error per natural period
+//! ~ (2 pi f_nat)^4 / 120 ~ 5e-6 rad; the mesh bound is the tighter one at
+//! the baseline: 3.0 us vs 6.6 us).
+//!
+//! # Events (exact corners)
+//!
+//! The right-hand side is smooth inside one contact regime and one table
+//! segment (`dynamics`). After a trial step the integrator checks whether
+//! the state left its segment (phase beyond a jump knot or the period
+//! boundary) or its regime (|x| crossed b). If so, the crossing time is
+//! located on the RK4 step map h -> y(h) of the frozen (smoothly extended)
+//! regime by the Illinois variant of regula falsi (Dowell & Jarratt, BIT 11,
+//! 1971) to a bracket of `PHASE_EVENT_TOLERANCE` h (table jumps) or
+//! `CORNER_EVENT_TOLERANCE` h (backlash corners); the step is taken to the
+//! far end of the bracket (the state has crossed by at most that), the
+//! segment / regime is switched and integration restarts. The corners thus
+//! keep the RK4 order instead of the first-order error of a step that
+//! straddles them. A crossing that enters and leaves within one substep
+//! (grazing) is not seen; it is O(h^2) small by construction.
+//!
+//! # Time
+//!
+//! Substeps are measured from the communication point t0; the caller keeps
+//! the communication time itself (t0 + H exactly, never a running sum of
+//! substeps). The physics is autonomous (the mesh phase is a state), so the
+//! substep time only affects where the step ends.
+//!
+//! The hot path allocates nothing; a non-finite state stops the step at the
+//! last good substep.
+
+use crate::cosim::Inputs;
+use crate::dynamics::{Contact, DynState, Dynamics, OMEGA1, PHASE, STATE_LEN, StateVector};
+
+/// Substep bound as a fraction of the shortest natural period (see module docs).
+pub const NATURAL_PERIOD_FRACTION: f64 = 1.0 / 40.0;
+
+/// Event location, table jumps: final bracket width in units of the substep.
+/// A jump of the force located dt late gives a local error ~ (dk/k) w dt, so
+/// 1e-9 h keeps it ~1e-11 of the response at w h ~ 0.06 (well below the RK4
+/// local error (w h)^5/120 ~ 6e-9).
+pub const PHASE_EVENT_TOLERANCE: f64 = 1.0e-9;
+
+/// Event location, backlash corners: the force is continuous there (delta =
+/// 0 on both sides, eq. 2), only its slope jumps, so a corner located dt off
+/// gives a local error ~ (w dt)^2 relative: 1e-6 h is ample.
+pub const CORNER_EVENT_TOLERANCE: f64 = 1.0e-6;
+
+/// Event location: iteration cap of the Illinois root finder (it converges
+/// superlinearly; 60 halvings would already reach 1e-18 of the step).
+const MAX_EVENT_ITERATIONS: usize = 60;
+
+/// Events allowed per communication step beyond the regular substeps
+/// before the step is declared chattering (a safety net, not physics).
+const MAX_EVENTS_PER_SUBSTEP: u64 = 8;
+
+/// Integrator settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settings {
+    /// f_mesh: largest substep as a fraction of the mesh period.
+    pub mesh_fraction: f64,
+    /// f_nat: largest substep as a fraction of the shortest natural period.
+    pub natural_fraction: f64,
+}
+
+impl Settings {
+    pub fn new(mesh_fraction: f64) -> Settings {
+        Settings {
+            mesh_fraction,
+            natural_fraction: NATURAL_PERIOD_FRACTION,
+        }
+    }
+}
+
+/// Counters of one or more `advance` calls.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Statistics {
+    /// Accepted substeps (including event steps).
+    pub substeps: u64,
+    /// Located events (segment or contact changes).
+    pub events: u64,
+    /// Right-hand-side evaluations.
+    pub rhs_evaluations: u64,
+    /// RK4 steps spent locating events.
+    pub event_iterations: u64,
+    /// Largest |mesh force| seen at the start of a substep [N] (the caller
+    /// checks the end state).
+    pub max_abs_mesh_force: f64,
+}
+
+/// Why `advance` stopped early: the state is valid `elapsed` seconds after t0.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Failure {
+    pub elapsed: f64,
+    pub message: String,
+}
+
+/// The largest substep at this state [s] (module docs).
+pub fn max_substep(dynamics: &Dynamics, state: &DynState, settings: &Settings) -> f64 {
+    let (r1, _) = dynamics.base_radii();
+    let (omega_nominal, _) = dynamics.nominal_speeds();
+    let speed = state.y[OMEGA1].abs().max(omega_nominal.abs());
+    let natural = settings.natural_fraction * dynamics.shortest_natural_period();
+    if speed > 0.0 {
+        let mesh_period = dynamics.mesh().base_pitch / (r1 * speed);
+        natural.min(settings.mesh_fraction * mesh_period)
+    } else {
+        natural
+    }
+}
+
+#[inline]
+fn axpy(y: &StateVector, a: f64, k: &StateVector) -> StateVector {
+    let mut out = *y;
+    for i in 0..STATE_LEN {
+        out[i] += a * k[i];
+    }
+    out
+}
+
+/// One classical RK4 step of length h in a frozen regime and segment.
+#[inline]
+pub fn rk4_step(
+    dynamics: &Dynamics,
+    y: &StateVector,
+    contact: Contact,
+    segment: usize,
+    inputs: &Inputs,
+    h: f64,
+) -> StateVector {
+    rk4_step_with_force(dynamics, y, contact, segment, inputs, h).0
+}
+
+/// `rk4_step`, also returning the mesh force at the start of the step [N]
+/// (from the first stage, at no extra cost).
+#[inline]
+pub fn rk4_step_with_force(
+    dynamics: &Dynamics,
+    y: &StateVector,
+    contact: Contact,
+    segment: usize,
+    inputs: &Inputs,
+    h: f64,
+) -> (StateVector, f64) {
+    let (k1, force) = dynamics.derivatives_and_force(y, contact, segment, inputs);
+    let k2 = dynamics.derivatives(&axpy(y, h / 2.0, &k1), contact, segment, inputs);
+    let k3 = dynamics.derivatives(&axpy(y, h / 2.0, &k2), contact, segment, inputs);
+    let k4 = dynamics.derivatives(&axpy(y, h, &k3), contact, segment, inputs);
+    let mut out = *y;
+    for i in 0..STATE_LEN {
+        out[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    }
+    (out, force)
+}
+
+/// Which event a trial end state shows, with its signed event function
+/// (negative before the crossing, >= 0 after). Phase: distance beyond the
+/// segment bound [m]; contact: distance of x beyond +-b [m].
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Event {
+    /// Forward (true) or backward crossing of the segment bound.
+    Phase { forward: bool },
+    /// Crossing of x = +b (upper, true) or x = -b (false).
+    Corner { upper: bool },
+}
+
+fn event_function(dynamics: &Dynamics, state: &DynState, y: &StateVector, event: Event) -> f64 {
+    match event {
+        Event::Phase { forward } => {
+            let (lo, hi) = dynamics.segment_bounds(state.segment);
+            if forward {
+                y[PHASE] - hi
+            } else {
+                lo - y[PHASE]
+            }
+        }
+        Event::Corner { upper } => {
+            let x = dynamics.relative_displacement(y, state.segment);
+            let b = dynamics.half_backlash();
+            // Inside the current regime the value is < 0.
+            match (state.contact, upper) {
+                (Contact::Drive, _) => b - x,
+                (Contact::Back, _) => x + b,
+                (Contact::Separated, true) => x - b,
+                (Contact::Separated, false) => -b - x,
+            }
+        }
+    }
+}
+
+/// Has `event` happened at `y`? (Drive/Back exits at >= 0, separated exits at > 0,
+/// matching `Contact::classify`; forward phase exits at s >= upper bound,
+/// backward ones at s < lower bound, matching `Dynamics::segment_of`.)
+fn crossed(dynamics: &Dynamics, state: &DynState, y: &StateVector, event: Event) -> bool {
+    let g = event_function(dynamics, state, y, event);
+    match event {
+        Event::Phase { forward: true } => g >= 0.0,
+        Event::Phase { forward: false } => g > 0.0,
+        Event::Corner { .. } => match state.contact {
+            Contact::Separated => g > 0.0,
+            _ => g >= 0.0,
+        },
+    }
+}
+
+/// The first event (if any) seen at the trial end state.
+fn detect(dynamics: &Dynamics, state: &DynState, y: &StateVector) -> [Option<Event>; 2] {
+    let phase = [
+        Event::Phase { forward: true },
+        Event::Phase { forward: false },
+    ]
+    .into_iter()
+    .find(|&e| crossed(dynamics, state, y, e));
+    let corner = match state.contact {
+        Contact::Separated => [
+            Event::Corner { upper: true },
+            Event::Corner { upper: false },
+        ]
+        .into_iter()
+        .find(|&e| crossed(dynamics, state, y, e)),
+        _ => Some(Event::Corner { upper: true }).filter(|&e| crossed(dynamics, state, y, e)),
+    };
+    [phase, corner]
+}
+
+/// Locates the first time in (0, h] at which `event` happens on the RK4
+/// step map; returns a time at which it has happened (at most
+/// `PHASE_EVENT_TOLERANCE` / `CORNER_EVENT_TOLERANCE` h after the crossing, or where the event
+/// function is within round-off of 0) and the state there.
+fn locate(
+    dynamics: &Dynamics,
+    state: &DynState,
+    inputs: &Inputs,
+    event: Event,
+    h: f64,
+    y_end: &StateVector,
+    stats: &mut Statistics,
+) -> (f64, StateVector) {
+    let y0 = state.y;
+    if crossed(dynamics, state, &y0, event) {
+        return (0.0, y0);
+    }
+    let (mut a, mut fa) = (0.0, event_function(dynamics, state, &y0, event));
+    let (mut b, mut yb) = (h, *y_end);
+    let mut fb = event_function(dynamics, state, &yb, event);
+    let tol = match event {
+        Event::Phase { .. } => PHASE_EVENT_TOLERANCE,
+        Event::Corner { .. } => CORNER_EVENT_TOLERANCE,
+    };
+    let time_tol = tol * h;
+    // Event-function tolerance: the same fraction of its change over the step.
+    let value_tol = tol * (fb - fa).abs();
+    let mut side = 0i8;
+    for _ in 0..MAX_EVENT_ITERATIONS {
+        if b - a <= 2.0 * time_tol || fb.abs() <= value_tol {
+            break;
+        }
+        // Regula falsi with the Illinois halving; bisection when degenerate.
+        let mut c = if fb != fa {
+            b - fb * (b - a) / (fb - fa)
+        } else {
+            0.5 * (a + b)
+        };
+        if !(c > a && c < b) {
+            c = 0.5 * (a + b);
+        }
+        // Converged from the not-yet-crossed side: nudge across the root.
+        if fa.abs() <= value_tol || c - a <= time_tol {
+            c = (a + time_tol).min(b);
+        }
+        let yc = rk4_step(dynamics, &y0, state.contact, state.segment, inputs, c);
+        stats.rhs_evaluations += 4;
+        stats.event_iterations += 1;
+        let fc = event_function(dynamics, state, &yc, event);
+        if crossed(dynamics, state, &yc, event) {
+            b = c;
+            yb = yc;
+            fb = fc;
+            if side == 1 {
+                fa /= 2.0;
+            }
+            side = 1;
+        } else {
+            a = c;
+            fa = fc;
+            if side == -1 {
+                fb /= 2.0;
+            }
+            side = -1;
+        }
+    }
+    (b, yb)
+}
+
+fn all_finite(y: &StateVector) -> bool {
+    y.iter().all(|v| v.is_finite())
+}
+
+/// Advances `state` by `duration` seconds with constant inputs. On failure
+/// the state is the last good substep and `Failure::elapsed` says when.
+pub fn advance(
+    dynamics: &Dynamics,
+    state: &mut DynState,
+    inputs: &Inputs,
+    duration: f64,
+    settings: &Settings,
+    stats: &mut Statistics,
+) -> Result<(), Failure> {
+    let mut elapsed = 0.0;
+    if !(duration >= 0.0) {
+        return Err(Failure {
+            elapsed,
+            message: format!("step size {duration} must be >= 0"),
+        });
+    }
+    let h_first = max_substep(dynamics, state, settings);
+    let regular = (duration / h_first).ceil() as u64;
+    let event_budget = MAX_EVENTS_PER_SUBSTEP * (regular + 1) + 64;
+    let mut events = 0u64;
+    while elapsed < duration {
+        let remaining = duration - elapsed;
+        let h_max = max_substep(dynamics, state, settings);
+        if !(h_max > 0.0 && h_max.is_finite()) {
+            return Err(Failure {
+                elapsed,
+                message: format!("internal step bound {h_max} s is not positive"),
+            });
+        }
+        let pieces = (remaining / h_max).ceil().max(1.0);
+        let h = if pieces <= 1.0 {
+            remaining
+        } else {
+            remaining / pieces
+        };
+        let (trial, start_force) =
+            rk4_step_with_force(dynamics, &state.y, state.contact, state.segment, inputs, h);
+        stats.rhs_evaluations += 4;
+        stats.max_abs_mesh_force = stats.max_abs_mesh_force.max(start_force.abs());
+        if !all_finite(&trial) {
+            return Err(Failure {
+                elapsed,
+                message: format!(
+                    "non-finite state after a substep of {h} s at {elapsed} s into the step \
+                     (last finite state kept): dte = {}, omega1 = {}",
+                    state.y[crate::dynamics::DTE],
+                    state.y[OMEGA1]
+                ),
+            });
+        }
+        let detected = detect(dynamics, state, &trial);
+        if detected.iter().all(|e| e.is_none()) {
+            state.y = trial;
+            elapsed = if pieces <= 1.0 { duration } else { elapsed + h };
+        } else {
+            // Earliest of the (at most two) events.
+            let mut best: Option<(f64, StateVector)> = None;
+            for event in detected.into_iter().flatten() {
+                let (tc, yc) = locate(dynamics, state, inputs, event, h, &trial, stats);
+                if best.is_none_or(|(tb, _)| tc < tb) {
+                    best = Some((tc, yc));
+                }
+            }
+            let (tc, yc) = best.unwrap_or((h, trial));
+            let forward_crossed = crossed(dynamics, state, &yc, Event::Phase { forward: true });
+            let backward_crossed = crossed(dynamics, state, &yc, Event::Phase { forward: false });
+            state.y = yc;
+            if forward_crossed {
+                dynamics.cross_boundary(state, true);
+            } else if backward_crossed {
+                dynamics.cross_boundary(state, false);
+            }
+            let x = dynamics.relative_displacement(&state.y, state.segment);
+            state.contact = Contact::classify(x, dynamics.half_backlash());
+            elapsed = if tc >= remaining {
+                duration
+            } else {
+                elapsed + tc
+            };
+            events += 1;
+            stats.events += 1;
+            if events > event_budget {
+                return Err(Failure {
+                    elapsed,
+                    message: format!(
+                        "more than {event_budget} contact/mesh events in one step (chattering)"
+                    ),
+                });
+            }
+        }
+        stats.substeps += 1;
+    }
+    Ok(())
+}
