@@ -1,0 +1,363 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="gearpair" guid="{e3a85889-3480-95cc-8c5f-cf5b7d56b105}" description="Spur gear pair, two torsional degrees of freedom, with mesh damping from a transient EHL solution of each tooth contact (Li and Kahraman 2011)" version="0.1.0" generationTool="gearpair 0.1.0 (Rust, src/fmi2/xml.rs)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="gearpair" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000.0"/>
+      <DisplayUnit name="um" factor="1000000.0"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="MPa" factor="1e-6"/>
+      <DisplayUnit name="GPa" factor="1e-9"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="K">
+      <BaseUnit K="1"/>
+      <DisplayUnit name="degC" factor="1.0" offset="-273.15"/>
+    </Unit>
+    <Unit name="Pa.s">
+      <BaseUnit kg="1" m="-1" s="-1"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="1/Pa">
+      <BaseUnit kg="-1" m="1" s="2"/>
+      <DisplayUnit name="1/GPa" factor="1e9"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+      <DisplayUnit name="N/um" factor="1e-6"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Initialization, reset, state save and restore"/>
+    <Category name="logStatusWarning" description="Warnings: e.g. a torque beyond the tooth strength"/>
+    <Category name="logStatusDiscard" description="A step that could not be completed"/>
+    <Category name="logStatusError" description="Errors: bad arguments, bad parameters, illegal call sequence"/>
+    <Category name="logStatusFatal" description="Fatal errors: an internal failure (panic) of the FMU"/>
+    <Category name="logAll" description="All of the above"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="0.05" stepSize="1e-4"/>
+  <ModelVariables>
+    <ScalarVariable name="T1" valueReference="0" description="Torque applied to the pinion (driving). Its value at initialization is the nominal torque at which the mesh tables are built" causality="input" variability="continuous">
+      <Real unit="N.m" start="300.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="T2" valueReference="1" description="Torque applied to the gear (load); the start value T1 z2/z1 balances T1" causality="input" variability="continuous">
+      <Real unit="N.m" start="300.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="z1" valueReference="2" description="Number of teeth of the pinion" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="50"/>
+    </ScalarVariable>
+    <ScalarVariable name="z2" valueReference="3" description="Number of teeth of the gear" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="50"/>
+    </ScalarVariable>
+    <ScalarVariable name="module" valueReference="4" description="Normal module" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.003"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressureAngle" valueReference="5" description="Standard (generating) pressure angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="faceWidth" valueReference="6" description="Face width" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="centerDistance" valueReference="7" description="Operating centre distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="outsideDiameter1" valueReference="8" description="Outside (tip) diameter of the pinion" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.156"/>
+    </ScalarVariable>
+    <ScalarVariable name="outsideDiameter2" valueReference="9" description="Outside (tip) diameter of the gear" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.156"/>
+    </ScalarVariable>
+    <ScalarVariable name="rootDiameter1" valueReference="10" description="Root diameter of the pinion" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.14"/>
+    </ScalarVariable>
+    <ScalarVariable name="rootDiameter2" valueReference="11" description="Root diameter of the gear" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.14"/>
+    </ScalarVariable>
+    <ScalarVariable name="toothThickness1" valueReference="12" description="Circular tooth thickness of the pinion at the standard pitch circle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00464"/>
+    </ScalarVariable>
+    <ScalarVariable name="toothThickness2" valueReference="13" description="Circular tooth thickness of the gear at the standard pitch circle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00464"/>
+    </ScalarVariable>
+    <ScalarVariable name="boreDiameter1" valueReference="14" description="Bore diameter of the pinion body (fillet foundation)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="boreDiameter2" valueReference="15" description="Bore diameter of the gear body (fillet foundation)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="youngsModulus" valueReference="16" description="Young&apos;s modulus of the gear material" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="GPa" start="2.07e11"/>
+    </ScalarVariable>
+    <ScalarVariable name="poissonRatio" valueReference="17" description="Poisson&apos;s ratio of the gear material" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="J1" valueReference="18" description="Polar moment of inertia of the pinion (default: steel disk from the bore to the pitch circle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.0077067194783374615"/>
+    </ScalarVariable>
+    <ScalarVariable name="J2" valueReference="19" description="Polar moment of inertia of the gear (default: steel disk from the bore to the pitch circle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.0077067194783374615"/>
+    </ScalarVariable>
+    <ScalarVariable name="oilTemperature" valueReference="20" description="Oil temperature; selects and interpolates the ATF data" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" displayUnit="degC" start="323.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="eta0" valueReference="21" description="Ambient viscosity (default: ATF table at oilTemperature; start shows 50 degC); setting it overrides the table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" start="0.0178"/>
+    </ScalarVariable>
+    <ScalarVariable name="rho0" valueReference="22" description="Ambient density (default: ATF table at oilTemperature; start shows 50 degC); setting it overrides the table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" start="849.14"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha1" valueReference="23" description="Pressure-viscosity coefficient below pt (default: ATF table; start shows 50 degC); setting it overrides the table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/Pa" displayUnit="1/GPa" start="1.56e-8"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha2" valueReference="24" description="Pressure-viscosity coefficient above pt (default: ATF table; start shows 50 degC); setting it overrides the table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/Pa" displayUnit="1/GPa" start="2.4e-9"/>
+    </ScalarVariable>
+    <ScalarVariable name="pa" valueReference="25" description="Density-pressure constant pa (default: ATF table; start shows 50 degC); setting it overrides the table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="GPa" start="4.06e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="pb" valueReference="26" description="Density-pressure constant pb (default: ATF table; start shows 50 degC); setting it overrides the table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="GPa" start="8.12e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="pt" valueReference="27" description="Transition pressure of the viscosity law (default: ATF table; start shows 50 degC); setting it overrides the table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="GPa" start="5.8e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau0" valueReference="28" description="Eyring reference stress of the lubricant" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="MPa" start="5000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="nominalSpeed" valueReference="29" description="Pinion speed for the kinematic surface velocities and the initial rigid-body speed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" start="209.43951023931953"/>
+    </ScalarVariable>
+    <ScalarVariable name="dampingModel" valueReference="30" description="Mesh damping: 0 constant zeta, 1 EHL with pitch-point radii (LK2011 eq. 11), 2 EHL full (LK2011 eq. 10)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="zetaConstant" valueReference="31" description="Damping ratio used when dampingModel = 0" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="stiffnessModel" valueReference="32" description="Tooth-pair stiffness: 0 potential energy method with fillet foundation and Hertz, 1 ISO 6336-1 method B" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tipRelief1" valueReference="33" description="Tip relief of the pinion at the tip, along the LOA (0 = none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tipReliefStart1" valueReference="34" description="Pinion roll angle at which the pinion tip relief starts" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tipReliefShape1" valueReference="35" description="Shape of the pinion tip relief: 0 linear, 1 parabolic" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tipRelief2" valueReference="36" description="Tip relief of the gear at the tip, along the LOA (0 = none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tipReliefStart2" valueReference="37" description="Gear roll angle at which the gear tip relief starts" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tipReliefShape2" valueReference="38" description="Shape of the gear tip relief: 0 linear, 1 parabolic" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rootRelief1" valueReference="39" description="Root relief of the pinion at the SAP, along the LOA (0 = none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rootReliefStart1" valueReference="40" description="Pinion roll angle at which the pinion root relief starts" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rootReliefShape1" valueReference="41" description="Shape of the pinion root relief: 0 linear, 1 parabolic" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rootRelief2" valueReference="42" description="Root relief of the gear at the SAP, along the LOA (0 = none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rootReliefStart2" valueReference="43" description="Gear roll angle at which the gear root relief starts" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rootReliefShape2" valueReference="44" description="Shape of the gear root relief: 0 linear, 1 parabolic" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitchError1" valueReference="45" description="Amplitude of a sinusoidal adjacent-pitch error of the pinion (0 = none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitchError2" valueReference="46" description="Amplitude of a sinusoidal adjacent-pitch error of the gear (0 = none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="eyringForm" valueReference="47" description="Eyring effective viscosity: 0 eta/cosh(tau/tau0) (tangent), 1 secant" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ehlNodes" valueReference="48" description="Number of EHL grid nodes per contact" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" start="257"/>
+    </ScalarVariable>
+    <ScalarVariable name="meshSamples" valueReference="49" description="Samples of the mesh-cycle tables over one base pitch" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" start="400"/>
+    </ScalarVariable>
+    <ScalarVariable name="maxStepMeshFraction" valueReference="50" description="Largest internal integrator step as a fraction of the mesh period" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.005"/>
+    </ScalarVariable>
+    <ScalarVariable name="contactRatio" valueReference="51" description="Transverse contact ratio" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="basePitch" valueReference="52" description="Base pitch" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="backlash" valueReference="53" description="Backlash 2b along the line of action" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitchHertzPressure" valueReference="54" description="Hertzian pressure at the pitch point at the nominal torque, single-pair zone" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <ScalarVariable name="meanMeshStiffness" valueReference="55" description="Mean mesh stiffness k_m over one mesh cycle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m" displayUnit="N/um"/>
+    </ScalarVariable>
+    <ScalarVariable name="equivalentMass" valueReference="56" description="Equivalent mass m_e of the pair along the line of action" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="naturalFrequency" valueReference="57" description="Natural frequency sqrt(k_m/m_e)/(2 pi)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="zetaMean" valueReference="58" description="Mean damping ratio over one mesh cycle at the nominal operating point" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="zetaMax" valueReference="59" description="Largest damping ratio over one mesh cycle at the nominal operating point" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="zetaMin" valueReference="60" description="Smallest damping ratio over one mesh cycle at the nominal operating point" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="omega1" valueReference="61" description="Absolute speed of the pinion" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega2" valueReference="62" description="Absolute speed of the gear" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta1" valueReference="63" description="Alternating rotation of the pinion" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta2" valueReference="64" description="Alternating rotation of the gear" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="dte" valueReference="65" description="Dynamic transmission error r1 theta1 - r2 theta2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <ScalarVariable name="meshDeflection" valueReference="66" description="Mesh deflection delta of LK2011 eq. (2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <ScalarVariable name="meshForce" valueReference="67" description="Dynamic mesh force along the line of action (spring + damper)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="meshStiffness" valueReference="68" description="Mesh stiffness k(t)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" displayUnit="N/um"/>
+    </ScalarVariable>
+    <ScalarVariable name="ste" valueReference="69" description="Static transmission error e(t)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <ScalarVariable name="meshDamping" valueReference="70" description="Mesh damping, the sum of D_n(t) over the pairs in contact" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta" valueReference="71" description="Damping ratio of LK2011 eq. (14)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="rollAngle" valueReference="72" description="Pinion roll angle of the current mesh position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="toothPairs" valueReference="73" description="Number of tooth pairs in contact" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="contactState" valueReference="74" description="Contact state: 1 drive side, 0 separated, -1 back side" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="frictionForce" valueReference="75" description="Sum of the friction forces of the pairs in contact" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="meshPowerLoss" valueReference="76" description="Power dissipated in the mesh" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="centralFilm" valueReference="77" description="Central film thickness of the most loaded pair" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <ScalarVariable name="maxEffectiveViscosity" valueReference="78" description="Largest effective viscosity over the pairs in contact" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa.s"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="52" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="53" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="54" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="55" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="56" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="57" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="58" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="59" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="60" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="61" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="62" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="63" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="64" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="65" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="66" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="67" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="68" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="69" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="70" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="71" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="72" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="73" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="74" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="75" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="76" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="77" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="78" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="79" dependencies="1 2" dependenciesKind="dependent dependent"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,470 @@
+//! One FMU instance: the FMI-side state around a `cosim::Slave`.
+//!
+//! Everything here is safe Rust; `exports` turns C arguments into calls of
+//! these methods. A method returns `Err(message)` for an fmi2Error; the
+//! export logs the message (category logStatusError) and returns fmi2Error.
+//!
+//! Life cycle (FMI 2.0.4 sec. 4.2.4): parameters and inputs live in the
+//! instance from fmi2Instantiate (start values of the variable table) until
+//! initialization; the slave is built from them in InitializationMode (when
+//! a calculated value is first asked for) or at fmi2ExitInitializationMode
+//! at the latest, with the nominal torque = the value of T1 at that moment
+//! (FMU.md: the tables are built at the start value of T1).
+
+use super::logger::{Category, Logger};
+use super::state::ModelState;
+use super::types::fmi2Status;
+use super::variables::{Access, Causality, VARIABLES, default_inputs, lookup};
+use crate::cosim::{Inputs, Slave};
+use crate::params::ModelParameters;
+
+/// Communication points are compared with a relative tolerance (the
+/// Reference-FMUs `isClose` idea). 1e-9 relative is about 1e4 ulp: it
+/// accepts the round-off of a host that accumulates t += h for 1e6 steps
+/// (1e6 * 2^-52 = 2.2e-10) and rejects any mismatch a host could mean.
+pub const TIME_RELATIVE_TOLERANCE: f64 = 1.0e-9;
+/// Absolute floor of the comparison near t = 0 [s].
+pub const TIME_ABSOLUTE_TOLERANCE: f64 = 1.0e-12;
+
+/// |a - b| within the tolerances above.
+pub fn is_close(a: f64, b: f64) -> bool {
+    let d = (a - b).abs();
+    d <= TIME_ABSOLUTE_TOLERANCE || d <= TIME_RELATIVE_TOLERANCE * a.abs().max(b.abs())
+}
+
+/// What an FMU state (fmi2GetFMUstate) holds: everything but the logger.
+#[derive(Clone, Debug)]
+pub struct Snapshot {
+    pub state: ModelState,
+    pub params: ModelParameters,
+    pub inputs: Inputs,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub last_successful_time: f64,
+    pub slave: Option<Slave>,
+}
+
+impl Snapshot {
+    /// The state right after fmi2Instantiate / fmi2Reset.
+    pub fn initial() -> Snapshot {
+        let params = ModelParameters::default();
+        Snapshot {
+            state: ModelState::Instantiated,
+            inputs: default_inputs(&params),
+            params,
+            start_time: 0.0,
+            stop_time: None,
+            last_successful_time: 0.0,
+            slave: None,
+        }
+    }
+}
+
+pub struct Instance {
+    pub logger: Logger,
+    pub resource_location: Option<String>,
+    pub s: Snapshot,
+}
+
+fn name_of(vr: u32) -> String {
+    match lookup(vr) {
+        Some(v) => format!("{} (value reference {vr})", v.name),
+        None => format!("value reference {vr}"),
+    }
+}
+
+fn unknown(function: &str, vr: u32, kind: &str) -> String {
+    match lookup(vr) {
+        Some(v) => format!(
+            "{function}: {} (value reference {vr}) is a {} variable, not {kind}",
+            v.name,
+            v.var_type().xml_name()
+        ),
+        None => format!(
+            "{function}: unknown value reference {vr} (this FMU has value references 0 to {})",
+            VARIABLES.len() - 1
+        ),
+    }
+}
+
+impl Instance {
+    pub fn new(logger: Logger, resource_location: Option<String>) -> Instance {
+        Instance {
+            logger,
+            resource_location,
+            s: Snapshot::initial(),
+        }
+    }
+
+    pub fn state(&self) -> ModelState {
+        self.s.state
+    }
+
+    /// Current simulation time: the slave's, or the start time before it exists.
+    pub fn time(&self) -> f64 {
+        self.s.slave.as_ref().map_or(self.s.start_time, Slave::time)
+    }
+
+    pub fn log(&self, category: Category, text: &str) {
+        self.logger.log(category, text);
+    }
+
+    pub fn reset(&mut self) {
+        self.s = Snapshot::initial();
+        self.log(
+            Category::Events,
+            "fmi2Reset: every variable back to its start value, state Instantiated",
+        );
+    }
+
+    pub fn setup_experiment(
+        &mut self,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Result<fmi2Status, String> {
+        if !start_time.is_finite() {
+            return Err(format!(
+                "fmi2SetupExperiment: startTime = {start_time} must be finite"
+            ));
+        }
+        if let Some(stop) = stop_time {
+            if !(stop.is_finite() && stop >= start_time) {
+                return Err(format!(
+                    "fmi2SetupExperiment: stopTime = {stop} must be finite and >= startTime = {start_time}"
+                ));
+            }
+        }
+        self.s.start_time = start_time;
+        self.s.stop_time = stop_time;
+        self.s.last_successful_time = start_time;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Result<fmi2Status, String> {
+        self.s.state = ModelState::InitializationMode;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// Builds the slave from the current parameters and inputs if it is not
+    /// built yet (InitializationMode) or returns the existing one.
+    fn ensure_slave(&mut self, function: &str) -> Result<&mut Slave, String> {
+        if self.s.slave.is_none() {
+            match self.s.state {
+                ModelState::InitializationMode => {}
+                ModelState::Instantiated => {
+                    return Err(format!(
+                        "{function}: calculated values are known only from fmi2EnterInitializationMode on"
+                    ));
+                }
+                _ => {
+                    return Err(format!(
+                        "{function}: no model (the initialization failed or did not happen)"
+                    ));
+                }
+            }
+            let mut params = self.s.params.clone();
+            params.nominal_torque = self.s.inputs.t1;
+            let slave = Slave::new(params, self.s.inputs, self.s.start_time)
+                .map_err(|e| format!("{function}: initialization failed: {e}"))?;
+            self.log(
+                Category::Events,
+                &format!(
+                    "{function}: model initialized at nominal torque T1 = {} N.m, start time {} s",
+                    self.s.inputs.t1, self.s.start_time
+                ),
+            );
+            self.s.slave = Some(slave);
+        }
+        // The branch above either set the slave or returned.
+        self.s
+            .slave
+            .as_mut()
+            .ok_or_else(|| format!("{function}: no model"))
+    }
+
+    /// On failure the instance goes to state Error (FMI 2.0.4 sec. 2.1.3): it
+    /// can be reset, corrected and initialized again, or freed.
+    pub fn exit_initialization_mode(&mut self) -> Result<fmi2Status, String> {
+        match self.ensure_slave("fmi2ExitInitializationMode") {
+            Ok(_) => {
+                self.s.state = ModelState::StepComplete;
+                self.s.last_successful_time = self.time();
+                Ok(fmi2Status::fmi2OK)
+            }
+            Err(e) => {
+                self.s.state = ModelState::Error;
+                Err(e)
+            }
+        }
+    }
+
+    pub fn terminate(&mut self) -> Result<fmi2Status, String> {
+        self.s.state = ModelState::Terminated;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    // ------------------------------------------------------------ get / set
+
+    /// Reads Real variables into `out` (same length as `vrs`).
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<fmi2Status, String> {
+        const F: &str = "fmi2GetReal";
+        let needs_slave = vrs.iter().any(|&vr| {
+            matches!(
+                lookup(vr).map(|v| v.access),
+                Some(Access::OutputReal(_) | Access::CalculatedReal(_))
+            )
+        });
+        if needs_slave {
+            self.ensure_slave(F)?;
+        }
+        let outputs = self.s.slave.as_ref().map(Slave::outputs);
+        let calculated = self.s.slave.as_ref().map(|s| *s.calculated());
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            let v = lookup(vr).ok_or_else(|| unknown(F, vr, "Real"))?;
+            *o = match v.access {
+                Access::ParamReal { get, .. } => get(&self.s.params),
+                Access::InputReal { get, .. } => get(&self.s.inputs),
+                Access::OutputReal(get) => get(outputs.as_ref().ok_or("no model")?),
+                Access::CalculatedReal(get) => get(calculated.as_ref().ok_or("no model")?),
+                _ => return Err(unknown(F, vr, "Real")),
+            };
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<fmi2Status, String> {
+        const F: &str = "fmi2GetInteger";
+        let needs_slave = vrs
+            .iter()
+            .any(|&vr| matches!(lookup(vr).map(|v| v.access), Some(Access::OutputInteger(_))));
+        if needs_slave {
+            self.ensure_slave(F)?;
+        }
+        let outputs = self.s.slave.as_ref().map(Slave::outputs);
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            let v = lookup(vr).ok_or_else(|| unknown(F, vr, "Integer"))?;
+            *o = match v.access {
+                Access::ParamInteger { get, .. } => get(&self.s.params),
+                Access::OutputInteger(get) => get(outputs.as_ref().ok_or("no model")?),
+                _ => return Err(unknown(F, vr, "Integer")),
+            };
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// Checks that variable `vr` may be set now (causality, variability, state).
+    fn check_settable(&self, function: &str, vr: u32) -> Result<Causality, String> {
+        let v = lookup(vr).ok_or_else(|| unknown(function, vr, "settable"))?;
+        match v.causality() {
+            Causality::Input => Ok(Causality::Input),
+            Causality::Parameter => match self.s.state {
+                ModelState::Instantiated | ModelState::InitializationMode => {
+                    Ok(Causality::Parameter)
+                }
+                s => Err(format!(
+                    "{function}: {} is a fixed parameter: it can be set only in Instantiated or InitializationMode, the state is {} (use fmi2Reset to change it)",
+                    name_of(vr),
+                    s.name()
+                )),
+            },
+            c => Err(format!(
+                "{function}: {} is a {} and cannot be set",
+                name_of(vr),
+                c.xml_name()
+            )),
+        }
+    }
+
+    /// Sets Real variables, all or none: every value is checked before any
+    /// is stored.
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<fmi2Status, String> {
+        const F: &str = "fmi2SetReal";
+        let mut params = self.s.params.clone();
+        let mut inputs = self.s.inputs;
+        let mut params_changed = false;
+        for (&vr, &x) in vrs.iter().zip(values) {
+            self.check_settable(F, vr)?;
+            if !x.is_finite() {
+                return Err(format!(
+                    "{F}: {} = {x} is not allowed: a finite number is required",
+                    name_of(vr)
+                ));
+            }
+            match lookup(vr).map(|v| v.access) {
+                Some(Access::ParamReal { set, .. }) => {
+                    set(&mut params, x);
+                    params_changed = true;
+                }
+                Some(Access::InputReal { set, .. }) => set(&mut inputs, x),
+                _ => return Err(unknown(F, vr, "Real")),
+            }
+        }
+        self.commit(F, params, params_changed, inputs)
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<fmi2Status, String> {
+        const F: &str = "fmi2SetInteger";
+        let mut params = self.s.params.clone();
+        for (&vr, &n) in vrs.iter().zip(values) {
+            self.check_settable(F, vr)?;
+            match lookup(vr).map(|v| v.access) {
+                Some(Access::ParamInteger { set, .. }) => {
+                    set(&mut params, n).map_err(|allowed| {
+                        format!(
+                            "{F}: {} = {n} is out of range: allowed are {allowed}",
+                            name_of(vr)
+                        )
+                    })?
+                }
+                _ => return Err(unknown(F, vr, "Integer")),
+            }
+        }
+        let inputs = self.s.inputs;
+        self.commit(F, params, !vrs.is_empty(), inputs)
+    }
+
+    fn commit(
+        &mut self,
+        function: &str,
+        params: ModelParameters,
+        params_changed: bool,
+        inputs: Inputs,
+    ) -> Result<fmi2Status, String> {
+        let inputs_changed = inputs != self.s.inputs;
+        if self.s.state == ModelState::StepComplete {
+            if let Some(slave) = self.s.slave.as_mut() {
+                slave
+                    .set_inputs(inputs)
+                    .map_err(|e| format!("{function}: {e}"))?;
+            }
+        } else if params_changed || inputs_changed {
+            // A model built early in InitializationMode is out of date.
+            self.s.slave = None;
+        }
+        self.s.params = params;
+        self.s.inputs = inputs;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    // ---------------------------------------------------------------- step
+
+    pub fn do_step(&mut self, current: f64, h: f64) -> Result<fmi2Status, String> {
+        const F: &str = "fmi2DoStep";
+        if !current.is_finite() {
+            return Err(format!(
+                "{F}: currentCommunicationPoint = {current} must be finite"
+            ));
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return Err(format!(
+                "{F}: communicationStepSize = {h} must be > 0 and finite"
+            ));
+        }
+        let now = self.time();
+        if !is_close(current, now) {
+            return Err(format!(
+                "{F}: currentCommunicationPoint = {current} s does not match the time of the FMU, {now} s (relative tolerance {TIME_RELATIVE_TOLERANCE})"
+            ));
+        }
+        let end = now + h;
+        if let Some(stop) = self.s.stop_time {
+            if end > stop && !is_close(end, stop) {
+                return Err(format!(
+                    "{F}: a step to t = {end} s would pass stopTime = {stop} s set by fmi2SetupExperiment"
+                ));
+            }
+        }
+        let slave = self
+            .s
+            .slave
+            .as_mut()
+            .ok_or_else(|| format!("{F}: no model"))?;
+        match slave.do_step(now, h) {
+            Ok(report) => {
+                self.s.last_successful_time = slave.time();
+                for w in &report.warnings {
+                    self.logger
+                        .log(Category::Warning, &format!("{F} at t = {now} s: {w}"));
+                }
+                Ok(if report.warnings.is_empty() {
+                    fmi2Status::fmi2OK
+                } else {
+                    fmi2Status::fmi2Warning
+                })
+            }
+            Err(e) => {
+                self.s.last_successful_time = e.last_successful_time;
+                self.s.state = ModelState::StepFailed;
+                self.logger.log(
+                    Category::Discard,
+                    &format!(
+                        "{F} from t = {now} s with h = {h} s discarded: {}; last successful time {} s",
+                        e.message, e.last_successful_time
+                    ),
+                );
+                Ok(fmi2Status::fmi2Discard)
+            }
+        }
+    }
+
+    pub fn last_successful_time(&self) -> f64 {
+        self.s.last_successful_time
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi2::variables::by_name;
+
+    fn instance() -> Instance {
+        Instance::new(Logger::new(None, std::ptr::null_mut(), "t", false), None)
+    }
+
+    fn vr(name: &str) -> u32 {
+        by_name(name).unwrap().0
+    }
+
+    #[test]
+    fn is_close_matches_reference_fmus_idea() {
+        assert!(is_close(0.0, 0.0));
+        assert!(is_close(1.0, 1.0 + 1e-12));
+        assert!(!is_close(1.0, 1.0 + 1e-6));
+        assert!(!is_close(0.0, 1e-9));
+    }
+
+    #[test]
+    fn set_real_is_all_or_nothing() {
+        let mut i = instance();
+        let err = i
+            .set_real(&[vr("module"), vr("faceWidth")], &[4e-3, f64::NAN])
+            .unwrap_err();
+        assert!(err.contains("faceWidth"), "{err}");
+        assert_eq!(i.s.params.module, 3e-3, "nothing stored on error");
+    }
+
+    #[test]
+    fn outputs_cannot_be_set_and_fixed_params_only_before_init() {
+        let mut i = instance();
+        let err = i.set_real(&[vr("omega1")], &[1.0]).unwrap_err();
+        assert!(err.contains("omega1") && err.contains("output"), "{err}");
+        i.enter_initialization_mode().unwrap();
+        i.exit_initialization_mode().unwrap();
+        let err = i.set_real(&[vr("module")], &[4e-3]).unwrap_err();
+        assert!(
+            err.contains("module") && err.contains("StepComplete"),
+            "{err}"
+        );
+        assert!(i.set_real(&[vr("T1")], &[250.0]).is_ok());
+        assert_eq!(i.s.slave.as_ref().unwrap().inputs().t1, 250.0);
+    }
+
+    #[test]
+    fn nominal_torque_is_t1_at_initialization() {
+        let mut i = instance();
+        i.set_real(&[vr("T1")], &[200.0]).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.exit_initialization_mode().unwrap();
+        assert_eq!(i.s.slave.as_ref().unwrap().params().nominal_torque, 200.0);
+    }
+}

@@ -1,0 +1,184 @@
+//! Messages to the host's logger callback.
+//!
+//! Rules (shared/notes/fmi2-checklist.md sec. 4): the message is always
+//! passed as ("%s", text) because hosts treat it as a printf format; the
+//! host's componentEnvironment and our own copy of the instance name are
+//! passed back; the category is never NULL and is one of the declared
+//! `LogCategories`. Errors and fatal errors are always logged; the other
+//! categories follow fmi2SetDebugLogging.
+
+use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
+use std::ffi::CString;
+
+/// The declared log categories, in XML order, with descriptions.
+pub const CATEGORIES: [(&str, &str); 6] = [
+    ("logEvents", "Initialization, reset, state save and restore"),
+    (
+        "logStatusWarning",
+        "Warnings: e.g. a torque beyond the tooth strength",
+    ),
+    ("logStatusDiscard", "A step that could not be completed"),
+    (
+        "logStatusError",
+        "Errors: bad arguments, bad parameters, illegal call sequence",
+    ),
+    (
+        "logStatusFatal",
+        "Fatal errors: an internal failure (panic) of the FMU",
+    ),
+    ("logAll", "All of the above"),
+];
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(usize)]
+pub enum Category {
+    Events = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+}
+
+impl Category {
+    pub fn name(self) -> &'static str {
+        CATEGORIES[self as usize].0
+    }
+
+    pub fn status(self) -> fmi2Status {
+        match self {
+            Category::Events => fmi2Status::fmi2OK,
+            Category::Warning => fmi2Status::fmi2Warning,
+            Category::Discard => fmi2Status::fmi2Discard,
+            Category::Error => fmi2Status::fmi2Error,
+            Category::Fatal => fmi2Status::fmi2Fatal,
+        }
+    }
+}
+
+/// The logger of one instance.
+pub struct Logger {
+    callback: fmi2CallbackLogger,
+    environment: fmi2ComponentEnvironment,
+    instance_name: CString,
+    /// Enabled flags of Events, Warning, Discard (Error and Fatal are always on).
+    enabled: [bool; 3],
+    /// Category name strings handed to the host, NUL-terminated.
+    names: [CString; 5],
+}
+
+/// Turns arbitrary text into a C string: interior NULs become spaces.
+pub fn c_text(text: &str) -> CString {
+    CString::new(text.replace('\0', " ")).unwrap_or_default()
+}
+
+impl Logger {
+    pub fn new(
+        callback: fmi2CallbackLogger,
+        environment: fmi2ComponentEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Logger {
+        Logger {
+            callback,
+            environment,
+            instance_name: c_text(instance_name),
+            // Warnings and discards are on by default so that a host that
+            // never calls fmi2SetDebugLogging still hears about them.
+            enabled: [logging_on, true, true],
+            names: [
+                Category::Events,
+                Category::Warning,
+                Category::Discard,
+                Category::Error,
+                Category::Fatal,
+            ]
+            .map(|c| c_text(c.name())),
+        }
+    }
+
+    pub fn instance_name(&self) -> &str {
+        self.instance_name.to_str().unwrap_or("")
+    }
+
+    pub fn is_enabled(&self, category: Category) -> bool {
+        match category {
+            Category::Error | Category::Fatal => true,
+            c => self.enabled[c as usize],
+        }
+    }
+
+    /// fmi2SetDebugLogging: `names` empty = every category; "logAll" = every
+    /// category; an unknown name is an error naming it (nothing is changed).
+    pub fn set_debug_logging(&mut self, on: bool, names: &[String]) -> Result<(), String> {
+        let mut indices = Vec::new();
+        for n in names {
+            match CATEGORIES.iter().position(|(c, _)| c == n) {
+                Some(5) => indices.extend(0..3),
+                Some(i) if i < 3 => indices.push(i),
+                Some(_) => {} // Error and Fatal: always logged.
+                None => {
+                    return Err(format!(
+                        "fmi2SetDebugLogging: unknown log category \"{n}\"; the categories are {}",
+                        CATEGORIES.map(|c| c.0).join(", ")
+                    ));
+                }
+            }
+        }
+        if names.is_empty() {
+            indices.extend(0..3);
+        }
+        for i in indices {
+            self.enabled[i] = on;
+        }
+        Ok(())
+    }
+
+    /// Sends `text` to the host if the category is enabled.
+    pub fn log(&self, category: Category, text: &str) {
+        if !self.is_enabled(category) {
+            return;
+        }
+        let Some(callback) = self.callback else {
+            return;
+        };
+        let message = c_text(text);
+        // SAFETY: the callback was given by the host for this instance; every
+        // pointer passed is a valid NUL-terminated string that lives for the
+        // call, and the format "%s" consumes exactly one `char*` vararg.
+        unsafe {
+            callback(
+                self.environment,
+                self.instance_name.as_ptr(),
+                category.status(),
+                self.names[category as usize].as_ptr(),
+                c"%s".as_ptr(),
+                message.as_ptr(),
+            );
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unknown_category_is_an_error_and_changes_nothing() {
+        let mut l = Logger::new(None, std::ptr::null_mut(), "g", false);
+        let err = l
+            .set_debug_logging(true, &["logEvents".into(), "nonsense".into()])
+            .unwrap_err();
+        assert!(err.contains("\"nonsense\""), "{err}");
+        assert!(!l.is_enabled(Category::Events));
+    }
+
+    #[test]
+    fn log_all_and_empty_list_switch_everything() {
+        let mut l = Logger::new(None, std::ptr::null_mut(), "g", false);
+        l.set_debug_logging(true, &["logAll".into()]).unwrap();
+        assert!(l.is_enabled(Category::Events));
+        l.set_debug_logging(false, &[]).unwrap();
+        assert!(!l.is_enabled(Category::Warning));
+        assert!(l.is_enabled(Category::Error), "errors are always logged");
+    }
+}
