@@ -33,10 +33,12 @@
 //! **Gear body and state of stress (choices).** Each gear is a solid disk
 //! with a bore of radius r_int (params.bore_diameter); the bore enters only
 //! through h_f in (P5). The tooth is taken in **plane strain**,
-//! E_t = E / (1 - nu^2), because the face is wide: b / m = 6.7 for the example
-//! (the usual criterion for plane strain is a face width above about five
-//! times the tooth thickness or module, e.g. Chen and Shao, Mech. Mach. Theory
-//! 46:1424, 2011; Sainsot et al. also give their fillet law for wide teeth).
+//! E_t = E / (1 - nu^2), because the face is wide: b / m = 6.7 and b is
+//! about 4 tooth thicknesses for the example. The usual switch between plane
+//! stress and plane strain in the PEM literature is a face width that is large
+//! compared with the tooth thickness (Chen and Shao 2011 and others; this is
+//! recalled, not checked against the papers). `PlaneState::Stress` is kept for
+//! comparison: it reproduces the notes' "simple PEM" (sec. 4) to 0.3 %.
 //! G stays E / (2 (1 + nu)) in both states.
 //!
 //! **Root below the base circle (choice).** When r_f < r_b (the example:
