@@ -23,8 +23,10 @@
 //! damping couples into the rigid-body mode (the R1n - R2n part); for other
 //! ratios they differ by the radius ratio along the path.
 
+use crate::cosim::ModelError;
+use crate::mesh_model::MeshModel;
 use crate::mesh_table::{MeshPoint, MeshTable};
-use crate::params::DampingModel;
+use crate::params::{DampingModel, ModelParameters};
 
 /// The gear data the equivalent damping needs (SI units).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -158,6 +160,429 @@ pub fn cycle_stats(table: &MeshTable, f: impl Fn(&MeshPoint) -> f64) -> CycleSta
         max,
         min,
         harmonics,
+    }
+}
+
+// ---------------------------------------------------------------------------
+// The transient tooth pass (LK2011 sec. 2.2; MODEL.md sec. 6): one tooth pair
+// followed from the SAP to the pinion tip with R(t), u1(t), u2(t), w(t).
+// ---------------------------------------------------------------------------
+
+use crate::ehl::{
+    ContactConditions, EhlError, EhlOptions, EhlSolution, StepSummary, TransientSolver,
+};
+use crate::gear::GearPair;
+use crate::lubricant::Lubricant;
+
+/// Smallest load per unit face width handed to the EHL solver, as a fraction
+/// of the nominal single-pair load W/b. With tip or root relief a pair's load
+/// goes to zero at the ends of the path, where the line-contact EHL problem
+/// (a loaded, elastic film) no longer applies; the film is then a wide
+/// hydrodynamic gap whose damping is negligible next to the loaded pairs.
+/// Clamping at 1% keeps the solver in its validated range (M >= ~0.3 at the
+/// example's slowest case) at a cost below 1% of the cycle's mean damping.
+pub const MIN_LOAD_FRACTION: f64 = 0.01;
+
+/// Numerical options of the tooth pass.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PassOptions {
+    pub ehl: EhlOptions,
+    /// Time step as a multiple of the Courant step dx/u_r (1 = Courant 1 in
+    /// the rolling frame; shared/notes/ehl-solvers.md sec. 8).
+    pub courant_number: f64,
+}
+
+impl Default for PassOptions {
+    fn default() -> Self {
+        PassOptions {
+            ehl: EhlOptions::default(),
+            courant_number: 1.0,
+        }
+    }
+}
+
+/// Which limit to take at a position where the load jumps.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Side {
+    Left,
+    Right,
+}
+
+/// Results of the pass at one contact position, whole face width (SI).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PassValues {
+    /// Normal load W_n [N].
+    pub load: f64,
+    /// D_n = b sum dx eta*/h [N s/m] (eq. 8).
+    pub damping: f64,
+    /// F_sn [N], F_rn [N] (eq. 9).
+    pub sliding_traction: f64,
+    pub rolling_traction: f64,
+    pub central_film: f64,
+    pub min_film: f64,
+    pub max_pressure: f64,
+    pub max_effective_viscosity: f64,
+}
+
+impl PassValues {
+    fn from_summary(s: &StepSummary, face_width: f64) -> Self {
+        PassValues {
+            load: s.load_per_length * face_width,
+            damping: s.damping_per_length * face_width,
+            sliding_traction: s.sliding_traction_per_length * face_width,
+            rolling_traction: s.rolling_traction_per_length * face_width,
+            central_film: s.central_film,
+            min_film: s.min_film,
+            max_pressure: s.max_pressure,
+            max_effective_viscosity: s.max_effective_viscosity,
+        }
+    }
+
+    fn lerp(a: &Self, b: &Self, f: f64) -> Self {
+        let l = |x: f64, y: f64| x + f * (y - x);
+        PassValues {
+            load: l(a.load, b.load),
+            damping: l(a.damping, b.damping),
+            sliding_traction: l(a.sliding_traction, b.sliding_traction),
+            rolling_traction: l(a.rolling_traction, b.rolling_traction),
+            central_film: l(a.central_film, b.central_film),
+            min_film: l(a.min_film, b.min_film),
+            max_pressure: l(a.max_pressure, b.max_pressure),
+            max_effective_viscosity: l(a.max_effective_viscosity, b.max_effective_viscosity),
+        }
+    }
+}
+
+/// The EHL results of one tooth pair along its path, piecewise linear in
+/// the contact position s, with exact jumps where the load per pair jumps.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ToothPass {
+    /// (s [m], values); a repeated s is a jump, left limit first.
+    knots: Vec<(f64, PassValues)>,
+    /// Number of transient EHL steps taken.
+    pub steps: usize,
+    /// Largest Newton iteration count of a step.
+    pub max_iterations: usize,
+    /// Full EHL profiles at the requested positions (first step at or after
+    /// each), for figures; empty unless asked for.
+    pub snapshots: Vec<(f64, EhlSolution)>,
+}
+
+impl ToothPass {
+    /// The pass values at contact position `s` (clamped to the path).
+    pub fn eval(&self, s: f64, side: Side) -> PassValues {
+        let k = &self.knots;
+        let s = s.clamp(k[0].0, k[k.len() - 1].0);
+        // First index with position > s (Left: >= s).
+        let i = match side {
+            Side::Right => k.partition_point(|(x, _)| *x <= s),
+            Side::Left => k.partition_point(|(x, _)| *x < s),
+        };
+        if i == 0 {
+            return k[0].1;
+        }
+        if i >= k.len() {
+            return k[k.len() - 1].1;
+        }
+        let (s0, a) = (&k[i - 1].0, &k[i - 1].1);
+        let (s1, b) = (&k[i].0, &k[i].1);
+        if side == Side::Left && (*s1 - s).abs() == 0.0 {
+            return *b;
+        }
+        let f = if s1 > s0 { (s - s0) / (s1 - s0) } else { 0.0 };
+        PassValues::lerp(a, b, f)
+    }
+
+    pub fn knots(&self) -> &[(f64, PassValues)] {
+        &self.knots
+    }
+}
+
+/// Failure of the damping tables.
+#[derive(Clone, Debug, PartialEq)]
+pub enum DampingError {
+    /// A parameter makes the EHL damping impossible (names it).
+    Parameter {
+        field: &'static str,
+        value: f64,
+        reason: String,
+    },
+    /// The EHL solver failed at a contact position.
+    Ehl { position: f64, source: EhlError },
+}
+
+impl std::fmt::Display for DampingError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            DampingError::Parameter {
+                field,
+                value,
+                reason,
+            } => {
+                write!(
+                    f,
+                    "parameter {field} = {value} is invalid for the EHL damping: {reason}"
+                )
+            }
+            DampingError::Ehl { position, source } => write!(
+                f,
+                "EHL solution failed at contact position s = {:.4} mm along the line of action: {source}",
+                position * 1e3
+            ),
+        }
+    }
+}
+
+impl std::error::Error for DampingError {}
+
+/// Load W_n [N] of the pair at contact position `s` from the load table
+/// (slot j at phase s - s_A - j p_b; see `mesh_table`), one-sided at jumps.
+pub fn pair_load(gear: &GearPair, table: &MeshTable, s: f64, side: Side) -> f64 {
+    let pb = gear.base_pitch;
+    let eps = 1e-9 * pb;
+    let probe = match side {
+        Side::Left => s - eps,
+        Side::Right => s + eps,
+    };
+    let rel = (probe - gear.sap).clamp(0.0, gear.path_length());
+    let j = ((rel / pb).floor() as usize).min(crate::mesh_table::MAX_PAIRS - 1);
+    let phase = (rel - j as f64 * pb).clamp(0.0, pb);
+    table.eval(phase.min(pb * (1.0 - 1e-12))).pairs[j].load
+}
+
+/// Positions in (s_A, s_E) where the load of a pair can jump: where another
+/// pair enters (s_A + j p_b) or leaves (s_E - j p_b).
+fn load_breaks(gear: &GearPair) -> Vec<f64> {
+    let (sa, se, pb) = (gear.sap, gear.pinion_tip, gear.base_pitch);
+    let tol = 1e-9 * pb;
+    let mut b: Vec<f64> = (1..=crate::mesh_table::MAX_PAIRS)
+        .flat_map(|j| [sa + j as f64 * pb, se - j as f64 * pb])
+        .filter(|&s| s > sa + tol && s < se - tol)
+        .collect();
+    b.sort_by(f64::total_cmp);
+    b.dedup_by(|a, c| (*a - *c).abs() <= tol);
+    b
+}
+
+/// EHL contact conditions of the pair at `s` carrying `load` [N] at pinion
+/// speed `omega1` [rad/s] (MODEL.md secs. 4, 6): R = R1 R2/(R1 + R2),
+/// u1 = R1 w1, u2 = R2 w2, w = max(load, floor)/b.
+fn conditions(gear: &GearPair, s: f64, load: f64, floor: f64, omega1: f64) -> ContactConditions {
+    let (u1, u2) = gear.surface_speeds(s, omega1);
+    ContactConditions {
+        load_per_length: load.max(floor) / gear.face_width,
+        reduced_radius: gear.reduced_radius(s),
+        surface_speed1: u1,
+        surface_speed2: u2,
+        e_prime: gear.contact_modulus(),
+    }
+}
+
+/// Follows one tooth pair from the SAP to the pinion tip with the transient
+/// EHL solver (LK2011 sec. 2.2): the pair's contact moves along the LOA at
+/// r_b1 w1, so t = (s - s_A)/(r_b1 w1). Loads come from the load table at
+/// its torque; the time step is `courant_number` dx/u_r, and the time grid
+/// lands exactly on every load jump (LPSTC, HPSTC) so each jump is a knot
+/// whose right limit is the first transient step after the load change.
+pub fn tooth_pass(
+    gear: &GearPair,
+    table: &MeshTable,
+    lubricant: &Lubricant,
+    omega1: f64,
+    nominal_load: f64,
+    options: &PassOptions,
+    snapshot_at: &[f64],
+) -> Result<ToothPass, DampingError> {
+    if !(omega1.is_finite() && omega1 > 0.0) {
+        return Err(DampingError::Parameter {
+            field: "nominalSpeed",
+            value: omega1,
+            reason:
+                "the EHL damping needs a positive pinion speed (the film is formed by entrainment)"
+                    .into(),
+        });
+    }
+    if !(options.courant_number.is_finite() && options.courant_number > 0.0) {
+        return Err(DampingError::Parameter {
+            field: "courantNumber",
+            value: options.courant_number,
+            reason: "must be positive".into(),
+        });
+    }
+    let floor = MIN_LOAD_FRACTION * nominal_load.abs().max(f64::MIN_POSITIVE);
+    let (sa, se) = (gear.sap, gear.pinion_tip);
+    let v_loa = gear.pinion.base_radius * omega1;
+    let ehl_err = |s: f64| {
+        move |e: EhlError| DampingError::Ehl {
+            position: s,
+            source: e,
+        }
+    };
+    // Reference for the grid: the largest Hertz half-width along the path.
+    let n_probe = 64;
+    let mut reference = conditions(
+        gear,
+        sa,
+        pair_load(gear, table, sa, Side::Right),
+        floor,
+        omega1,
+    );
+    for i in 0..=n_probe {
+        let s = sa + (se - sa) * i as f64 / n_probe as f64;
+        for side in [Side::Left, Side::Right] {
+            let c = conditions(gear, s, pair_load(gear, table, s, side), floor, omega1);
+            if c.hertz_half_width() > reference.hertz_half_width() {
+                reference = c;
+            }
+        }
+    }
+    let first = conditions(
+        gear,
+        sa,
+        pair_load(gear, table, sa, Side::Right),
+        floor,
+        omega1,
+    );
+    let mut solver = TransientSolver::new(lubricant, &reference, 0.0, &first, &options.ehl)
+        .map_err(ehl_err(sa))?;
+    let ds_target = options.courant_number * solver.courant_time_step() * v_loa;
+    let b = gear.face_width;
+    let mut knots = vec![(sa, PassValues::from_summary(&solver.summary(), b))];
+    let mut wanted: Vec<f64> = snapshot_at.to_vec();
+    wanted.sort_by(f64::total_cmp);
+    let mut wanted = wanted.into_iter().peekable();
+    let mut snapshots = Vec::new();
+    while wanted.peek().is_some_and(|&w| w <= sa) {
+        snapshots.push((sa, solver.solution()));
+        wanted.next();
+    }
+    let mut steps = 0usize;
+    let mut max_iterations = solver.summary().iterations;
+    let mut stops = load_breaks(gear);
+    stops.push(se);
+    let mut s_prev = sa;
+    let mut after_break = false;
+    for &stop in &stops {
+        let n = ((stop - s_prev) / ds_target).ceil().max(1.0) as usize;
+        for i in 1..=n {
+            let s = if i == n {
+                stop
+            } else {
+                s_prev + (stop - s_prev) * i as f64 / n as f64
+            };
+            let landing = i == n && stop < se;
+            let side = if landing { Side::Left } else { Side::Right };
+            let c = conditions(gear, s, pair_load(gear, table, s, side), floor, omega1);
+            let summary = solver.step((s - sa) / v_loa, &c).map_err(ehl_err(s))?;
+            steps += 1;
+            max_iterations = max_iterations.max(summary.iterations);
+            let values = PassValues::from_summary(&summary, b);
+            while wanted.peek().is_some_and(|&w| w <= s) {
+                snapshots.push((s, solver.solution()));
+                wanted.next();
+            }
+            if after_break {
+                // Right limit of the previous break: the first step after it.
+                let s_break = knots[knots.len() - 1].0;
+                knots.push((s_break, values));
+                after_break = false;
+            }
+            knots.push((s, values));
+        }
+        after_break = stop < se;
+        s_prev = stop;
+    }
+    Ok(ToothPass {
+        knots,
+        steps,
+        max_iterations,
+        snapshots,
+    })
+}
+
+/// Writes D_n, F_sn, F_rn and the film outputs of `pass` into every pair
+/// slot of `table` that is in contact (slot j at s = s_A + phase + j p_b),
+/// using the left limit on the first and the right limit on the second of
+/// two knots at one phase.
+pub fn fill_table(table: &mut MeshTable, gear: &GearPair, pass: &ToothPass) {
+    let phases: Vec<f64> = table.knots().map(|(s, _)| s).collect();
+    let n = phases.len();
+    let pb = gear.base_pitch;
+    for (i, point) in table.points_mut().iter_mut().enumerate() {
+        let side = if i + 1 < n && phases[i + 1] == phases[i] || i + 1 == n {
+            Side::Left
+        } else {
+            Side::Right
+        };
+        for (j, pair) in point.pairs.iter_mut().enumerate() {
+            if !pair.in_contact {
+                continue;
+            }
+            let s = gear.sap + phases[i] + j as f64 * pb;
+            let v = pass.eval(s, side);
+            pair.damping = v.damping;
+            pair.sliding_traction = v.sliding_traction;
+            pair.rolling_traction = v.rolling_traction;
+            pair.central_film = v.central_film;
+            pair.max_effective_viscosity = v.max_effective_viscosity;
+        }
+    }
+}
+
+/// Builds the complete mesh model (MODEL.md secs. 2-5): the load table of
+/// `gear::mesh_model_from_gear`, then, for the EHL damping models, one
+/// transient tooth pass at (nominalSpeed, start value of T1, the lubricant at
+/// oilTemperature) whose D_n, F_sn, F_rn fill the table. With the constant
+/// damping model the EHL is skipped and the damping fields stay zero.
+pub fn build_mesh_model(
+    params: &ModelParameters,
+) -> Result<(MeshModel, Option<ToothPass>), ModelError> {
+    let mut model = crate::gear::mesh_model_from_gear(params)?;
+    if params.damping_model == DampingModel::ConstantZeta {
+        return Ok((model, None));
+    }
+    if !(params.nominal_torque.abs() > 0.0) {
+        return Err(ModelError(format!(
+            "input T1 start value = {} N m: the EHL damping models (dampingModel 1, 2) build their \
+             tables at the start value of T1, which must be nonzero (or use dampingModel 0)",
+            params.nominal_torque
+        )));
+    }
+    let gear = GearPair::new(params)?;
+    let lubricant = Lubricant::from_params(params).map_err(|e| ModelError(e.to_string()))?;
+    let options = PassOptions {
+        ehl: EhlOptions {
+            nodes: params.ehl_nodes,
+            ..EhlOptions::default()
+        },
+        ..PassOptions::default()
+    };
+    let nominal_load = gear.normal_load(params.nominal_torque.abs());
+    let pass = tooth_pass(
+        &gear,
+        &model.table,
+        &lubricant,
+        params.nominal_speed,
+        nominal_load,
+        &options,
+        &[],
+    )
+    .map_err(|e| ModelError(e.to_string()))?;
+    fill_table(&mut model.table, &gear, &pass);
+    Ok((model, Some(pass)))
+}
+
+impl ModalData {
+    /// The modal data of a built mesh model with the inertias of `params`.
+    pub fn from_model(model: &MeshModel, params: &ModelParameters) -> Self {
+        ModalData {
+            base_radius1: model.base_radius1,
+            base_radius2: model.base_radius2,
+            j1: params.j1,
+            j2: params.j2,
+            pressure_angle: model.operating_pressure_angle,
+            mean_stiffness: model.mean_stiffness,
+        }
     }
 }
 

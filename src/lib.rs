@@ -20,3 +20,4 @@ pub mod lubricant;
 pub mod mesh_model;
 pub mod mesh_table;
 pub mod params;
+pub mod study;

@@ -1,0 +1,276 @@
+//! The damping study (FMU.md "The damping study command") and the contact
+//! profiles behind LK2011's contact-point figure, as library functions that
+//! return serializable reports; `src/bin/gearpair.rs` prints them as JSON.
+
+use serde::Serialize;
+
+use crate::cosim::ModelError;
+use crate::damping::{self, ModalData, Side};
+use crate::gear::GearPair;
+use crate::params::{DampingModel, ModelParameters};
+
+/// Samples of the mesh cycle in the report (FMU.md: at least 200).
+pub const CYCLE_SAMPLES: usize = 400;
+
+/// Operating point of a study, in the command line's display units.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StudyConditions {
+    pub speed_rpm: f64,
+    pub torque_nm: f64,
+    pub oil_temp_c: f64,
+    /// `EhlPitch` ("pitch") or `EhlFull` ("full").
+    pub model: DampingModel,
+}
+
+impl StudyConditions {
+    /// The model parameters of this operating point: the LK2011 example
+    /// (`ModelParameters::default`) at the given speed, torque and oil
+    /// temperature.
+    pub fn parameters(&self) -> ModelParameters {
+        ModelParameters {
+            nominal_speed: self.speed_rpm * std::f64::consts::PI / 30.0,
+            nominal_torque: self.torque_nm,
+            oil_temperature: self.oil_temp_c + 273.15,
+            damping_model: self.model,
+            ..ModelParameters::default()
+        }
+    }
+}
+
+pub fn model_name(model: DampingModel) -> &'static str {
+    match model {
+        DampingModel::ConstantZeta => "constant",
+        DampingModel::EhlPitch => "pitch",
+        DampingModel::EhlFull => "full",
+    }
+}
+
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct ConditionsJson {
+    pub speed_rpm: f64,
+    pub torque_nm: f64,
+    pub oil_temp_c: f64,
+    pub model: &'static str,
+}
+
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct ZetaJson {
+    pub mean: f64,
+    pub max: f64,
+    pub min: f64,
+    pub harmonics: [f64; 3],
+}
+
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct MeshJson {
+    pub contact_ratio: f64,
+    pub mean_stiffness: f64,
+    pub equivalent_mass: f64,
+}
+
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct PitchJson {
+    pub hertz_pressure: f64,
+    pub central_film: f64,
+    pub max_effective_viscosity: f64,
+}
+
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct CycleSampleJson {
+    pub roll_angle: f64,
+    pub pairs: usize,
+    pub stiffness: f64,
+    pub ste: f64,
+    pub damping: f64,
+    pub zeta: f64,
+}
+
+/// The JSON object of `gearpair study` (FMU.md), SI units, zeta as a fraction.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct StudyReport {
+    pub conditions: ConditionsJson,
+    pub zeta: ZetaJson,
+    pub mesh: MeshJson,
+    pub pitch: PitchJson,
+    pub cycle: Vec<CycleSampleJson>,
+}
+
+/// Runs the study: builds the mesh model with the EHL damping at the
+/// operating point, then samples zeta (LK2011 eq. 14) over one mesh period.
+/// Mean, extremes and harmonics are exact integrals over the piecewise-linear
+/// table (`damping::cycle_stats`), not statistics of the samples.
+pub fn run_study(c: &StudyConditions) -> Result<StudyReport, ModelError> {
+    if c.model == DampingModel::ConstantZeta {
+        return Err(ModelError(
+            "the study needs an EHL damping model (pitch or full)".into(),
+        ));
+    }
+    let params = c.parameters();
+    let (model, pass) = damping::build_mesh_model(&params)?;
+    let pass = pass.ok_or_else(|| ModelError("no EHL pass was computed".into()))?;
+    let modal = ModalData::from_model(&model, &params);
+    let stats = damping::cycle_stats(&model.table, |p| modal.zeta(c.model, p));
+    let rb1 = model.base_radius1;
+    let pb = model.base_pitch;
+    let cycle = (0..CYCLE_SAMPLES)
+        .map(|i| {
+            let phase = pb * i as f64 / CYCLE_SAMPLES as f64;
+            let p = model.table.eval(phase);
+            CycleSampleJson {
+                roll_angle: (model.sap_position + phase) / rb1,
+                pairs: p.pair_count(),
+                stiffness: p.stiffness,
+                ste: p.ste,
+                damping: p.total_damping(),
+                zeta: modal.zeta(c.model, &p),
+            }
+        })
+        .collect();
+    let gear = GearPair::new(&params)?;
+    let at_pitch = pass.eval(gear.pitch_point, Side::Right);
+    Ok(StudyReport {
+        conditions: ConditionsJson {
+            speed_rpm: c.speed_rpm,
+            torque_nm: c.torque_nm,
+            oil_temp_c: c.oil_temp_c,
+            model: model_name(c.model),
+        },
+        zeta: ZetaJson {
+            mean: stats.mean,
+            max: stats.max,
+            min: stats.min,
+            harmonics: stats.harmonics,
+        },
+        mesh: MeshJson {
+            contact_ratio: model.contact_ratio,
+            mean_stiffness: model.mean_stiffness,
+            equivalent_mass: model.equivalent_mass,
+        },
+        pitch: PitchJson {
+            hertz_pressure: model.pitch_hertz_pressure,
+            central_film: at_pitch.central_film,
+            max_effective_viscosity: at_pitch.max_effective_viscosity,
+        },
+        cycle,
+    })
+}
+
+/// One point of the path of contact for the contact-point figure.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct PathPointJson {
+    /// Contact position s from T1 [m] and pinion roll angle s/r_b1 [rad].
+    pub position: f64,
+    pub roll_angle: f64,
+    /// Load of the pair [N] and its Hertz pressure [Pa].
+    pub load: f64,
+    pub hertz_pressure: f64,
+    pub slide_to_roll: f64,
+    /// D_n [N s/m], central film [m], max eta* [Pa s] from the tooth pass.
+    pub damping: f64,
+    pub central_film: f64,
+    pub max_effective_viscosity: f64,
+}
+
+/// Full EHL profiles at one contact position.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct SnapshotJson {
+    pub label: &'static str,
+    pub position: f64,
+    pub roll_angle: f64,
+    pub x: Vec<f64>,
+    pub p: Vec<f64>,
+    pub h: Vec<f64>,
+    pub eta_star: Vec<f64>,
+}
+
+/// The JSON object of `gearpair profiles`.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct ProfilesReport {
+    pub conditions: ConditionsJson,
+    pub path: Vec<PathPointJson>,
+    pub snapshots: Vec<SnapshotJson>,
+}
+
+/// Points along the path in the profiles report.
+pub const PATH_SAMPLES: usize = 300;
+
+/// The contact-point study: Hertz pressure, |SRR| and the pass results along
+/// the path, and p(x), h(x), eta*(x) at the SAP, halfway SAP-LPSTC, LPSTC,
+/// the pitch point and HPSTC (issue 5, LK2011's contact-point figure).
+pub fn run_profiles(c: &StudyConditions) -> Result<ProfilesReport, ModelError> {
+    let params = ModelParameters {
+        damping_model: DampingModel::EhlPitch,
+        ..c.parameters()
+    };
+    let gear = GearPair::new(&params)?;
+    let model = crate::gear::mesh_model_from_gear(&params)?;
+    let lubricant =
+        crate::lubricant::Lubricant::from_params(&params).map_err(|e| ModelError(e.to_string()))?;
+    let labels: [(&'static str, f64); 5] = [
+        ("SAP", gear.sap),
+        ("SAP-LPSTC", 0.5 * (gear.sap + gear.lpstc)),
+        ("LPSTC", gear.lpstc),
+        ("pitch point", gear.pitch_point),
+        ("HPSTC", gear.hpstc),
+    ];
+    let options = damping::PassOptions {
+        ehl: crate::ehl::EhlOptions {
+            nodes: params.ehl_nodes,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let wanted: Vec<f64> = labels.iter().map(|l| l.1).collect();
+    let pass = damping::tooth_pass(
+        &gear,
+        &model.table,
+        &lubricant,
+        params.nominal_speed,
+        gear.normal_load(params.nominal_torque.abs()),
+        &options,
+        &wanted,
+    )
+    .map_err(|e| ModelError(e.to_string()))?;
+    let rb1 = gear.pinion.base_radius;
+    let path = (0..=PATH_SAMPLES)
+        .map(|i| {
+            let s = gear.sap + gear.path_length() * i as f64 / PATH_SAMPLES as f64;
+            let load = damping::pair_load(&gear, &model.table, s, Side::Right);
+            let v = pass.eval(s, Side::Right);
+            PathPointJson {
+                position: s,
+                roll_angle: s / rb1,
+                load,
+                hertz_pressure: gear.hertz(s, load).max_pressure,
+                slide_to_roll: gear.slide_to_roll_ratio(s),
+                damping: v.damping,
+                central_film: v.central_film,
+                max_effective_viscosity: v.max_effective_viscosity,
+            }
+        })
+        .collect();
+    // Snapshots come sorted by position, as the labels are.
+    let snapshots = labels
+        .iter()
+        .zip(pass.snapshots.iter())
+        .map(|((label, _), (s, sol))| SnapshotJson {
+            label,
+            position: *s,
+            roll_angle: s / rb1,
+            x: sol.x.clone(),
+            p: sol.p.clone(),
+            h: sol.h.clone(),
+            eta_star: sol.eta_star.clone(),
+        })
+        .collect();
+    Ok(ProfilesReport {
+        conditions: ConditionsJson {
+            speed_rpm: c.speed_rpm,
+            torque_nm: c.torque_nm,
+            oil_temp_c: c.oil_temp_c,
+            model: model_name(params.damping_model),
+        },
+        path,
+        snapshots,
+    })
+}
