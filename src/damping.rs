@@ -14,7 +14,9 @@
 //! th1 = Theta m_e r1/J1, th2 = -Theta m_e r2/J2 (so r1 th1 - r2 th2 = Theta,
 //! since 1/m_e = r1^2/J1 + r2^2/J2); its dissipation th'^T C th' gives
 //!
-//!     c_eq(t) = sum_n D_n [ m_e (R1n r1/J1 + R2n r2/J2) ]^2          (*)
+//! ```text
+//! c_eq(t) = sum_n D_n [ m_e (R1n r1/J1 + R2n r2/J2) ]^2          (*)
+//! ```
 //!
 //! With pitch radii R_kn = r_k tan(phi), (*) reduces to tan^2(phi) sum D_n,
 //! i.e. eq. (12a) exactly. For a unity-ratio pair (J1 = J2, r1 = r2) the
