@@ -366,13 +366,44 @@ fn load_breaks(gear: &GearPair) -> Vec<f64> {
     b
 }
 
+/// The positions the pass's time grid lands on, sorted, ending at s_E, each
+/// flagged `true` for a load break (a jump, `load_breaks`). Besides the
+/// breaks: the pitch point (so the pass has a knot at pure rolling, where
+/// eta* = eta and D peaks) and the snapshot positions (so each snapshot is
+/// taken exactly there). A non-break position closer than half a step
+/// `ds` [m] to another stop is dropped (a snapshot there is then taken at
+/// the first step after it): a very short step next to a normal one would
+/// push the variable-step BDF2 ratio past its zero-stability limit
+/// 1 + sqrt(2) (Hairer, Norsett and Wanner, Solving ODEs I, sec. III.5).
+fn pass_stops(gear: &GearPair, ds: f64, extra: &[f64]) -> Vec<(f64, bool)> {
+    let (sa, se) = (gear.sap, gear.pinion_tip);
+    let mut stops: Vec<(f64, bool)> = load_breaks(gear).into_iter().map(|s| (s, true)).collect();
+    stops.push((se, true));
+    let mut candidates: Vec<f64> = std::iter::once(gear.pitch_point)
+        .chain(extra.iter().copied())
+        .filter(|&s| s.is_finite() && s > sa && s < se)
+        .collect();
+    candidates.sort_by(f64::total_cmp);
+    for s in candidates {
+        let clear =
+            (s - sa).abs() >= 0.5 * ds && stops.iter().all(|&(t, _)| (t - s).abs() >= 0.5 * ds);
+        if clear {
+            stops.push((s, false));
+        }
+    }
+    stops.sort_by(|a, b| a.0.total_cmp(&b.0));
+    stops
+}
+
 /// EHL contact conditions of the pair at `s` carrying `load` [N] at pinion
 /// speed `omega1` [rad/s] (MODEL.md secs. 4, 6): R = R1 R2/(R1 + R2),
-/// u1 = R1 w1, u2 = R2 w2, w = max(load, floor)/b.
+/// u1 = R1 w1, u2 = R2 w2, w = max(|load|, floor)/b. The magnitude: with
+/// T1 < 0 the table's loads act on the back flanks, whose film is taken as
+/// the mirror image of the drive flanks' (as in `dynamics`).
 fn conditions(gear: &GearPair, s: f64, load: f64, floor: f64, omega1: f64) -> ContactConditions {
     let (u1, u2) = gear.surface_speeds(s, omega1);
     ContactConditions {
-        load_per_length: load.max(floor) / gear.face_width,
+        load_per_length: load.abs().max(floor) / gear.face_width,
         reduced_radius: gear.reduced_radius(s),
         surface_speed1: u1,
         surface_speed2: u2,
@@ -460,11 +491,10 @@ pub fn tooth_pass(
     }
     let mut steps = 0usize;
     let mut max_iterations = solver.summary().iterations;
-    let mut stops = load_breaks(gear);
-    stops.push(se);
+    let stops = pass_stops(gear, ds_target, snapshot_at);
     let mut s_prev = sa;
     let mut after_break = false;
-    for &stop in &stops {
+    for &(stop, is_break) in &stops {
         let n = ((stop - s_prev) / ds_target).ceil().max(1.0) as usize;
         for i in 1..=n {
             let s = if i == n {
@@ -472,8 +502,12 @@ pub fn tooth_pass(
             } else {
                 s_prev + (stop - s_prev) * i as f64 / n as f64
             };
-            let landing = i == n && stop < se;
-            let side = if landing { Side::Left } else { Side::Right };
+            // Landing on a load break: the left limit (the load before it).
+            let side = if i == n && is_break {
+                Side::Left
+            } else {
+                Side::Right
+            };
             let c = conditions(gear, s, pair_load(gear, table, s, side), floor, omega1);
             let summary = solver.step((s - sa) / v_loa, &c).map_err(ehl_err(s))?;
             steps += 1;
@@ -491,7 +525,7 @@ pub fn tooth_pass(
             }
             knots.push((s, values));
         }
-        after_break = stop < se;
+        after_break = is_break;
         s_prev = stop;
     }
     Ok(ToothPass {
