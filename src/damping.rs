@@ -185,6 +185,13 @@ use crate::lubricant::Lubricant;
 /// example's slowest case) at a cost below 1% of the cycle's mean damping.
 pub const MIN_LOAD_FRACTION: f64 = 0.01;
 
+/// Default time step of the tooth pass in Courant steps dx/u_r. The
+/// convergence table of docs/damping.md (257 nodes, 500 and 2000 rpm) shows
+/// zeta's mean and first three harmonics within 0.2% of the Courant-0.5 and
+/// 513-node results at Courant 2, and the peak zeta within 1%; Courant 1
+/// changes them by < 0.1% at twice the initialization time.
+pub const DEFAULT_COURANT_NUMBER: f64 = 2.0;
+
 /// Numerical options of the tooth pass.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PassOptions {
@@ -198,7 +205,7 @@ impl Default for PassOptions {
     fn default() -> Self {
         PassOptions {
             ehl: EhlOptions::default(),
-            courant_number: 1.0,
+            courant_number: DEFAULT_COURANT_NUMBER,
         }
     }
 }
@@ -415,8 +422,20 @@ fn conditions(gear: &GearPair, s: f64, load: f64, floor: f64, omega1: f64) -> Co
 /// EHL solver (LK2011 sec. 2.2): the pair's contact moves along the LOA at
 /// r_b1 w1, so t = (s - s_A)/(r_b1 w1). Loads come from the load table at
 /// its torque; the time step is `courant_number` dx/u_r, and the time grid
-/// lands exactly on every load jump (LPSTC, HPSTC) so each jump is a knot
-/// whose right limit is the first transient step after the load change.
+/// lands exactly on every load jump (LPSTC, HPSTC), on the pitch point and
+/// on the snapshot positions (`pass_stops`).
+///
+/// **Jumps.** Landing on a load break, the step uses the load before it, so
+/// that knot is the left limit. The right limit is the first transient step
+/// after the load change (one step ds later), stored as a second knot at the
+/// break: over [s_b, s_b + ds] the pass holds that value, an O(ds) choice
+/// that converges with the time step (docs/damping.md). The squeeze term
+/// keeps h continuous across the jump while p (and with it eta, eta*)
+/// follows the new load at once, which is what that first step resolves.
+///
+/// **Load floor.** A pair's load is clamped below at `MIN_LOAD_FRACTION`
+/// of `nominal_load` (see there); without profile relief the loads of the
+/// example never come near it (> 40% of W along the whole path).
 pub fn tooth_pass(
     gear: &GearPair,
     table: &MeshTable,
@@ -539,7 +558,13 @@ pub fn tooth_pass(
 /// Writes D_n, F_sn, F_rn and the film outputs of `pass` into every pair
 /// slot of `table` that is in contact (slot j at s = s_A + phase + j p_b),
 /// using the left limit on the first and the right limit on the second of
-/// two knots at one phase.
+/// two knots at one phase, and the left limit at phase p_b (the end of the
+/// period). The table's jump phases are exactly the images of the pass's
+/// load breaks (pair j leaves at s_E, enters at s_A), so each jump of the
+/// table takes both limits from the pass. Between knots the table is linear
+/// in phase; the pass's own knots are denser (about ds = 2 dx r_b1/u_r), and
+/// the cycle statistics of the filled table agree with the exact path
+/// integral of the pass to about 1e-4 (tests/damping_table.rs).
 pub fn fill_table(table: &mut MeshTable, gear: &GearPair, pass: &ToothPass) {
     let phases: Vec<f64> = table.knots().map(|(s, _)| s).collect();
     let n = phases.len();

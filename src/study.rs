@@ -5,8 +5,9 @@
 use serde::Serialize;
 
 use crate::cosim::ModelError;
-use crate::damping::{self, ModalData, Side};
+use crate::damping::{self, ModalData, Side, ToothPass};
 use crate::gear::GearPair;
+use crate::mesh_model::MeshModel;
 use crate::params::{DampingModel, ModelParameters};
 
 /// Samples of the mesh cycle in the report (FMU.md: at least 200).
@@ -108,6 +109,21 @@ pub fn run_study(c: &StudyConditions) -> Result<StudyReport, ModelError> {
     let params = c.parameters();
     let (model, pass) = damping::build_mesh_model(&params)?;
     let pass = pass.ok_or_else(|| ModelError("no EHL pass was computed".into()))?;
+    study_report(c, &params, &model, &pass)
+}
+
+/// The study report of an already built mesh model and its tooth pass
+/// (`damping::build_mesh_model` of `c.parameters()`, possibly with other
+/// numerical options): zeta of `c.model` over the cycle of `model.table`,
+/// the "pitch" values from the pass at the pitch point (where the pass has
+/// a knot: pure rolling, eta* = eta).
+pub fn study_report(
+    c: &StudyConditions,
+    params: &ModelParameters,
+    model: &MeshModel,
+    pass: &ToothPass,
+) -> Result<StudyReport, ModelError> {
+    let params = params.clone();
     let modal = ModalData::from_model(&model, &params);
     let stats = damping::cycle_stats(&model.table, |p| modal.zeta(c.model, p));
     let rb1 = model.base_radius1;
@@ -169,12 +185,18 @@ pub struct PathPointJson {
     pub damping: f64,
     pub central_film: f64,
     pub max_effective_viscosity: f64,
+    /// F_sn, F_rn [N] from the tooth pass (LK2011 eq. 9).
+    pub sliding_traction: f64,
+    pub rolling_traction: f64,
 }
 
 /// Full EHL profiles at one contact position.
 #[derive(Clone, Debug, Serialize, PartialEq)]
 pub struct SnapshotJson {
     pub label: &'static str,
+    /// At a load jump: "left" (before) or "right" (first step after);
+    /// "right" at the SAP (the pair has just entered); else "none".
+    pub side: &'static str,
     pub position: f64,
     pub roll_angle: f64,
     pub x: Vec<f64>,
@@ -191,6 +213,10 @@ pub struct ProfilesReport {
     pub snapshots: Vec<SnapshotJson>,
 }
 
+/// Offset past a load break, as a fraction of the base pitch, at which a
+/// snapshot asks for the break's right limit (far below one pass step).
+const SNAPSHOT_OFFSET: f64 = 1.0e-9;
+
 /// Points along the path in the profiles report.
 pub const PATH_SAMPLES: usize = 300;
 
@@ -206,12 +232,18 @@ pub fn run_profiles(c: &StudyConditions) -> Result<ProfilesReport, ModelError> {
     let model = crate::gear::mesh_model_from_gear(&params)?;
     let lubricant =
         crate::lubricant::Lubricant::from_params(&params).map_err(|e| ModelError(e.to_string()))?;
-    let labels: [(&'static str, f64); 5] = [
-        ("SAP", gear.sap),
-        ("SAP-LPSTC", 0.5 * (gear.sap + gear.lpstc)),
-        ("LPSTC", gear.lpstc),
-        ("pitch point", gear.pitch_point),
-        ("HPSTC", gear.hpstc),
+    // At LPSTC the snapshot is the right limit (the first transient step
+    // after the load rises: the squeeze ripples of MODEL.md sec. 8); asking
+    // for it a hair after the break makes the pass take it there. At HPSTC
+    // it is the left limit, the single-pair load (about the pitch point's
+    // pressure, MODEL.md sec. 8).
+    let just_after = SNAPSHOT_OFFSET * gear.base_pitch;
+    let labels: [(&'static str, f64, &'static str); 5] = [
+        ("SAP", gear.sap, "right"),
+        ("SAP-LPSTC", 0.5 * (gear.sap + gear.lpstc), "none"),
+        ("LPSTC", gear.lpstc + just_after, "right"),
+        ("pitch point", gear.pitch_point, "none"),
+        ("HPSTC", gear.hpstc, "left"),
     ];
     let options = damping::PassOptions {
         ehl: crate::ehl::EhlOptions {
@@ -220,6 +252,10 @@ pub fn run_profiles(c: &StudyConditions) -> Result<ProfilesReport, ModelError> {
         },
         ..Default::default()
     };
+    let mut labels = labels;
+    // The pass returns snapshots in position order (the pitch point may lie
+    // outside LPSTC..HPSTC for other gears).
+    labels.sort_by(|a, b| a.1.total_cmp(&b.1));
     let wanted: Vec<f64> = labels.iter().map(|l| l.1).collect();
     let pass = damping::tooth_pass(
         &gear,
@@ -246,6 +282,8 @@ pub fn run_profiles(c: &StudyConditions) -> Result<ProfilesReport, ModelError> {
                 damping: v.damping,
                 central_film: v.central_film,
                 max_effective_viscosity: v.max_effective_viscosity,
+                sliding_traction: v.sliding_traction,
+                rolling_traction: v.rolling_traction,
             }
         })
         .collect();
@@ -253,8 +291,9 @@ pub fn run_profiles(c: &StudyConditions) -> Result<ProfilesReport, ModelError> {
     let snapshots = labels
         .iter()
         .zip(pass.snapshots.iter())
-        .map(|((label, _), (s, sol))| SnapshotJson {
+        .map(|((label, _, side), (s, sol))| SnapshotJson {
             label,
+            side,
             position: *s,
             roll_angle: s / rb1,
             x: sol.x.clone(),
