@@ -1,0 +1,142 @@
+//! Convergence of zeta's mean and first three harmonics with the EHL grid
+//! (nodes) and the tooth pass's time step (Courant number), issue 5:
+//! "under 2% change on refinement".
+//!
+//! - `default_settings_are_converged_to_two_percent` (default suite): the
+//!   baseline (2000 rpm, 300 N m, 50 degC) at the default settings
+//!   (`EhlOptions::default().nodes` = 257, `damping::DEFAULT_COURANT_NUMBER`
+//!   = 2) against one refinement in time (Courant 1) and one in space
+//!   (513 nodes, same Courant number, so dt halves too). Criterion: the
+//!   issue's 2% on mean and a1..a3.
+//! - `convergence_table` (#[ignore], minutes): the full table of
+//!   docs/damping.md, 500 and 2000 rpm, nodes 129..1025, Courant 4..0.5.
+//!   Run with `cargo test --release --test damping_convergence -- --ignored --nocapture`.
+
+use gearpair::damping::{self, CycleStats, ModalData, PassOptions};
+use gearpair::ehl::EhlOptions;
+use gearpair::gear::{self, GearPair};
+use gearpair::lubricant::Lubricant;
+use gearpair::params::{DampingModel, ModelParameters};
+
+struct Row {
+    nodes: usize,
+    courant: f64,
+    seconds: f64,
+    steps: usize,
+    stats: CycleStats,
+}
+
+fn run(speed_rpm: f64, nodes: usize, courant: f64) -> Row {
+    let params = ModelParameters {
+        nominal_speed: speed_rpm * std::f64::consts::PI / 30.0,
+        damping_model: DampingModel::EhlPitch,
+        ..ModelParameters::default()
+    };
+    let g = GearPair::new(&params).unwrap();
+    let mut model = gear::mesh_model_from_gear(&params).unwrap();
+    let lub = Lubricant::from_params(&params).unwrap();
+    let options = PassOptions {
+        ehl: EhlOptions {
+            nodes,
+            ..EhlOptions::default()
+        },
+        courant_number: courant,
+    };
+    let t0 = std::time::Instant::now();
+    let pass = damping::tooth_pass(
+        &g,
+        &model.table,
+        &lub,
+        params.nominal_speed,
+        g.normal_load(params.nominal_torque),
+        &options,
+        &[],
+    )
+    .expect("tooth pass");
+    let seconds = t0.elapsed().as_secs_f64();
+    damping::fill_table(&mut model.table, &g, &pass);
+    let modal = ModalData::from_model(&model, &params);
+    let stats = damping::cycle_stats(&model.table, |p| modal.zeta(DampingModel::EhlPitch, p));
+    Row {
+        nodes,
+        courant,
+        seconds,
+        steps: pass.steps,
+        stats,
+    }
+}
+
+fn values(s: &CycleStats) -> [f64; 4] {
+    [s.mean, s.harmonics[0], s.harmonics[1], s.harmonics[2]]
+}
+
+/// Largest relative change of (mean, a1, a2, a3) from `a` to `b`.
+fn change(a: &CycleStats, b: &CycleStats) -> f64 {
+    values(a)
+        .iter()
+        .zip(values(b))
+        .map(|(x, y)| ((y - x) / x).abs())
+        .fold(0.0, f64::max)
+}
+
+fn print_row(speed: f64, r: &Row, reference: &CycleStats) {
+    let s = &r.stats;
+    println!(
+        "| {speed:.0} | {} | {} | {} | {:.2} | {:.5e} | {:.5e} | {:.5e} | {:.5e} | {:.5e} | {:.3} |",
+        r.nodes,
+        r.courant,
+        r.steps,
+        r.seconds,
+        s.mean,
+        s.harmonics[0],
+        s.harmonics[1],
+        s.harmonics[2],
+        s.max,
+        100.0 * change(reference, s)
+    );
+}
+
+const HEADER: &str = "| rpm | nodes | Courant | steps | pass [s] | zeta mean | a1 | a2 | a3 | zeta max | max change vs default [%] |\n|---|---|---|---|---|---|---|---|---|---|---|";
+
+/// Issue 5 criterion: < 2% change of zeta's mean and harmonics on
+/// refinement, at the default settings (see the module doc).
+#[test]
+fn default_settings_are_converged_to_two_percent() {
+    let nodes = EhlOptions::default().nodes;
+    let courant = damping::DEFAULT_COURANT_NUMBER;
+    let default = run(2000.0, nodes, courant);
+    let finer_time = run(2000.0, nodes, courant / 2.0);
+    let finer_grid = run(2000.0, 2 * (nodes - 1) + 1, courant);
+    println!("{HEADER}");
+    for r in [&default, &finer_time, &finer_grid] {
+        print_row(2000.0, r, &default.stats);
+    }
+    let dt = change(&default.stats, &finer_time.stats);
+    let dx = change(&default.stats, &finer_grid.stats);
+    assert!(dt < 0.02, "time-step refinement changes zeta by {dt}");
+    assert!(dx < 0.02, "grid refinement changes zeta by {dx}");
+}
+
+/// The convergence table of docs/damping.md (long; see the module doc).
+#[test]
+#[ignore]
+fn convergence_table() {
+    println!("{HEADER}");
+    for speed in [2000.0, 500.0] {
+        let default = run(speed, 257, damping::DEFAULT_COURANT_NUMBER);
+        let reference = default.stats;
+        print_row(speed, &default, &reference);
+        for (nodes, courant) in [
+            (129, 2.0),
+            (129, 1.0),
+            (257, 4.0),
+            (257, 1.0),
+            (257, 0.5),
+            (513, 2.0),
+            (513, 1.0),
+            (1025, 2.0),
+        ] {
+            print_row(speed, &run(speed, nodes, courant), &reference);
+        }
+    }
+}
