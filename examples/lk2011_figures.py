@@ -18,6 +18,7 @@ Figures (issue 5; LK2011 sec. 3):
 
 import argparse
 import json
+import math
 import os
 import subprocess
 import sys
@@ -53,70 +54,124 @@ def study(binary, speed_rpm, torque_nm, oil_temp_c, model):
     )
 
 
-def cycle_series(result, key):
+def cycle_series(result, key, periods=2):
+    """One study's cycle repeated over `periods` mesh periods, so the HPSTC
+    jump (at the period boundary: the newest pair's roll angle is the SAP's
+    again) shows inside the plot. Returns roll angle [deg] and values."""
     cyc = result["cycle"]
-    roll_deg = [c["roll_angle"] * 180.0 / 3.141592653589793 for c in cyc]
-    return roll_deg, [c[key] for c in cyc]
+    roll = [c["roll_angle"] for c in cyc]
+    step = roll[1] - roll[0]
+    span = step * len(cyc)  # one base pitch of pinion roll
+    xs, ys = [], []
+    for k in range(periods):
+        xs += [math.degrees(r + k * span) for r in roll]
+        ys += [c[key] for c in cyc]
+    return xs, ys
 
 
-def plot_family(results, labels, key, ylabel, title, path, scale=1.0):
-    fig, ax = plt.subplots(figsize=(7, 4.2))
+def zone_marks(ax, result, periods=2):
+    """Dashed lines at the LPSTC (first single-pair sample), the pitch
+    point (the peak of zeta) and the HPSTC (period boundary)."""
+    cyc = result["cycle"]
+    step = cyc[1]["roll_angle"] - cyc[0]["roll_angle"]
+    span = step * len(cyc)
+    lpstc = next(c["roll_angle"] for c in cyc if c["pairs"] == 1)
+    pitch = max(cyc, key=lambda c: c["zeta"])["roll_angle"]
+    for k in range(periods):
+        for r, name in [(lpstc, "LPSTC"), (pitch, "pitch"), (cyc[0]["roll_angle"] + span, "HPSTC")]:
+            x = math.degrees(r + k * span)
+            ax.axvline(x, color="0.6", ls="--", lw=0.8)
+            if k == 0:
+                ax.text(x, 1.0, name, transform=ax.get_xaxis_transform(), ha="center", va="bottom", fontsize=7)
+
+
+def plot_family(results, labels, key, ylabel, title, path, scale=1.0, log=True):
+    fig, ax = plt.subplots(figsize=(7.5, 4.4))
     for res, lab in zip(results, labels):
         x, y = cycle_series(res, key)
         ax.plot(x, [v * scale for v in y], label=lab)
-    ax.set_xlabel("pinion roll angle [deg]")
+    zone_marks(ax, results[0])
+    ax.set_xlabel("pinion roll angle of the newest pair [deg] (two mesh periods)")
     ax.set_ylabel(ylabel)
-    ax.set_title(title)
-    ax.grid(True, alpha=0.3)
-    ax.legend()
+    if log:
+        ax.set_yscale("log")
+    ax.set_title(title, pad=14)
+    ax.grid(True, alpha=0.3, which="both")
+    ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
 
 
 def plot_contact_points(binary, out):
+    """LK2011's contact-point figure: along the path (one tooth pair, SAP to
+    tip), then p(x), h(x), eta*(x) at the five positions."""
     prof = run_json(binary, ["profiles", "--speed-rpm", "2000", "--torque", "300", "--oil-temp", "50"])
     path = prof["path"]
-    fig, axes = plt.subplots(2, 2, figsize=(11, 7.5))
+    fig, axes = plt.subplots(2, 3, figsize=(15, 8))
+    roll = [math.degrees(q["roll_angle"]) for q in path]
     ax = axes[0][0]
-    roll = [q["roll_angle"] * 180.0 / 3.141592653589793 for q in path]
-    ax.plot(roll, [q["hertz_pressure"] / 1e9 for q in path], "b-", label="Hertz pressure [GPa]")
+    ax.plot(roll, [q["hertz_pressure"] / 1e9 for q in path], "b-")
     ax2 = ax.twinx()
-    ax2.plot(roll, [abs(q["slide_to_roll"]) for q in path], "r--", label="|SRR|")
+    ax2.plot(roll, [abs(q["slide_to_roll"]) for q in path], "r--")
     ax.set_xlabel("pinion roll angle [deg]")
-    ax.set_ylabel("p_H [GPa]", color="b")
-    ax2.set_ylabel("|slide-to-roll ratio|", color="r")
-    ax.set_title("along the path of contact (300 N m, 2000 rpm, 50 degC)")
+    ax.set_ylabel("Hertz pressure p_H [GPa] (solid)", color="b")
+    ax2.set_ylabel("|slide-to-roll ratio| (dashed)", color="r")
+    ax.set_title("along the path (300 N m, 2000 rpm, 50 degC)")
     ax.grid(True, alpha=0.3)
+    ax = axes[0][1]
+    ax.semilogy(roll, [q["damping"] for q in path], "k-", label="D_n [N s/m]")
+    ax.semilogy(roll, [q["max_effective_viscosity"] for q in path], "g-", label="max eta* [Pa s]")
+    ax.set_xlabel("pinion roll angle [deg]")
+    ax.set_title("one tooth pair: damping and effective viscosity")
+    ax.grid(True, alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    ax = axes[0][2]
+    ax.plot(roll, [1e6 * q["central_film"] for q in path], "m-")
+    ax.set_xlabel("pinion roll angle [deg]")
+    ax.set_ylabel("central film h_c [um]")
+    ax.set_title("one tooth pair: central film")
+    ax.grid(True, alpha=0.3)
+    for snap in prof["snapshots"]:
+        axes[0][1].axvline(math.degrees(snap["roll_angle"]), color="0.7", ls=":", lw=0.8)
     for key, axis, ylabel, scale in [
-        ("p", axes[0][1], "p [GPa]", 1e-9),
-        ("h", axes[1][0], "h [um]", 1e6),
-        ("eta_star", axes[1][1], "eta* [Pa s]", 1.0),
+        ("p", axes[1][0], "p [GPa]", 1e-9),
+        ("h", axes[1][1], "h [um]", 1e6),
+        ("eta_star", axes[1][2], "eta* [Pa s]", 1.0),
     ]:
         for snap in prof["snapshots"]:
             xs = [v * 1e3 for v in snap["x"]]
-            axis.plot(xs, [v * scale for v in snap[key]], label=snap["label"])
+            side = {"left": " (left limit)", "right": " (right limit)"}.get(snap["side"], "")
+            if snap["label"] == "SAP":
+                side = ""
+            axis.plot(xs, [v * scale for v in snap[key]], label=snap["label"] + side)
         axis.set_xlabel("x [mm]")
         axis.set_ylabel(ylabel)
         axis.grid(True, alpha=0.3)
         axis.legend(fontsize=8)
-    axes[1][1].set_yscale("log")
+    axes[1][1].set_ylim(0, 3)
+    axes[1][2].set_yscale("log")
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "contact_points.png"), dpi=120)
+    fig.savefig(os.path.join(out, "contact_points.png"), dpi=110)
     plt.close(fig)
 
 
 def table_rows(cases):
+    """Markdown rows, zeta in percent (zeta is ~1e-4..1e-2 here)."""
     rows = [
-        "| speed [rpm] | torque [N m] | oil [degC] | model | zeta mean | zeta max | zeta min | a1 | a2 | a3 |",
-        "|---|---|---|---|---|---|---|---|---|---|",
+        "| speed [rpm] | torque [N m] | oil [degC] | zeta mean [%] | zeta max [%] | zeta min [%] "
+        "| a1 [%] | a2 [%] | a3 [%] | peak sum D_n, sampled [N s/m] | eta* at pitch [Pa s] | h_c at pitch [um] |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for res in cases:
-        c, z = res["conditions"], res["zeta"]
+        c, z, p = res["conditions"], res["zeta"], res["pitch"]
         h = z["harmonics"]
+        d_pitch = max(q["damping"] for q in res["cycle"])
         rows.append(
-            f"| {c['speed_rpm']:.0f} | {c['torque_nm']:.0f} | {c['oil_temp_c']:.0f} | {c['model']} | "
-            f"{z['mean']:.4f} | {z['max']:.4f} | {z['min']:.4f} | {h[0]:.4f} | {h[1]:.4f} | {h[2]:.4f} |"
+            f"| {c['speed_rpm']:.0f} | {c['torque_nm']:.0f} | {c['oil_temp_c']:.0f} | "
+            f"{100 * z['mean']:.4f} | {100 * z['max']:.4f} | {100 * z['min']:.5f} | "
+            f"{100 * h[0]:.4f} | {100 * h[1]:.4f} | {100 * h[2]:.4f} | "
+            f"{d_pitch:.0f} | {p['max_effective_viscosity']:.1f} | {1e6 * p['central_film']:.3f} |"
         )
     return rows
 
@@ -126,6 +181,8 @@ def main():
     ap.add_argument("--bin", default="target/release/gearpair")
     ap.add_argument("--out", default="out/study")
     ap.add_argument("--model", default="pitch", choices=["pitch", "full"])
+    ap.add_argument("--figures-only", action="store_true",
+                    help="table only for the cases of the figures (8 instead of 36 studies)")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
 
@@ -136,17 +193,29 @@ def main():
     plot_family(by_speed, [f"{n} rpm" for n in SPEEDS_RPM], "damping", "sum D_n [N s/m]",
                 "mesh damping, 300 N m, 50 degC", os.path.join(args.out, "damping_vs_speed.png"))
     plot_family(by_speed, [f"{n} rpm" for n in SPEEDS_RPM], "zeta", "zeta [%]",
-                "damping ratio, 300 N m, 50 degC", os.path.join(args.out, "zeta_vs_speed.png"), 100.0)
+                "damping ratio (eq. 14), 300 N m, 50 degC", os.path.join(args.out, "zeta_vs_speed.png"), 100.0)
     plot_family(by_temp, [f"{t} degC" for t in TEMPS_C], "zeta", "zeta [%]",
-                "damping ratio, 2000 rpm, 300 N m", os.path.join(args.out, "zeta_vs_temperature.png"), 100.0)
+                "damping ratio (eq. 14), 2000 rpm, 300 N m", os.path.join(args.out, "zeta_vs_temperature.png"), 100.0)
     plot_family(by_torque, [f"{q} N m" for q in TORQUES_NM], "zeta", "zeta [%]",
-                "damping ratio, 2000 rpm, 50 degC", os.path.join(args.out, "zeta_vs_torque.png"), 100.0)
+                "damping ratio (eq. 14), 2000 rpm, 50 degC", os.path.join(args.out, "zeta_vs_torque.png"), 100.0)
     plot_contact_points(args.bin, args.out)
 
-    every = [study(args.bin, n, q, t, m) for m in ["pitch", "full"] for t in TEMPS_C
-             for q in TORQUES_NM for n in SPEEDS_RPM]
+    # Every case of the figures (the baseline once), then the rest of the
+    # speed x torque x temperature grid unless --figures-only.
+    known = {}
+    for res in by_speed + by_temp + by_torque:
+        c = res["conditions"]
+        known[(c["speed_rpm"], c["torque_nm"], c["oil_temp_c"])] = res
+    grid = [(float(n), float(q), float(t)) for t in TEMPS_C for q in TORQUES_NM for n in SPEEDS_RPM]
+    cases = []
+    for key in grid:
+        if key not in known and args.figures_only:
+            continue
+        if key not in known:
+            known[key] = study(args.bin, *key, args.model)
+        cases.append(known[key])
     with open(os.path.join(args.out, "zeta_table.md"), "w") as f:
-        f.write("\n".join(table_rows(every)) + "\n")
+        f.write(f"dampingModel {args.model}\n\n" + "\n".join(table_rows(cases)) + "\n")
     print(f"wrote figures and zeta_table.md to {args.out}")
 
 

@@ -271,8 +271,14 @@ pub fn run_profiles(c: &StudyConditions) -> Result<ProfilesReport, ModelError> {
     let path = (0..=PATH_SAMPLES)
         .map(|i| {
             let s = gear.sap + gear.path_length() * i as f64 / PATH_SAMPLES as f64;
-            let load = damping::pair_load(&gear, &model.table, s, Side::Right);
-            let v = pass.eval(s, Side::Right);
+            // Right limits, except at the tip where the pair leaves.
+            let side = if i == PATH_SAMPLES {
+                Side::Left
+            } else {
+                Side::Right
+            };
+            let load = damping::pair_load(&gear, &model.table, s, side);
+            let v = pass.eval(s, side);
             PathPointJson {
                 position: s,
                 roll_angle: s / rb1,
