@@ -25,6 +25,18 @@
 //! damping couples into the rigid-body mode (the R1n - R2n part); for other
 //! ratios they differ by the radius ratio along the path.
 
+//!
+//! **Friction power of the pass** (docs/damping.md), per pair at the
+//! nominal speeds, U1 = R1n w1, U2 = R2n w2:
+//! P_n = F_sn (U2 - U1) + F_rn (U1 + U2) [W], minus the power of the film
+//! tractions on the flanks (F1n = F_sn - F_rn, -F2n = -(F_sn + F_rn) along
+//! the rolling direction, eqs. 6-9). With the tangent Eyring form
+//! F_sn = D_n (U2 - U1) exactly, so the sliding part is D_n (U2 - U1)^2.
+//!
+//! **Effective viscosity.** D_n and the tractions use the lubricant's
+//! selected eta* (`EyringForm`: tangent/cosh by default, MODEL.md sec. 2);
+//! at the pitch point both forms equal eta.
+
 use crate::cosim::ModelError;
 use crate::mesh_model::MeshModel;
 use crate::mesh_table::{MeshPoint, MeshTable};

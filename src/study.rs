@@ -123,8 +123,12 @@ pub fn study_report(
     model: &MeshModel,
     pass: &ToothPass,
 ) -> Result<StudyReport, ModelError> {
-    let params = params.clone();
-    let modal = ModalData::from_model(&model, &params);
+    if c.model == DampingModel::ConstantZeta {
+        return Err(ModelError(
+            "the study needs an EHL damping model (pitch or full)".into(),
+        ));
+    }
+    let modal = ModalData::from_model(model, params);
     let stats = damping::cycle_stats(&model.table, |p| modal.zeta(c.model, p));
     let rb1 = model.base_radius1;
     let pb = model.base_pitch;
@@ -142,7 +146,7 @@ pub fn study_report(
             }
         })
         .collect();
-    let gear = GearPair::new(&params)?;
+    let gear = GearPair::new(params)?;
     let at_pitch = pass.eval(gear.pitch_point, Side::Right);
     Ok(StudyReport {
         conditions: ConditionsJson {
