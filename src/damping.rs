@@ -578,6 +578,7 @@ pub fn tooth_pass(
 /// the cycle statistics of the filled table agree with the exact path
 /// integral of the pass to about 1e-4 (tests/damping_table.rs).
 pub fn fill_table(table: &mut MeshTable, gear: &GearPair, pass: &ToothPass) {
+    refine_table(table, gear, pass);
     let phases: Vec<f64> = table.knots().map(|(s, _)| s).collect();
     let n = phases.len();
     let pb = gear.base_pitch;
@@ -599,6 +600,94 @@ pub fn fill_table(table: &mut MeshTable, gear: &GearPair, pass: &ToothPass) {
             pair.central_film = v.central_film;
             pair.max_effective_viscosity = v.max_effective_viscosity;
         }
+    }
+}
+
+/// Smallest distance between an inserted knot and an existing one, as a
+/// fraction of the base pitch (well below the p_b/400 table spacing, well
+/// above round-off).
+const KNOT_MERGE_FRACTION: f64 = 1.0e-9;
+
+/// Largest deviation of the pass from the table's linear interpolation that
+/// `refine_table` accepts: relative to the local D_n, and to the largest
+/// |F_rn| of the pass for the rolling traction (which changes sign).
+pub const TABLE_REFINE_TOLERANCE: f64 = 1.0e-3;
+
+/// Inserts the pass's own knots (as table phases) into every table interval
+/// where the table's chord misses the pass by more than
+/// `TABLE_REFINE_TOLERANCE` at a pass knot, for any pair slot. That is where
+/// D_n is sharply curved: the pitch-point peak (pure rolling, eta* = eta;
+/// half-width ~0.05 mm against the table's p_b/400 = 22 um spacing) and the
+/// squeeze transients just after LPSTC and HPSTC. Elsewhere the table keeps
+/// its load-distribution knots. The load-table fields are linear between
+/// their knots, so the new knots (`MeshTable::eval` there) leave them
+/// unchanged; jump phases are never touched (the pass has no knot strictly
+/// inside a table interval at a jump). Without this the table's peak
+/// (zetaMax) was ~0.8% below the pass's.
+fn refine_table(table: &mut MeshTable, gear: &GearPair, pass: &ToothPass) {
+    let pb = gear.base_pitch;
+    let tol = KNOT_MERGE_FRACTION * pb;
+    let knots: Vec<(f64, MeshPoint)> = table.knots().map(|(x, p)| (x, *p)).collect();
+    let fr_scale = pass
+        .knots
+        .iter()
+        .map(|(_, v)| v.rolling_traction.abs())
+        .fold(0.0, f64::max);
+    let mut extra: Vec<f64> = Vec::new();
+    for w in knots.windows(2) {
+        let (x0, x1) = (w[0].0, w[1].0);
+        if x1 - x0 <= 2.0 * tol {
+            continue;
+        }
+        for j in 0..crate::mesh_table::MAX_PAIRS {
+            if !(w[0].1.pairs[j].in_contact && w[1].1.pairs[j].in_contact) {
+                continue;
+            }
+            let offset = gear.sap + j as f64 * pb;
+            let (s0, s1) = (offset + x0, offset + x1);
+            let a = pass.eval(s0, Side::Right);
+            let b = pass.eval(s1, Side::Left);
+            let lo = pass.knots.partition_point(|(s, _)| *s <= s0 + tol);
+            let hi = pass.knots.partition_point(|(s, _)| *s < s1 - tol);
+            if lo >= hi {
+                continue;
+            }
+            let inside = &pass.knots[lo..hi];
+            let off = inside.iter().any(|(s, v)| {
+                let f = (s - s0) / (s1 - s0);
+                let d = a.damping + f * (b.damping - a.damping);
+                let r = a.rolling_traction + f * (b.rolling_traction - a.rolling_traction);
+                (v.damping - d).abs() > TABLE_REFINE_TOLERANCE * v.damping.abs()
+                    || (v.rolling_traction - r).abs() > TABLE_REFINE_TOLERANCE * fr_scale
+            });
+            if off {
+                extra.extend(inside.iter().map(|(s, _)| s - offset));
+            }
+        }
+    }
+    if extra.is_empty() {
+        return;
+    }
+    extra.sort_by(f64::total_cmp);
+    extra.dedup_by(|a, b| (*a - *b).abs() <= tol);
+    let mut merged = Vec::with_capacity(knots.len() + extra.len());
+    let mut extra = extra.into_iter().peekable();
+    for (x, p) in knots {
+        while let Some(&e) = extra.peek() {
+            if e < x - tol {
+                merged.push((e, table.eval(e)));
+                extra.next();
+            } else {
+                if e <= x + tol {
+                    extra.next(); // coincides with a table knot
+                }
+                break;
+            }
+        }
+        merged.push((x, p));
+    }
+    if let Ok(t) = MeshTable::new(pb, merged) {
+        *table = t;
     }
 }
 

@@ -258,12 +258,12 @@ fn two_to_one_pair_dampings_differ_by_the_radius_ratio() {
 /// K = tan^2(phi)/(2 sqrt(k_m m_e)) (eq. 14; each s of the path is one pair
 /// slot at one phase, so the slot sum over a period is the path integral).
 /// D is piecewise linear between the pass knots, so the integrals are exact
-/// closed forms of a linear function times exp. Tolerance 1e-3 relative:
-/// the table resamples the pass linearly on its p_b/400 = 22 um grid
-/// (`meshSamples`), and at the pitch-point peak (half-width ~50 um) that
-/// costs 4e-4 (mean) to 5e-4 (harmonics) at the defaults (measured, printed);
-/// the error is O(grid^2), so a wrong slot or side in `fill_table` (a whole
-/// pair's D misplaced) would exceed it by orders of magnitude.
+/// closed forms of a linear function times exp. Tolerance
+/// `damping::TABLE_REFINE_TOLERANCE` = 1e-3 relative: `fill_table` inserts
+/// the pass's knots wherever the table's chord misses the pass by more than
+/// that (locally, relative to D), so the table integrals cannot miss by more
+/// (measured: < 1e-4, printed). A wrong slot or side in `fill_table` (a
+/// whole pair's D misplaced) would exceed it by orders of magnitude.
 #[test]
 fn table_statistics_match_the_exact_pass_integrals() {
     let (params, model, pass) = unity();
@@ -307,17 +307,25 @@ fn table_statistics_match_the_exact_pass_integrals() {
         .collect();
     let st = damping::cycle_stats(&model.table, |p| modal.zeta(DampingModel::EhlPitch, p));
     println!(
-        "table: mean {:.6e} h {:?}\nexact: mean {:.6e} h {:?}",
-        st.mean, st.harmonics, exact_mean, exact_h
+        "table ({} knots): mean {:.6e} h {:?}\nexact: mean {:.6e} h {:?}",
+        model.table.knots().count(),
+        st.mean,
+        st.harmonics,
+        exact_mean,
+        exact_h
     );
-    assert!((st.mean - exact_mean).abs() < 1e-3 * exact_mean);
+    let tol = damping::TABLE_REFINE_TOLERANCE;
+    assert!((st.mean - exact_mean).abs() < tol * exact_mean);
     for k in 0..3 {
         assert!(
-            (st.harmonics[k] - exact_h[k]).abs() < 1e-3 * exact_h[k],
+            (st.harmonics[k] - exact_h[k]).abs() < tol * exact_h[k],
             "harmonic {}",
             k + 1
         );
     }
+    // The table's peak is the pass's (a knot at the pitch point).
+    let pass_peak = knots.iter().map(|(_, v)| v.damping).fold(0.0, f64::max);
+    assert!((st.max - k_scale * pass_peak).abs() <= 1e-12 * st.max);
     // Both limits at the jump phases come from the pass (fill_table).
     let phase_lpstc = g.lpstc - g.sap;
     let knots: Vec<_> = model.table.knots().collect();
