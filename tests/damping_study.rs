@@ -347,3 +347,37 @@ fn study_json_has_the_contract_fields() {
     // LK2011 sec. 3: 0.8 GPa at 300 N m (MODEL.md sec. 7); K5 gives 0.775.
     assert!((r.pitch.hertz_pressure / 0.8e9 - 1.0).abs() < 0.05);
 }
+
+/// Sign conventions of eqs. (4), (7), (9): F_sn = sum A eta* (U2 - U1)/h
+/// is D_n (U2 - U1) exactly (U2 - U1 does not depend on x; tolerance 1e-9
+/// relative, round-off of the sums; the speeds at the position where each
+/// knot was computed), positive before the pitch point (the
+/// gear flank is faster there, u2 > u1, so the film drags the pinion flank
+/// forward: F1n > 0 accelerates the pinion in eq. 1a) and negative after it.
+#[test]
+fn sliding_traction_is_damping_times_sliding_velocity() {
+    let (params, _, pass) = baseline_model();
+    let g = gear();
+    let k = pass.knots();
+    for (i, (s, v)) in k.iter().enumerate() {
+        // The right limit at a break holds the first step after it
+        // (`damping::tooth_pass`): its speeds are those one knot later.
+        let at = if i > 0 && k[i - 1].0 == *s {
+            k[i + 1].0
+        } else {
+            *s
+        };
+        let (u1, u2) = g.surface_speeds(at, params.nominal_speed);
+        let expect = v.damping * (u2 - u1);
+        assert!(
+            (v.sliding_traction - expect).abs() <= 1e-9 * v.sliding_traction.abs().max(1e-6),
+            "s = {s}: F_s {} vs D (U2 - U1) {expect}",
+            v.sliding_traction
+        );
+        if *s < g.pitch_point - 1e-9 {
+            assert!(v.sliding_traction > 0.0, "s = {s}");
+        } else if *s > g.pitch_point + 1e-9 {
+            assert!(v.sliding_traction < 0.0, "s = {s}");
+        }
+    }
+}
