@@ -160,18 +160,17 @@ def table_rows(cases):
     """Markdown rows, zeta in percent (zeta is ~1e-4..1e-2 here)."""
     rows = [
         "| speed [rpm] | torque [N m] | oil [degC] | zeta mean [%] | zeta max [%] | zeta min [%] "
-        "| a1 [%] | a2 [%] | a3 [%] | peak sum D_n, sampled [N s/m] | eta* at pitch [Pa s] | h_c at pitch [um] |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "| a1 [%] | a2 [%] | a3 [%] | max eta* at pitch [Pa s] | h_c at pitch [um] |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for res in cases:
         c, z, p = res["conditions"], res["zeta"], res["pitch"]
         h = z["harmonics"]
-        d_pitch = max(q["damping"] for q in res["cycle"])
         rows.append(
             f"| {c['speed_rpm']:.0f} | {c['torque_nm']:.0f} | {c['oil_temp_c']:.0f} | "
             f"{100 * z['mean']:.4f} | {100 * z['max']:.4f} | {100 * z['min']:.5f} | "
             f"{100 * h[0]:.4f} | {100 * h[1]:.4f} | {100 * h[2]:.4f} | "
-            f"{d_pitch:.0f} | {p['max_effective_viscosity']:.1f} | {1e6 * p['central_film']:.3f} |"
+            f"{p['max_effective_viscosity']:.1f} | {1e6 * p['central_film']:.3f} |"
         )
     return rows
 

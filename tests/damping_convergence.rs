@@ -10,7 +10,9 @@
 //!   issue's 2% on mean and a1..a3.
 //! - `convergence_table` (#[ignore], minutes): the full table of
 //!   docs/damping.md, 500 and 2000 rpm, nodes 129..1025, Courant 4..0.5.
-//!   Run with `cargo test --release --test damping_convergence -- --ignored --nocapture`.
+//!   `convergence_cold_oil` (#[ignore]): the same at 25 degC, the sharpest
+//!   pitch-point peak of the study.
+//!   Run with `cargo test --test damping_convergence -- --ignored --nocapture`.
 
 use gearpair::damping::{self, CycleStats, ModalData, PassOptions};
 use gearpair::ehl::EhlOptions;
@@ -27,8 +29,13 @@ struct Row {
 }
 
 fn run(speed_rpm: f64, nodes: usize, courant: f64) -> Row {
+    run_at(speed_rpm, 50.0, nodes, courant)
+}
+
+fn run_at(speed_rpm: f64, oil_temp_c: f64, nodes: usize, courant: f64) -> Row {
     let params = ModelParameters {
         nominal_speed: speed_rpm * std::f64::consts::PI / 30.0,
+        oil_temperature: oil_temp_c + 273.15,
         damping_model: DampingModel::EhlPitch,
         ..ModelParameters::default()
     };
@@ -138,5 +145,19 @@ fn convergence_table() {
         ] {
             print_row(speed, &run(speed, nodes, courant), &reference);
         }
+    }
+}
+
+/// The sharpest pitch-point peak of the study (25 degC, 2000 rpm, 300 N m:
+/// zeta max / mean ~ 120) at the default and refined settings (long).
+#[test]
+#[ignore]
+fn convergence_cold_oil() {
+    println!("25 degC\n{HEADER}");
+    let default = run_at(2000.0, 25.0, 257, damping::DEFAULT_COURANT_NUMBER);
+    let reference = default.stats;
+    print_row(2000.0, &default, &reference);
+    for (nodes, courant) in [(257, 1.0), (513, 2.0), (513, 1.0)] {
+        print_row(2000.0, &run_at(2000.0, 25.0, nodes, courant), &reference);
     }
 }

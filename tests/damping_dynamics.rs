@@ -230,3 +230,38 @@ fn constant_zeta_table_reproduces_damping_model_zero() {
     );
     assert!(worst <= 1e-9 * (hi - lo));
 }
+
+/// The FMU's calculated parameters zetaMean, zetaMax, zetaMin (Slave, via
+/// `dynamics::zeta_statistics`) equal the study command's zeta statistics
+/// (`damping::cycle_stats`) for dampingModel 1 at the baseline: the same
+/// eq. (14) over the same piecewise-linear table, integrated two ways
+/// (trapezoid on the knots vs 8-point Gauss per segment, both exact for a
+/// linear function). Tolerance 1e-12 relative.
+#[test]
+fn fmu_zeta_parameters_equal_the_study() {
+    let params = ModelParameters {
+        damping_model: DampingModel::EhlPitch,
+        ..ModelParameters::default()
+    };
+    let slave = gearpair::cosim::Slave::new(
+        params.clone(),
+        Inputs {
+            t1: params.nominal_torque,
+            t2: params.nominal_torque,
+        },
+        0.0,
+    )
+    .expect("slave");
+    let calc = slave.calculated();
+    let mesh = slave.dynamics().mesh();
+    let modal = damping::ModalData::from_model(mesh, &params);
+    let st = damping::cycle_stats(&mesh.table, |p| modal.zeta(DampingModel::EhlPitch, p));
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * a.abs().max(b.abs());
+    println!(
+        "FMU zetaMean {:.6e} zetaMax {:.6e} zetaMin {:.6e}; study {:.6e} {:.6e} {:.6e}",
+        calc.zeta_mean, calc.zeta_max, calc.zeta_min, st.mean, st.max, st.min
+    );
+    assert!(close(calc.zeta_mean, st.mean));
+    assert!(close(calc.zeta_max, st.max));
+    assert!(close(calc.zeta_min, st.min));
+}
