@@ -385,6 +385,82 @@ fn load_breaks(gear: &GearPair) -> Vec<f64> {
     b
 }
 
+/// Smallest pass step at the pitch point, per unit Courant number, as a
+/// fraction of the Eyring width `eyring_width` (default Courant 2: a quarter
+/// of it). Near pure rolling D_n ~ 1/sqrt(1 + X^2) with X growing linearly
+/// in |s - s_P|, a peak as narrow as ~1 um at 25 degC (against a regular
+/// step of ~15 um); without grading its integral, and with it zeta's mean
+/// and harmonics, depended on the step by ~6% there (docs/damping.md).
+pub const PITCH_STEP_FRACTION: f64 = 0.125;
+
+/// Ratio of successive steps when grading towards the pitch point; below
+/// the variable-step BDF2 zero-stability limit 1 + sqrt(2) (Hairer, Norsett
+/// and Wanner, Solving ODEs I, sec. III.5) with a margin.
+const GRADING_RATIO: f64 = 1.5;
+
+/// How the steps of one segment of the pass are spaced.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Grade {
+    Uniform,
+    /// Shrinking geometrically towards the segment's end.
+    TowardsEnd,
+    /// Growing geometrically from the segment's start.
+    FromStart,
+}
+
+/// Eyring width near the pitch point [m]: the distance |s - s_P| at which
+/// X = eta |u1 - u2|/(tau0 h) reaches 1, with eta = eta(p_max) and h = h_c
+/// of the current state and d|u1 - u2|/ds = w1 + w2 (K3: u1 - u2 =
+/// s w1 - (T1T2 - s) w2). Infinite if the state gives no finite estimate.
+fn eyring_width(lubricant: &Lubricant, now: &StepSummary, gear: &GearPair, omega1: f64) -> f64 {
+    let eta = lubricant.viscosity(now.max_pressure);
+    let x_per_speed = lubricant.eyring_ratio(eta, now.central_film, 1.0);
+    let slope = omega1 + gear.gear_speed(omega1);
+    let w = 1.0 / (x_per_speed * slope);
+    if w.is_finite() && w > 0.0 {
+        w
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// The step end points of one segment (s0, s1], s1 last: uniform with
+/// n = ceil((s1 - s0)/ds) steps, or graded (steps ds_min, ds_min r, ...,
+/// capped at ds, r = `GRADING_RATIO`) from the graded end, then scaled
+/// uniformly to fit the segment exactly (scaling keeps the step ratios).
+fn segment_points(s0: f64, s1: f64, ds: f64, ds_min: f64, grade: Grade) -> Vec<f64> {
+    let len = s1 - s0;
+    let mut steps: Vec<f64> = Vec::new();
+    if grade == Grade::Uniform || !(ds_min > 0.0 && ds_min < ds) {
+        let n = (len / ds).ceil().max(1.0) as usize;
+        steps.resize(n, len / n as f64);
+    } else {
+        let mut h = ds_min;
+        let mut total = 0.0;
+        while total < len {
+            steps.push(h);
+            total += h;
+            h = (h * GRADING_RATIO).min(ds);
+        }
+        // Drop a last step that overshoots by more than half of it, then scale.
+        if steps.len() > 1 && total - len > 0.5 * steps[steps.len() - 1] {
+            total -= steps.pop().unwrap_or(0.0);
+        }
+        let scale = len / total;
+        steps.iter_mut().for_each(|h| *h *= scale);
+        if grade == Grade::TowardsEnd {
+            steps.reverse();
+        }
+    }
+    let mut points = Vec::with_capacity(steps.len());
+    let mut s = s0;
+    for (i, h) in steps.iter().enumerate() {
+        s += h;
+        points.push(if i + 1 == steps.len() { s1 } else { s });
+    }
+    points
+}
+
 /// The positions the pass's time grid lands on, sorted, ending at s_E, each
 /// flagged `true` for a load break (a jump, `load_breaks`). Besides the
 /// breaks: the pitch point (so the pass has a knot at pure rolling, where
@@ -525,14 +601,29 @@ pub fn tooth_pass(
     let stops = pass_stops(gear, ds_target, snapshot_at);
     let mut s_prev = sa;
     let mut after_break = false;
+    let tol = 1e-9 * gear.base_pitch;
+    let to_pitch = |x: f64| (x - gear.pitch_point).abs() <= tol;
     for &(stop, is_break) in &stops {
-        let n = ((stop - s_prev) / ds_target).ceil().max(1.0) as usize;
-        for i in 1..=n {
-            let s = if i == n {
-                stop
-            } else {
-                s_prev + (stop - s_prev) * i as f64 / n as f64
-            };
+        // Steps shrink towards the pitch point (see `PITCH_STEP_FRACTION`).
+        let grade = if to_pitch(stop) {
+            Grade::TowardsEnd
+        } else if to_pitch(s_prev) {
+            Grade::FromStart
+        } else {
+            Grade::Uniform
+        };
+        let ds_min = match grade {
+            Grade::Uniform => ds_target,
+            _ => {
+                let now = solver.summary();
+                let width = eyring_width(lubricant, &now, gear, omega1);
+                (PITCH_STEP_FRACTION * options.courant_number * width).min(ds_target)
+            }
+        };
+        let points = segment_points(s_prev, stop, ds_target, ds_min, grade);
+        let n = points.len();
+        for (i, &s) in points.iter().enumerate() {
+            let i = i + 1;
             // Landing on a load break: the left limit (the load before it).
             let side = if i == n && is_break {
                 Side::Left

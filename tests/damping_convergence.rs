@@ -3,7 +3,8 @@
 //! "under 2% change on refinement".
 //!
 //! - `default_settings_are_converged_to_two_percent` (default suite): the
-//!   baseline (2000 rpm, 300 N m, 50 degC) at the default settings
+//!   baseline (2000 rpm, 300 N m, 50 degC) and the same at 25 degC (the
+//!   sharpest pitch-point peak of the study) at the default settings
 //!   (`EhlOptions::default().nodes` = 257, `damping::DEFAULT_COURANT_NUMBER`
 //!   = 2) against one refinement in time (Courant 1) and one in space
 //!   (513 nodes, same Courant number, so dt halves too). Criterion: the
@@ -111,17 +112,26 @@ const HEADER: &str = "| rpm | nodes | Courant | steps | pass [s] | zeta mean | a
 fn default_settings_are_converged_to_two_percent() {
     let nodes = EhlOptions::default().nodes;
     let courant = damping::DEFAULT_COURANT_NUMBER;
-    let default = run(2000.0, nodes, courant);
-    let finer_time = run(2000.0, nodes, courant / 2.0);
-    let finer_grid = run(2000.0, 2 * (nodes - 1) + 1, courant);
     println!("{HEADER}");
-    for r in [&default, &finer_time, &finer_grid] {
-        print_row(2000.0, r, &default.stats);
+    // The baseline, and 25 degC: the sharpest pitch-point peak of the study.
+    for oil in [50.0, 25.0] {
+        let default = run_at(2000.0, oil, nodes, courant);
+        let finer_time = run_at(2000.0, oil, nodes, courant / 2.0);
+        let finer_grid = run_at(2000.0, oil, 2 * (nodes - 1) + 1, courant);
+        for r in [&default, &finer_time, &finer_grid] {
+            print_row(2000.0, r, &default.stats);
+        }
+        let dt = change(&default.stats, &finer_time.stats);
+        let dx = change(&default.stats, &finer_grid.stats);
+        assert!(
+            dt < 0.02,
+            "{oil} degC: time-step refinement changes zeta by {dt}"
+        );
+        assert!(
+            dx < 0.02,
+            "{oil} degC: grid refinement changes zeta by {dx}"
+        );
     }
-    let dt = change(&default.stats, &finer_time.stats);
-    let dx = change(&default.stats, &finer_grid.stats);
-    assert!(dt < 0.02, "time-step refinement changes zeta by {dt}");
-    assert!(dx < 0.02, "grid refinement changes zeta by {dx}");
 }
 
 /// The convergence table of docs/damping.md (long; see the module doc).
