@@ -284,8 +284,9 @@ pub struct ToothPass {
     pub steps: usize,
     /// Largest Newton iteration count of a step.
     pub max_iterations: usize,
-    /// Full EHL profiles at the requested positions (first step at or after
-    /// each), for figures; empty unless asked for.
+    /// Full EHL profiles at the requested positions (the pass lands on each,
+    /// or takes the first step after it when it is within half a step of a
+    /// load break; `pass_stops`), for figures; empty unless asked for.
     pub snapshots: Vec<(f64, EhlSolution)>,
 }
 
@@ -665,9 +666,11 @@ pub fn tooth_pass(
 /// period). The table's jump phases are exactly the images of the pass's
 /// load breaks (pair j leaves at s_E, enters at s_A), so each jump of the
 /// table takes both limits from the pass. Between knots the table is linear
-/// in phase; the pass's own knots are denser (about ds = 2 dx r_b1/u_r), and
-/// the cycle statistics of the filled table agree with the exact path
-/// integral of the pass to about 1e-4 (tests/damping_table.rs).
+/// in phase; first `refine_table` adds the pass's own (denser, about
+/// ds = 2 dx r_b1/u_r) knots where the table would miss the pass by more
+/// than `TABLE_REFINE_TOLERANCE`, so the cycle statistics of the filled
+/// table agree with the exact path integral of the pass (< 1e-4 at the
+/// baseline; tests/damping_models.rs).
 pub fn fill_table(table: &mut MeshTable, gear: &GearPair, pass: &ToothPass) {
     refine_table(table, gear, pass);
     let phases: Vec<f64> = table.knots().map(|(s, _)| s).collect();
