@@ -65,7 +65,7 @@ fn documentation() -> String {
     let mut rows = String::new();
     for (i, v) in VARIABLES.iter().enumerate() {
         let start = match v.start() {
-            Some(Start::Real(x)) => format!("{x:e}"),
+            Some(Start::Real(x)) => gearpair::fmi2::xml::format_real(x),
             Some(Start::Integer(n)) => n.to_string(),
             None => String::new(),
         };

@@ -68,7 +68,7 @@ pub struct Instance {
 
 fn name_of(vr: u32) -> String {
     match lookup(vr) {
-        Some(v) => format!("{} (value reference {vr})", v.name),
+        Some(v) => v.name.to_string(),
         None => format!("value reference {vr}"),
     }
 }
@@ -286,7 +286,7 @@ impl Instance {
             self.check_settable(F, vr)?;
             if !x.is_finite() {
                 return Err(format!(
-                    "{F}: {} = {x} is not allowed: a finite number is required",
+                    "{F}: {} = {x} is not allowed: a finite number is required (value reference {vr})",
                     name_of(vr)
                 ));
             }

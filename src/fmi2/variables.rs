@@ -1048,7 +1048,7 @@ pub fn markdown_table() -> String {
     );
     for (i, v) in VARIABLES.iter().enumerate() {
         let start = match v.start() {
-            Some(Start::Real(x)) => format!("{x:e}"),
+            Some(Start::Real(x)) => crate::fmi2::xml::format_real(x),
             Some(Start::Integer(n)) => n.to_string(),
             None => String::new(),
         };
