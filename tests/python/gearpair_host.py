@@ -1,0 +1,71 @@
+"""Small helpers to drive gearpair.fmu through fmpy's FMU2Slave."""
+
+import math
+
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackFunctions,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackLoggerTYPE,
+)
+from fmpy import calloc, free
+
+#: DefaultExperiment stepSize of modelDescription.xml [s].
+STEP = 1e-4
+
+
+class Recorder:
+    """A logger callback that keeps every message (fmpy formats the
+    variadic arguments natively, through its logger proxy)."""
+
+    def __init__(self):
+        self.messages = []
+        self.callbacks = fmi2CallbackFunctions()
+        self.callbacks.logger = fmi2CallbackLoggerTYPE(self._log)
+        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        from fmpy.logging import addLoggerProxy
+        from ctypes import byref
+
+        addLoggerProxy(byref(self.callbacks))
+
+    def _log(self, env, instance, status, category, message):
+        self.messages.append((status, category.decode(), message.decode()))
+
+
+def slave(model_description, unzipdir, name="gearpair", guid=None, recorder=None):
+    """An instantiated FMU2Slave (state Instantiated)."""
+    s = FMU2Slave(
+        guid=guid or model_description.guid,
+        unzipDirectory=unzipdir,
+        modelIdentifier=model_description.coSimulation.modelIdentifier,
+        instanceName=name,
+    )
+    s.instantiate(callbacks=recorder.callbacks if recorder else None)
+    return s
+
+
+def initialize(s, start_values=None, vrs=None, damping_model=None):
+    """SetupExperiment(0) + start values + Enter/ExitInitializationMode."""
+    s.setupExperiment(startTime=0.0)
+    if damping_model is not None:
+        s.setInteger([vrs["dampingModel"]], [damping_model])
+    for name, value in (start_values or {}).items():
+        s.setReal([vrs[name]], [value])
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+
+
+def run(s, vrs, names, steps, t0=0.0, h=STEP):
+    """Steps `steps` times from t0 and returns the rows of `names` after each."""
+    rows = []
+    refs = [vrs[n] for n in names]
+    for n in range(steps):
+        s.doStep(currentCommunicationPoint=t0 + n * h, communicationStepSize=h)
+        rows.append(s.getReal(refs))
+    return rows
+
+
+def all_finite(rows):
+    return all(math.isfinite(x) for row in rows for x in row)

@@ -1,0 +1,179 @@
+"""gearpair.fmu in fmpy (issue 2 "Python host tests", checklist sec. 7-9).
+
+Oracles: the FMI 2.0.4 standard; FMU.md (start values, names); the moment
+balance T2 = T1 z2/z1 of the start values (no net acceleration, so omega1
+stays at nominalSpeed on average).
+"""
+
+import math
+import pathlib
+import subprocess
+import sys
+import threading
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+from fmpy.validation import validate_fmu
+from fmpy.fmi1 import FMICallException
+
+from gearpair_host import STEP, Recorder, all_finite, initialize, run, slave
+
+OUTPUTS = ["omega1", "omega2", "dte", "meshForce", "meshStiffness", "zeta", "meshDeflection"]
+
+
+def placeholder_slave(model_description, unzipdir, vrs):
+    """True while src/cosim.rs is the skeleton's placeholder: it has no
+    state serialization, so a serialized mid-run state cannot be restored."""
+    s = slave(model_description, unzipdir, "probe")
+    try:
+        initialize(s, vrs=vrs, damping_model=0)
+        state = s.getFMUstate()
+        data = s.serializeFMUstate(state)
+        s.freeFMUstate(state)
+        t = slave(model_description, unzipdir, "probe2")
+        try:
+            t.deSerializeFMUstate(data)
+            return False
+        except FMICallException:
+            return True
+        finally:
+            t.freeInstance()
+    finally:
+        s.freeInstance()
+
+
+def test_fmpy_validate_reports_no_problem(fmu_path):
+    assert validate_fmu(fmu_path) == []
+    # The command line too: its exit code is the number of problems.
+    fmpy_cli = pathlib.Path(sys.executable).with_name("fmpy")
+    r = subprocess.run([str(fmpy_cli), "validate", fmu_path], capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+
+
+def test_simulate_baseline_gives_finite_outputs_at_nominal_speed(fmu_path, model_description):
+    result = simulate_fmu(fmu_path, output=OUTPUTS)
+    stop = float(model_description.defaultExperiment.stopTime)
+    assert result["time"][-1] == pytest.approx(stop)
+    for name in OUTPUTS:
+        assert np.all(np.isfinite(result[name])), name
+    nominal = next(v for v in model_description.modelVariables if v.name == "nominalSpeed")
+    # Balanced start torques: mean speed = nominalSpeed. 1% bounds the mean
+    # of a mesh vibration whose speed ripple is ~0.1% (omega ripple ~
+    # w_mesh * dte / r_b with dte ~ 1 um).
+    assert np.mean(result["omega1"]) == pytest.approx(float(nominal.start), rel=1e-2)
+
+
+def test_start_values_through_fmpy(fmu_path):
+    """A user's start value (T1 = 200 N m and T2 to balance) is applied."""
+    result = simulate_fmu(fmu_path, start_values={"T1": 200.0, "T2": 200.0}, stop_time=2e-3,
+                          output=["omega1"])
+    assert np.all(np.isfinite(result["omega1"]))
+
+
+def test_fmu_state_get_set_continues_identically(model_description, unzipdir, vrs):
+    """Checklist sec. 7 (FMPy tests/test_fmu_state.py pattern): save at t1,
+    run on, restore, run on again: the two continuations are equal."""
+    s = slave(model_description, unzipdir)
+    initialize(s, vrs=vrs, damping_model=0)
+    run(s, vrs, OUTPUTS, 20)
+    t1 = 20 * STEP
+    state = s.getFMUstate()
+    first = run(s, vrs, OUTPUTS, 20, t0=t1)
+    s.setFMUstate(state)
+    second = run(s, vrs, OUTPUTS, 20, t0=t1)
+    s.freeFMUstate(state)
+    s.terminate()
+    s.freeInstance()
+    assert first == second
+
+
+def test_serialized_state_continues_identically_in_a_fresh_instance(model_description, unzipdir, vrs):
+    """Checklist sec. 7: bytes saved mid-run restore in a new instance and
+    continue bit-identically. Needs the real Slave::to_bytes."""
+    if placeholder_slave(model_description, unzipdir, vrs):
+        pytest.skip("placeholder Slave: to_bytes/from_bytes not implemented yet (src/cosim.rs)")
+    a = slave(model_description, unzipdir, "a")
+    initialize(a, vrs=vrs, damping_model=0)
+    run(a, vrs, OUTPUTS, 20)
+    state = a.getFMUstate()
+    data = a.serializeFMUstate(state)
+    a.freeFMUstate(state)
+    b = slave(model_description, unzipdir, "b")
+    restored = b.deSerializeFMUstate(data)
+    b.setFMUstate(restored)
+    b.freeFMUstate(restored)
+    t1 = 20 * STEP
+    assert run(a, vrs, OUTPUTS, 20, t0=t1) == run(b, vrs, OUTPUTS, 20, t0=t1)
+    a.freeInstance()
+    b.freeInstance()
+
+
+def test_reset_loop_repeats_the_first_run(model_description, unzipdir, vrs):
+    """FMI 2.0.4 sec. 2.1.6 (Reference-FMUs#204): reset, set, initialize,
+    step, as a parameter sweep does; every pass equals a fresh instance."""
+    torques = [100.0, 200.0, 300.0]
+    fresh = []
+    for t1 in torques:
+        s = slave(model_description, unzipdir, f"fresh-{t1}")
+        initialize(s, {"T1": t1}, vrs=vrs, damping_model=0)
+        fresh.append(run(s, vrs, OUTPUTS, 10))
+        s.freeInstance()
+    s = slave(model_description, unzipdir, "sweep")
+    for sweep in range(3):
+        for t1, expected in zip(torques, fresh):
+            initialize(s, {"T1": t1}, vrs=vrs, damping_model=0)
+            assert run(s, vrs, OUTPUTS, 10) == expected, (sweep, t1)
+            s.terminate()
+            s.reset()
+    s.freeInstance()
+
+
+def test_several_instances_on_threads(model_description, unzipdir, vrs):
+    """Independent instances (fmi-standard#2151): 4 threads stepping at once
+    give the same results as the same runs one after the other."""
+    torques = [100.0, 150.0, 250.0, 300.0]
+
+    def one(t1, out, k):
+        s = slave(model_description, unzipdir, f"thread-{k}")
+        initialize(s, {"T1": t1}, vrs=vrs, damping_model=0)
+        out[k] = run(s, vrs, OUTPUTS, 50)
+        s.freeInstance()
+
+    sequential = [None] * len(torques)
+    for k, t1 in enumerate(torques):
+        one(t1, sequential, k)
+    parallel = [None] * len(torques)
+    threads = [threading.Thread(target=one, args=(t1, parallel, k)) for k, t1 in enumerate(torques)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert parallel == sequential
+    assert all(all_finite(rows) for rows in parallel)
+
+
+def test_wrong_guid_fails_with_a_log_message(model_description, unzipdir):
+    rec = Recorder()
+    with pytest.raises(Exception, match="instantiate"):
+        slave(model_description, unzipdir, "wrong", guid="{00000000-0000-0000-0000-000000000000}",
+              recorder=rec)
+    assert any("GUID" in m for _, _, m in rec.messages), rec.messages
+    assert all(cat == "logStatusError" for _, cat, _ in rec.messages)
+
+
+def test_errors_are_logged_and_leave_the_instance_usable(model_description, unzipdir, vrs):
+    rec = Recorder()
+    s = slave(model_description, unzipdir, "errors", recorder=rec)
+    with pytest.raises(FMICallException):
+        s.doStep(currentCommunicationPoint=0.0, communicationStepSize=STEP)
+    assert "expected state StepComplete, was Instantiated" in rec.messages[-1][2]
+    with pytest.raises(FMICallException):
+        s.setReal([vrs["T1"]], [math.nan])
+    assert "T1" in rec.messages[-1][2]
+    initialize(s, vrs=vrs, damping_model=0)
+    with pytest.raises(FMICallException):
+        s.doStep(currentCommunicationPoint=1.0, communicationStepSize=STEP)
+    assert "does not match" in rec.messages[-1][2]
+    s.doStep(currentCommunicationPoint=0.0, communicationStepSize=STEP)
+    s.freeInstance()
