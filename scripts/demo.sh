@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# README command 1: build gearpair.fmu and simulate the baseline case in fmpy,
+# writing out/baseline.csv and out/baseline.png.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+bash scripts/setup-venv.sh
+cargo run --release -p packaging
+.venv/bin/python examples/simulate_baseline.py "$@"
