@@ -7,6 +7,7 @@
 #   3. the FMU (cargo run --release -p packaging) and `fmpy validate`
 #   4. the C harness again, verbose
 #   5. pytest tests/python (fmpy and libcosimpy hosts)
+#   6. the soak tests (10^6 doSteps, 1000 instantiate/free cycles, RSS printed)
 # Every stage runs even if an earlier one failed; a summary follows and the
 # exit status is non-zero if any stage failed.
 set -uo pipefail
@@ -56,6 +57,7 @@ stage "gearpair.fmu" cargo run --release -p packaging
 stage "fmpy validate" .venv/bin/fmpy validate target/fmu/gearpair.fmu
 stage "C harness" cargo test --release --test fmi_c_harness -- --nocapture
 stage "pytest" run_pytest
+stage "soak" cargo test --release --test fmi_soak -- --ignored --nocapture
 
 echo
 echo "=== test-all summary"

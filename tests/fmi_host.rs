@@ -353,7 +353,7 @@ fn bad_parameter_fails_initialization_and_instance_recovers() {
 fn reset_restores_every_start_value() {
     use gearpair::fmi2::variables::{Access, Start, VARIABLES};
     let i = Instance::fast(api(), "reset");
-    assert_eq!(i.set_real("module", 4.0e-3), OK);
+    assert_eq!(i.set_real("faceWidth", 0.025), OK);
     assert_eq!(i.set_real("T1", 111.0), OK);
     assert_eq!(i.set_real("eta0", 0.05), OK);
     i.init(None);
@@ -663,7 +663,7 @@ fn free_null_twice_and_after_free() {
 #[test]
 fn instances_on_threads_match_sequential_runs() {
     let a = api();
-    let torques = [100.0, 200.0, 300.0, 400.0];
+    let torques = [50.0, 100.0, 150.0, 200.0, 250.0, 300.0, 350.0, 400.0]; // 8 instances (issue 6)
     let run = |t1: f64| -> Vec<f64> {
         let i = Instance::fast(a, &format!("thread-{t1}"));
         assert_eq!(i.set_real("T1", t1), OK);

@@ -127,12 +127,12 @@ impl Instance {
                 "fmi2SetupExperiment: startTime = {start_time} must be finite"
             ));
         }
-        if let Some(stop) = stop_time {
-            if !(stop.is_finite() && stop >= start_time) {
-                return Err(format!(
-                    "fmi2SetupExperiment: stopTime = {stop} must be finite and >= startTime = {start_time}"
-                ));
-            }
+        if let Some(stop) = stop_time
+            && !(stop.is_finite() && stop >= start_time)
+        {
+            return Err(format!(
+                "fmi2SetupExperiment: stopTime = {stop} must be finite and >= startTime = {start_time}"
+            ));
         }
         self.s.start_time = start_time;
         self.s.stop_time = stop_time;
@@ -367,12 +367,13 @@ impl Instance {
             ));
         }
         let end = now + h;
-        if let Some(stop) = self.s.stop_time {
-            if end > stop && !is_close(end, stop) {
-                return Err(format!(
-                    "{F}: a step to t = {end} s would pass stopTime = {stop} s set by fmi2SetupExperiment"
-                ));
-            }
+        if let Some(stop) = self.s.stop_time
+            && end > stop
+            && !is_close(end, stop)
+        {
+            return Err(format!(
+                "{F}: a step to t = {end} s would pass stopTime = {stop} s set by fmi2SetupExperiment"
+            ));
         }
         let slave = self
             .s
