@@ -683,3 +683,48 @@ fn instances_on_threads_match_sequential_runs() {
     });
     assert_eq!(sequential, parallel);
 }
+
+/// Issue 6: a step the integrator cannot complete is fmi2Discard;
+/// fmi2GetRealStatus(fmi2LastSuccessfulTime) says where it stopped, the
+/// state there is readable and can be saved; the instance can be reset.
+/// A torque of 1e300 N m (finite, so accepted as an input) overflows the
+/// state in the first substep. Needs the real Slave (the placeholder never
+/// fails a step).
+#[test]
+fn discarded_step_reports_the_last_successful_time() {
+    if placeholder_slave() {
+        eprintln!("NOTE: placeholder Slave never discards a step: test skipped");
+        return;
+    }
+    let i = Instance::fast(api(), "discard");
+    i.init(None);
+    for n in 0..3 {
+        assert_eq!(i.step(f64::from(n) * H, H), OK);
+    }
+    let t = 3.0 * H;
+    assert_eq!(i.set_real("T1", 1e300), OK);
+    assert_eq!(i.step(t, H), DISCARD, "{}", i.env.last());
+    let line = i.env.messages().last().cloned().unwrap();
+    assert_eq!(line.category, "logStatusDiscard");
+    let last = i.last_successful_time().unwrap();
+    assert!(
+        last >= t - 1e-12 && last < t + H,
+        "last successful time {last}"
+    );
+    assert!(
+        i.real("dte").is_finite(),
+        "the state at the last successful time is readable"
+    );
+    let mut s = i.get_state();
+    let mut b = 0;
+    assert_eq!(
+        unsafe { (i.api.fmi2GetBooleanStatus)(i.c, TERMINATED, &mut b) },
+        OK
+    );
+    assert_eq!(b, 1, "the slave cannot continue from a failed step");
+    assert_eq!(i.step(last, H), ERROR, "no step from StepFailed");
+    assert!(i.env.last().contains("was StepFailed"));
+    assert_eq!(i.free_state(&mut s), OK);
+    assert_eq!(i.terminate(), OK);
+    assert_eq!(i.reset(), OK);
+}
