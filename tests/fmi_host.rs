@@ -652,10 +652,11 @@ fn free_null_twice_and_after_free() {
         assert_eq!((a.fmi2Reset)(c), ERROR, "a freed instance is refused");
         assert_eq!((a.fmi2DoStep)(c, 0.0, H, 0), ERROR);
     }
+    // A third free, by Drop: also ignored.
+    drop(i);
     // The state died with its instance: a new instance refuses it.
     let j = Instance::fast(a, "other");
     assert_eq!(j.set_state(s), ERROR);
-    std::mem::forget(i); // already freed above; Drop would free a third time (also harmless)
 }
 
 /// Several instances in one process on several threads give the same
