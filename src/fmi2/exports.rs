@@ -27,8 +27,6 @@ use fmi2Status::*;
 use std::ffi::{CStr, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
-type Body<'a> = Box<dyn FnOnce(&mut Instance) -> Result<fmi2Status, String> + 'a>;
-
 /// Text of a panic payload.
 fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
     if let Some(s) = payload.downcast_ref::<&str>() {
@@ -54,7 +52,11 @@ fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
 }
 
 /// Steps 1 to 3 and 5 of the module doc for function `f`.
-fn run(c: fmi2Component, f: Function, body: Body) -> fmi2Status {
+fn run(
+    c: fmi2Component,
+    f: Function,
+    body: impl FnOnce(&mut Instance) -> Result<fmi2Status, String>,
+) -> fmi2Status {
     let Some(inst) = instance(c) else {
         // No logger can be reached without a valid instance.
         return fmi2Error;
@@ -139,11 +141,9 @@ fn non_null<T>(p: *const T, f: Function, what: &str) -> Result<(), String> {
 }
 
 fn unsupported(c: fmi2Component, f: Function, why: &str) -> fmi2Status {
-    run(
-        c,
-        f,
-        Box::new(move |_| Err(format!("{}: not supported: {why}", f.name()))),
-    )
+    run(c, f, move |_| {
+        Err(format!("{}: not supported: {why}", f.name()))
+    })
 }
 
 // ------------------------------------------------------------- inquiry
@@ -166,22 +166,18 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     categories: *const fmi2String,
 ) -> fmi2Status {
     const F: Function = Function::SetDebugLogging;
-    run(
-        c,
-        F,
-        Box::new(move |inst| {
-            // SAFETY: the host passes nCategories strings.
-            let ptrs = unsafe { slice(categories, nCategories, F, "categories") }?;
-            let mut names = Vec::with_capacity(ptrs.len());
-            for &p in ptrs {
-                // SAFETY: each entry is a NUL-terminated string.
-                names.push(unsafe { text(p, F.name(), "a category") }?);
-            }
-            inst.logger
-                .set_debug_logging(loggingOn != FMI2_FALSE, &names)?;
-            Ok(fmi2OK)
-        }),
-    )
+    run(c, F, move |inst| {
+        // SAFETY: the host passes nCategories strings.
+        let ptrs = unsafe { slice(categories, nCategories, F, "categories") }?;
+        let mut names = Vec::with_capacity(ptrs.len());
+        for &p in ptrs {
+            // SAFETY: each entry is a NUL-terminated string.
+            names.push(unsafe { text(p, F.name(), "a category") }?);
+        }
+        inst.logger
+            .set_debug_logging(loggingOn != FMI2_FALSE, &names)?;
+        Ok(fmi2OK)
+    })
 }
 
 // -------------------------------------------------- creation and destruction
@@ -288,51 +284,39 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stopTime: fmi2Real,
 ) -> fmi2Status {
     let _ = (toleranceDefined, tolerance); // the integrator has its own error control
-    run(
-        c,
-        Function::SetupExperiment,
-        Box::new(move |inst| {
-            inst.setup_experiment(
-                startTime,
-                (stopTimeDefined != FMI2_FALSE).then_some(stopTime),
-            )
-        }),
-    )
+    run(c, Function::SetupExperiment, move |inst| {
+        inst.setup_experiment(
+            startTime,
+            (stopTimeDefined != FMI2_FALSE).then_some(stopTime),
+        )
+    })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    run(
-        c,
-        Function::EnterInitializationMode,
-        Box::new(|inst| inst.enter_initialization_mode()),
-    )
+    run(c, Function::EnterInitializationMode, |inst| {
+        inst.enter_initialization_mode()
+    })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    run(
-        c,
-        Function::ExitInitializationMode,
-        Box::new(|inst| inst.exit_initialization_mode()),
-    )
+    run(c, Function::ExitInitializationMode, |inst| {
+        inst.exit_initialization_mode()
+    })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    run(c, Function::Terminate, Box::new(|inst| inst.terminate()))
+    run(c, Function::Terminate, |inst| inst.terminate())
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    run(
-        c,
-        Function::Reset,
-        Box::new(|inst| {
-            inst.reset();
-            Ok(fmi2OK)
-        }),
-    )
+    run(c, Function::Reset, |inst| {
+        inst.reset();
+        Ok(fmi2OK)
+    })
 }
 
 // ------------------------------------------------------------- get and set
@@ -345,16 +329,11 @@ pub unsafe extern "C" fn fmi2GetReal(
     value: *mut fmi2Real,
 ) -> fmi2Status {
     const F: Function = Function::GetReal;
-    run(
-        c,
-        F,
-        Box::new(move |inst| {
-            // SAFETY: the host passes nvr elements in each array.
-            let (vrs, out) =
-                unsafe { (slice(vr, nvr, F, "vr")?, slice_mut(value, nvr, F, "value")?) };
-            inst.get_real(vrs, out)
-        }),
-    )
+    run(c, F, move |inst| {
+        // SAFETY: the host passes nvr elements in each array.
+        let (vrs, out) = unsafe { (slice(vr, nvr, F, "vr")?, slice_mut(value, nvr, F, "value")?) };
+        inst.get_real(vrs, out)
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -365,16 +344,11 @@ pub unsafe extern "C" fn fmi2GetInteger(
     value: *mut fmi2Integer,
 ) -> fmi2Status {
     const F: Function = Function::GetInteger;
-    run(
-        c,
-        F,
-        Box::new(move |inst| {
-            // SAFETY: the host passes nvr elements in each array.
-            let (vrs, out) =
-                unsafe { (slice(vr, nvr, F, "vr")?, slice_mut(value, nvr, F, "value")?) };
-            inst.get_integer(vrs, out)
-        }),
-    )
+    run(c, F, move |inst| {
+        // SAFETY: the host passes nvr elements in each array.
+        let (vrs, out) = unsafe { (slice(vr, nvr, F, "vr")?, slice_mut(value, nvr, F, "value")?) };
+        inst.get_integer(vrs, out)
+    })
 }
 
 /// gearpair has no Boolean variables: any value reference is unknown.
@@ -386,16 +360,12 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
     const F: Function = Function::GetBoolean;
-    run(
-        c,
-        F,
-        Box::new(move |_| {
-            // SAFETY: the host passes nvr elements in each array.
-            let vrs = unsafe { slice(vr, nvr, F, "vr")? };
-            unsafe { slice_mut(value, nvr, F, "value")? };
-            no_variables_of_type(F, vrs, "Boolean")
-        }),
-    )
+    run(c, F, move |_| {
+        // SAFETY: the host passes nvr elements in each array.
+        let vrs = unsafe { slice(vr, nvr, F, "vr")? };
+        unsafe { slice_mut(value, nvr, F, "value")? };
+        no_variables_of_type(F, vrs, "Boolean")
+    })
 }
 
 /// gearpair has no String variables: any value reference is unknown.
@@ -407,16 +377,12 @@ pub unsafe extern "C" fn fmi2GetString(
     value: *mut fmi2String,
 ) -> fmi2Status {
     const F: Function = Function::GetString;
-    run(
-        c,
-        F,
-        Box::new(move |_| {
-            // SAFETY: the host passes nvr elements in each array.
-            let vrs = unsafe { slice(vr, nvr, F, "vr")? };
-            unsafe { slice_mut(value, nvr, F, "value")? };
-            no_variables_of_type(F, vrs, "String")
-        }),
-    )
+    run(c, F, move |_| {
+        // SAFETY: the host passes nvr elements in each array.
+        let vrs = unsafe { slice(vr, nvr, F, "vr")? };
+        unsafe { slice_mut(value, nvr, F, "value")? };
+        no_variables_of_type(F, vrs, "String")
+    })
 }
 
 fn no_variables_of_type(f: Function, vrs: &[u32], kind: &str) -> Result<fmi2Status, String> {
@@ -437,16 +403,11 @@ pub unsafe extern "C" fn fmi2SetReal(
     value: *const fmi2Real,
 ) -> fmi2Status {
     const F: Function = Function::SetReal;
-    run(
-        c,
-        F,
-        Box::new(move |inst| {
-            // SAFETY: the host passes nvr elements in each array.
-            let (vrs, values) =
-                unsafe { (slice(vr, nvr, F, "vr")?, slice(value, nvr, F, "value")?) };
-            inst.set_real(vrs, values)
-        }),
-    )
+    run(c, F, move |inst| {
+        // SAFETY: the host passes nvr elements in each array.
+        let (vrs, values) = unsafe { (slice(vr, nvr, F, "vr")?, slice(value, nvr, F, "value")?) };
+        inst.set_real(vrs, values)
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -457,16 +418,11 @@ pub unsafe extern "C" fn fmi2SetInteger(
     value: *const fmi2Integer,
 ) -> fmi2Status {
     const F: Function = Function::SetInteger;
-    run(
-        c,
-        F,
-        Box::new(move |inst| {
-            // SAFETY: the host passes nvr elements in each array.
-            let (vrs, values) =
-                unsafe { (slice(vr, nvr, F, "vr")?, slice(value, nvr, F, "value")?) };
-            inst.set_integer(vrs, values)
-        }),
-    )
+    run(c, F, move |inst| {
+        // SAFETY: the host passes nvr elements in each array.
+        let (vrs, values) = unsafe { (slice(vr, nvr, F, "vr")?, slice(value, nvr, F, "value")?) };
+        inst.set_integer(vrs, values)
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -477,16 +433,12 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     value: *const fmi2Boolean,
 ) -> fmi2Status {
     const F: Function = Function::SetBoolean;
-    run(
-        c,
-        F,
-        Box::new(move |_| {
-            // SAFETY: the host passes nvr elements in each array.
-            let vrs = unsafe { slice(vr, nvr, F, "vr")? };
-            unsafe { slice(value, nvr, F, "value")? };
-            no_variables_of_type(F, vrs, "Boolean")
-        }),
-    )
+    run(c, F, move |_| {
+        // SAFETY: the host passes nvr elements in each array.
+        let vrs = unsafe { slice(vr, nvr, F, "vr")? };
+        unsafe { slice(value, nvr, F, "value")? };
+        no_variables_of_type(F, vrs, "Boolean")
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -497,16 +449,12 @@ pub unsafe extern "C" fn fmi2SetString(
     value: *const fmi2String,
 ) -> fmi2Status {
     const F: Function = Function::SetString;
-    run(
-        c,
-        F,
-        Box::new(move |_| {
-            // SAFETY: the host passes nvr elements in each array.
-            let vrs = unsafe { slice(vr, nvr, F, "vr")? };
-            unsafe { slice(value, nvr, F, "value")? };
-            no_variables_of_type(F, vrs, "String")
-        }),
-    )
+    run(c, F, move |_| {
+        // SAFETY: the host passes nvr elements in each array.
+        let vrs = unsafe { slice(vr, nvr, F, "vr")? };
+        unsafe { slice(value, nvr, F, "value")? };
+        no_variables_of_type(F, vrs, "String")
+    })
 }
 
 // ------------------------------------------------------------- FMU state
@@ -550,38 +498,30 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     const F: Function = Function::GetFMUstate;
-    run(
-        c,
-        F,
-        Box::new(move |inst| {
-            non_null(FMUstate, F, "FMUstate")?;
-            // SAFETY: checked non-NULL.
-            unsafe { store_state(FMUstate, inst.s.clone(), c as usize) };
-            inst.log(
-                Category::Events,
-                &format!("{}: state saved at t = {} s", F.name(), inst.time()),
-            );
-            Ok(fmi2OK)
-        }),
-    )
+    run(c, F, move |inst| {
+        non_null(FMUstate, F, "FMUstate")?;
+        // SAFETY: checked non-NULL.
+        unsafe { store_state(FMUstate, inst.s.clone(), c as usize) };
+        inst.log(
+            Category::Events,
+            &format!("{}: state saved at t = {} s", F.name(), inst.time()),
+        );
+        Ok(fmi2OK)
+    })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
     const F: Function = Function::SetFMUstate;
-    run(
-        c,
-        F,
-        Box::new(move |inst| {
-            let snap = snapshot(FMUstate, F)?;
-            inst.s = snap.clone();
-            inst.log(
-                Category::Events,
-                &format!("{}: state restored at t = {} s", F.name(), inst.time()),
-            );
-            Ok(fmi2OK)
-        }),
-    )
+    run(c, F, move |inst| {
+        let snap = snapshot(FMUstate, F)?;
+        inst.s = snap.clone();
+        inst.log(
+            Category::Events,
+            &format!("{}: state restored at t = {} s", F.name(), inst.time()),
+        );
+        Ok(fmi2OK)
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -590,25 +530,21 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     const F: Function = Function::FreeFMUstate;
-    run(
-        c,
-        F,
-        Box::new(move |_| {
-            non_null(FMUstate, F, "FMUstate")?;
-            // SAFETY: checked non-NULL.
-            let p = unsafe { *FMUstate };
-            if p.is_null() {
-                return Ok(fmi2OK);
-            }
-            snapshot(p, F)?;
-            handles::remove(p as usize);
-            // SAFETY: it was a live registered snapshot, now unregistered.
-            drop(unsafe { Box::from_raw(p as *mut Snapshot) });
-            // SAFETY: checked non-NULL.
-            unsafe { *FMUstate = std::ptr::null_mut() };
-            Ok(fmi2OK)
-        }),
-    )
+    run(c, F, move |_| {
+        non_null(FMUstate, F, "FMUstate")?;
+        // SAFETY: checked non-NULL.
+        let p = unsafe { *FMUstate };
+        if p.is_null() {
+            return Ok(fmi2OK);
+        }
+        snapshot(p, F)?;
+        handles::remove(p as usize);
+        // SAFETY: it was a live registered snapshot, now unregistered.
+        drop(unsafe { Box::from_raw(p as *mut Snapshot) });
+        // SAFETY: checked non-NULL.
+        unsafe { *FMUstate = std::ptr::null_mut() };
+        Ok(fmi2OK)
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -618,18 +554,14 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     size: *mut usize,
 ) -> fmi2Status {
     const F: Function = Function::SerializedFMUstateSize;
-    run(
-        c,
-        F,
-        Box::new(move |_| {
-            non_null(size, F, "size")?;
-            let bytes = serialize::serialize(snapshot(FMUstate, F)?)
-                .map_err(|e| format!("{}: {e}", F.name()))?;
-            // SAFETY: checked non-NULL.
-            unsafe { *size = bytes.len() };
-            Ok(fmi2OK)
-        }),
-    )
+    run(c, F, move |_| {
+        non_null(size, F, "size")?;
+        let bytes = serialize::serialize(snapshot(FMUstate, F)?)
+            .map_err(|e| format!("{}: {e}", F.name()))?;
+        // SAFETY: checked non-NULL.
+        unsafe { *size = bytes.len() };
+        Ok(fmi2OK)
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -640,27 +572,23 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     size: usize,
 ) -> fmi2Status {
     const F: Function = Function::SerializeFMUstate;
-    run(
-        c,
-        F,
-        Box::new(move |_| {
-            non_null(serializedState, F, "serializedState")?;
-            let bytes = serialize::serialize(snapshot(FMUstate, F)?)
-                .map_err(|e| format!("{}: {e}", F.name()))?;
-            if size < bytes.len() {
-                return Err(format!(
-                    "{}: the buffer has {size} bytes, the state needs {} (see fmi2SerializedFMUstateSize)",
-                    F.name(),
-                    bytes.len()
-                ));
-            }
-            // SAFETY: the host's buffer has `size` >= bytes.len() bytes.
-            let out =
-                unsafe { std::slice::from_raw_parts_mut(serializedState as *mut u8, bytes.len()) };
-            out.copy_from_slice(&bytes);
-            Ok(fmi2OK)
-        }),
-    )
+    run(c, F, move |_| {
+        non_null(serializedState, F, "serializedState")?;
+        let bytes = serialize::serialize(snapshot(FMUstate, F)?)
+            .map_err(|e| format!("{}: {e}", F.name()))?;
+        if size < bytes.len() {
+            return Err(format!(
+                "{}: the buffer has {size} bytes, the state needs {} (see fmi2SerializedFMUstateSize)",
+                F.name(),
+                bytes.len()
+            ));
+        }
+        // SAFETY: the host's buffer has `size` >= bytes.len() bytes.
+        let out =
+            unsafe { std::slice::from_raw_parts_mut(serializedState as *mut u8, bytes.len()) };
+        out.copy_from_slice(&bytes);
+        Ok(fmi2OK)
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -671,20 +599,16 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     const F: Function = Function::DeSerializeFMUstate;
-    run(
-        c,
-        F,
-        Box::new(move |_| {
-            non_null(FMUstate, F, "FMUstate")?;
-            non_null(serializedState, F, "serializedState")?;
-            // SAFETY: the host's buffer has `size` bytes.
-            let bytes = unsafe { std::slice::from_raw_parts(serializedState as *const u8, size) };
-            let snap = serialize::deserialize(bytes).map_err(|e| format!("{}: {e}", F.name()))?;
-            // SAFETY: checked non-NULL.
-            unsafe { store_state(FMUstate, snap, c as usize) };
-            Ok(fmi2OK)
-        }),
-    )
+    run(c, F, move |_| {
+        non_null(FMUstate, F, "FMUstate")?;
+        non_null(serializedState, F, "serializedState")?;
+        // SAFETY: the host's buffer has `size` bytes.
+        let bytes = unsafe { std::slice::from_raw_parts(serializedState as *const u8, size) };
+        let snap = serialize::deserialize(bytes).map_err(|e| format!("{}: {e}", F.name()))?;
+        // SAFETY: checked non-NULL.
+        unsafe { store_state(FMUstate, snap, c as usize) };
+        Ok(fmi2OK)
+    })
 }
 
 // ------------------------------------------------------------- unsupported
@@ -754,11 +678,9 @@ pub unsafe extern "C" fn fmi2DoStep(
     noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     let _ = noSetFMUStatePriorToCurrentPoint; // states are full copies either way
-    run(
-        c,
-        Function::DoStep,
-        Box::new(move |inst| inst.do_step(currentCommunicationPoint, communicationStepSize)),
-    )
+    run(c, Function::DoStep, move |inst| {
+        inst.do_step(currentCommunicationPoint, communicationStepSize)
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -806,14 +728,10 @@ pub unsafe extern "C" fn fmi2GetStatus(
     value: *mut fmi2Status,
 ) -> fmi2Status {
     const F: Function = Function::GetStatus;
-    run(
-        c,
-        F,
-        Box::new(move |inst| {
-            non_null(value, F, "value")?;
-            cannot_answer(inst, F, s)
-        }),
-    )
+    run(c, F, move |inst| {
+        non_null(value, F, "value")?;
+        cannot_answer(inst, F, s)
+    })
 }
 
 /// fmi2LastSuccessfulTime: the time up to which the last step succeeded
@@ -825,19 +743,15 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     value: *mut fmi2Real,
 ) -> fmi2Status {
     const F: Function = Function::GetRealStatus;
-    run(
-        c,
-        F,
-        Box::new(move |inst| {
-            non_null(value, F, "value")?;
-            if s != FMI2_LAST_SUCCESSFUL_TIME {
-                return cannot_answer(inst, F, s);
-            }
-            // SAFETY: checked non-NULL.
-            unsafe { *value = inst.last_successful_time() };
-            Ok(fmi2OK)
-        }),
-    )
+    run(c, F, move |inst| {
+        non_null(value, F, "value")?;
+        if s != FMI2_LAST_SUCCESSFUL_TIME {
+            return cannot_answer(inst, F, s);
+        }
+        // SAFETY: checked non-NULL.
+        unsafe { *value = inst.last_successful_time() };
+        Ok(fmi2OK)
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -847,14 +761,10 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     value: *mut fmi2Integer,
 ) -> fmi2Status {
     const F: Function = Function::GetIntegerStatus;
-    run(
-        c,
-        F,
-        Box::new(move |inst| {
-            non_null(value, F, "value")?;
-            cannot_answer(inst, F, s)
-        }),
-    )
+    run(c, F, move |inst| {
+        non_null(value, F, "value")?;
+        cannot_answer(inst, F, s)
+    })
 }
 
 /// fmi2Terminated: true after a discarded step (the slave cannot continue
@@ -866,20 +776,16 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
     const F: Function = Function::GetBooleanStatus;
-    run(
-        c,
-        F,
-        Box::new(move |inst| {
-            non_null(value, F, "value")?;
-            if s != FMI2_TERMINATED {
-                return cannot_answer(inst, F, s);
-            }
-            let terminated = inst.state() == ModelState::StepFailed;
-            // SAFETY: checked non-NULL.
-            unsafe { *value = if terminated { FMI2_TRUE } else { FMI2_FALSE } };
-            Ok(fmi2OK)
-        }),
-    )
+    run(c, F, move |inst| {
+        non_null(value, F, "value")?;
+        if s != FMI2_TERMINATED {
+            return cannot_answer(inst, F, s);
+        }
+        let terminated = inst.state() == ModelState::StepFailed;
+        // SAFETY: checked non-NULL.
+        unsafe { *value = if terminated { FMI2_TRUE } else { FMI2_FALSE } };
+        Ok(fmi2OK)
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -889,14 +795,10 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     value: *mut fmi2String,
 ) -> fmi2Status {
     const F: Function = Function::GetStringStatus;
-    run(
-        c,
-        F,
-        Box::new(move |inst| {
-            non_null(value, F, "value")?;
-            cannot_answer(inst, F, s)
-        }),
-    )
+    run(c, F, move |inst| {
+        non_null(value, F, "value")?;
+        cannot_answer(inst, F, s)
+    })
 }
 
 #[cfg(test)]
@@ -913,10 +815,10 @@ mod tests {
         ));
         let c = Box::into_raw(inst) as fmi2Component;
         handles::insert(c as usize, Handle::Instance);
-        let status = run(c, Function::DoStep, Box::new(|_| panic!("injected")));
+        let status = run(c, Function::DoStep, |_| panic!("injected"));
         // The state was Instantiated, so the table refuses DoStep first:
         assert_eq!(status, fmi2Error);
-        let status = run(c, Function::Reset, Box::new(|_| panic!("injected")));
+        let status = run(c, Function::Reset, |_| panic!("injected"));
         assert_eq!(status, fmi2Fatal);
         assert_eq!(instance(c).unwrap().state(), ModelState::Fatal);
         // SAFETY: c is a live instance.
