@@ -177,3 +177,23 @@ def test_errors_are_logged_and_leave_the_instance_usable(model_description, unzi
     assert "does not match" in rec.messages[-1][2]
     s.doStep(currentCommunicationPoint=0.0, communicationStepSize=STEP)
     s.freeInstance()
+
+
+def test_display_units_convert_start_values(fmu_path):
+    """UnitDefinitions: fmpy converts a start value given in a display unit
+    with factor and offset (display = factor * SI + offset): 3000 rpm =
+    3000 pi / 30 rad/s exactly as the definition of rpm; the mean speed of
+    a balanced pair stays there (1%, as in the baseline test)."""
+    result = simulate_fmu(fmu_path, start_values={"nominalSpeed": (3000.0, "rpm")}, stop_time=2e-3,
+                          output=["omega1"])
+    assert np.mean(result["omega1"]) == pytest.approx(3000.0 * math.pi / 30.0, rel=1e-2)
+
+
+def test_oil_temperature_in_degc(model_description, unzipdir, vrs):
+    """degC: offset -273.15 (ITS-90), so 75 degC is 348.15 K."""
+    from fmpy.simulation import apply_start_values
+
+    s = slave(model_description, unzipdir, "degc")
+    apply_start_values(s, model_description, {"oilTemperature": (75.0, "degC")})
+    assert s.getReal([vrs["oilTemperature"]])[0] == pytest.approx(348.15, abs=1e-9)
+    s.freeInstance()
