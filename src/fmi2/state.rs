@@ -6,6 +6,13 @@
 //! master to slave, Co-Simulation). `check` is the one place where a call is
 //! tested against it; its message reads
 //! "fmi2DoStep: expected state StepComplete, was Instantiated".
+//!
+//! Deliberate leniencies (shared/notes/fmi2-checklist.md sec. 5): get
+//! functions and FMU-state functions are also allowed in Instantiated
+//! (parameters and inputs are known there; calculated values then give an
+//! error of their own), and fmi2FreeInstance in Fatal, so a host can still
+//! release an instance whose computation panicked. A call refused by the
+//! table never changes the state.
 
 /// The states of a Co-Simulation slave (FMI 2.0.4 fig. 9).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -189,7 +196,7 @@ impl Function {
             Function::SetupExperiment => Instantiated as u32,
             Function::EnterInitializationMode => Instantiated as u32,
             Function::ExitInitializationMode => InitializationMode as u32,
-            Function::Terminate => any(&[StepComplete, StepFailed, StepCanceled, Error]),
+            Function::Terminate => any(&[StepComplete, StepFailed, StepCanceled]),
             Function::Reset => ALIVE,
             Function::GetReal
             | Function::GetInteger
@@ -289,5 +296,57 @@ mod tests {
             assert!(check(f, Fatal).is_err(), "{f:?}");
         }
         assert!(check(Function::FreeInstance, Fatal).is_ok());
+    }
+}
+
+/// The table as markdown (one row per function, one column per state), for
+/// the documentation.
+pub fn markdown() -> String {
+    use Function::*;
+    let functions = [
+        SetDebugLogging,
+        FreeInstance,
+        SetupExperiment,
+        EnterInitializationMode,
+        ExitInitializationMode,
+        Terminate,
+        Reset,
+        GetReal,
+        SetReal,
+        GetFMUstate,
+        DoStep,
+        CancelStep,
+        GetStatus,
+    ];
+    let states = &ModelState::ALL[1..];
+    let mut s = String::from("| function |");
+    for st in states {
+        s.push_str(&format!(" {} |", st.name()));
+    }
+    s.push_str("\n|---|");
+    s.push_str(&"---|".repeat(states.len()));
+    s.push('\n');
+    for f in functions {
+        s.push_str(&format!("| {} |", f.name()));
+        for st in states {
+            s.push_str(if f.mask() & st.bit() != 0 {
+                " x |"
+            } else {
+                "   |"
+            });
+        }
+        s.push('\n');
+    }
+    s
+}
+
+#[cfg(test)]
+mod print {
+    /// `cargo test --lib fmi2::state::print -- --nocapture` shows the table.
+    #[test]
+    fn show_table() {
+        let t = super::markdown();
+        assert!(t.contains("| fmi2DoStep |"));
+        println!("{t}");
     }
 }
