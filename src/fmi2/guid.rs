@@ -71,6 +71,19 @@ mod tests {
         assert_eq!(fnv1a_128(b"a"), 0xd228cb696f1a8caf78912b704e4a8964);
     }
 
+    /// A renamed variable or a changed unit changes the hash the GUID is.
+    #[test]
+    fn interface_changes_change_the_hash() {
+        let sig = interface_signature();
+        let base = fnv1a_128(sig.as_bytes());
+        assert_ne!(base, fnv1a_128(sig.replacen(" T1 ", " T1x ", 1).as_bytes()));
+        assert_ne!(
+            base,
+            fnv1a_128(sig.replacen(" N.m\n", " N\n", 1).as_bytes())
+        );
+        assert!(guid().contains(&format!("{base:032x}")[0..8]));
+    }
+
     #[test]
     fn guid_has_uuid_shape_and_is_stable() {
         let g = guid();
