@@ -729,3 +729,21 @@ fn discarded_step_reports_the_last_successful_time() {
     assert_eq!(i.terminate(), OK);
     assert_eq!(i.reset(), OK);
 }
+
+/// FMI 2.0.4 sec. 4.2.1: the first communication point is the startTime of
+/// fmi2SetupExperiment; a start time that is not finite, or a stop time
+/// before it, is refused.
+#[test]
+fn start_time_of_setup_experiment_is_the_first_communication_point() {
+    let i = Instance::fast(api(), "start");
+    assert_eq!(i.setup(f64::NAN, None), ERROR);
+    assert_eq!(i.setup(2.0, Some(1.0)), ERROR);
+    assert!(i.env.last().contains("stopTime"), "{}", i.env.last());
+    assert_eq!(i.setup(1.5, None), OK);
+    assert_eq!(i.enter(), OK);
+    assert_eq!(i.exit(), OK);
+    assert_eq!(i.step(0.0, H), ERROR);
+    assert_eq!(i.step(1.5, H), OK, "{}", i.env.last());
+    let last = i.last_successful_time().unwrap();
+    assert!((last - (1.5 + H)).abs() < 1e-12, "{last}"); // 1.5 + H up to round-off
+}
