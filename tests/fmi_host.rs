@@ -747,3 +747,25 @@ fn start_time_of_setup_experiment_is_the_first_communication_point() {
     let last = i.last_successful_time().unwrap();
     assert!((last - (1.5 + H)).abs() < 1e-12, "{last}"); // 1.5 + H up to round-off
 }
+
+/// Issue 6: an input torque beyond the tooth strength is still stepped;
+/// the step returns fmi2Warning and logs a logStatusWarning line. 5000 N m
+/// on the 70.5 mm base radius is a mesh force of about 71 kN, far above
+/// the few 10 kN the teeth of the LK2011 pair carry (pitch Hertz pressure
+/// of several GPa). Needs the real Slave (the placeholder never warns).
+#[test]
+fn overload_is_stepped_with_a_warning() {
+    if placeholder_slave() {
+        eprintln!("NOTE: placeholder Slave never warns: test skipped");
+        return;
+    }
+    let i = Instance::fast(api(), "overload");
+    i.init(None);
+    assert_eq!(i.set_real("T1", 5000.0), OK);
+    assert_eq!(i.set_real("T2", 5000.0), OK);
+    assert_eq!(i.step(0.0, H), WARNING, "{}", i.env.last());
+    let line = i.env.messages().last().cloned().unwrap();
+    assert_eq!(line.category, "logStatusWarning");
+    assert_eq!(line.status, WARNING);
+    assert!(i.real("meshForce").is_finite());
+}
