@@ -769,3 +769,92 @@ fn overload_is_stepped_with_a_warning() {
     assert_eq!(line.status, WARNING);
     assert!(i.real("meshForce").is_finite());
 }
+
+/// Issue 6 "Bad parameters": each bad value gives fmi2Error from
+/// fmi2ExitInitializationMode (the call that can detect it, the ranges
+/// being checked by the core at construction) with a message naming the
+/// variable; the instance is reset, and a correct run follows. Returns the
+/// cases that were not rejected by name.
+fn bad_parameter_cases(reals: &[(&str, f64)], integers: &[(&str, i32)]) -> Vec<String> {
+    let a = api();
+    let mut failures = Vec::new();
+    let mut check = |name: &str, value: String, set: &dyn Fn(&Instance) -> Status| {
+        let i = Instance::fast(a, &format!("bad-{name}"));
+        assert_eq!(
+            set(&i),
+            OK,
+            "{name} = {value} is accepted by the set (ranges are checked at initialization)"
+        );
+        assert_eq!(i.setup(0.0, None), OK);
+        assert_eq!(i.enter(), OK);
+        let status = i.exit();
+        let msg = i.env.last();
+        if status != ERROR || !msg.contains(name) {
+            failures.push(format!("{name} = {value}: status {status}, log: {msg}"));
+        }
+        assert_eq!(i.reset(), OK);
+        assert_eq!(i.set_integer("dampingModel", 0), OK);
+        i.init(None);
+        assert_eq!(i.step(0.0, H), OK, "after reset, {name}");
+    };
+    for &(name, x) in reals {
+        check(name, x.to_string(), &|i: &Instance| i.set_real(name, x));
+    }
+    for &(name, n) in integers {
+        check(name, n.to_string(), &|i: &Instance| i.set_integer(name, n));
+    }
+    failures
+}
+
+/// Geometry, inertias and material. Needs the real Slave (the placeholder
+/// validates nothing but finiteness).
+#[test]
+fn bad_parameter_matrix() {
+    if placeholder_slave() {
+        eprintln!("NOTE: placeholder Slave validates no ranges: test skipped");
+        return;
+    }
+    let reals: &[(&str, f64)] = &[
+        ("faceWidth", 0.0),         // zero dimension
+        ("faceWidth", -0.02),       // negative dimension
+        ("module", -3.0e-3),        // negative dimension
+        ("centerDistance", 0.10),   // impossible geometry: below r_b1 + r_b2
+        ("outsideDiameter1", 0.14), // impossible geometry: tip inside the root
+        ("J1", 0.0),                // zero inertia
+        ("J2", -1.0),               // negative inertia
+        ("youngsModulus", 0.0),     // zero modulus
+        ("poissonRatio", 0.6),      // beyond the thermodynamic limit 0.5
+    ];
+    let integers: &[(&str, i32)] = &[("z1", 0), ("z2", -5), ("z1", 3)];
+    let failures = bad_parameter_cases(reals, integers);
+    assert!(
+        failures.is_empty(),
+        "bad parameters not rejected by name:\n{}",
+        failures.join("\n")
+    );
+}
+
+/// Lubricant: viscosity and an oil temperature outside the ATF data
+/// (25..75 degC, MODEL.md sec. 7). Issue 6 asks for these; on the
+/// dynamics branch with dampingModel = 0 the lubricant is not validated
+/// yet, so this is ignored until the lubricant module lands.
+#[test]
+#[ignore = "pending lubricant validation at Slave::new (issues 4-6); run with --ignored"]
+fn bad_lubricant_parameter_matrix() {
+    if placeholder_slave() {
+        eprintln!("NOTE: placeholder Slave validates no ranges: test skipped");
+        return;
+    }
+    let reals: &[(&str, f64)] = &[
+        ("eta0", -0.01),           // negative viscosity
+        ("eta0", 0.0),             // zero viscosity
+        ("oilTemperature", 200.0), // -73 degC, outside the ATF data
+        ("oilTemperature", 500.0), // 227 degC, outside the ATF data
+    ];
+    let failures = bad_parameter_cases(reals, &[]);
+    assert!(
+        failures.is_empty(),
+        "bad parameters not rejected by name:\n{}",
+        failures.join("\n")
+    );
+}
