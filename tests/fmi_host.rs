@@ -775,11 +775,19 @@ fn overload_is_stepped_with_a_warning() {
 /// being checked by the core at construction) with a message naming the
 /// variable; the instance is reset, and a correct run follows. Returns the
 /// cases that were not rejected by name.
-fn bad_parameter_cases(reals: &[(&str, f64)], integers: &[(&str, i32)]) -> Vec<String> {
+/// A message naming a variable of `also` counts too (an inconsistency of
+/// two parameters may be reported under either name).
+fn bad_parameter_cases(
+    reals: &[(&str, f64)],
+    integers: &[(&str, i32)],
+    also: &[(&str, &str)],
+    damping_model: i32,
+) -> Vec<String> {
     let a = api();
     let mut failures = Vec::new();
     let mut check = |name: &str, value: String, set: &dyn Fn(&Instance) -> Status| {
-        let i = Instance::fast(a, &format!("bad-{name}"));
+        let i = Instance::new(a, &format!("bad-{name}"));
+        assert_eq!(i.set_integer("dampingModel", damping_model), OK);
         assert_eq!(
             set(&i),
             OK,
@@ -789,7 +797,11 @@ fn bad_parameter_cases(reals: &[(&str, f64)], integers: &[(&str, i32)]) -> Vec<S
         assert_eq!(i.enter(), OK);
         let status = i.exit();
         let msg = i.env.last();
-        if status != ERROR || !msg.contains(name) {
+        let named = msg.contains(name)
+            || also
+                .iter()
+                .any(|(n, other)| *n == name && msg.contains(other));
+        if status != ERROR || !named {
             failures.push(format!("{name} = {value}: status {status}, log: {msg}"));
         }
         assert_eq!(i.reset(), OK);
@@ -826,7 +838,9 @@ fn bad_parameter_matrix() {
         ("poissonRatio", 0.6),      // beyond the thermodynamic limit 0.5
     ];
     let integers: &[(&str, i32)] = &[("z1", 0), ("z2", -5), ("z1", 3)];
-    let failures = bad_parameter_cases(reals, integers);
+    // A tip circle inside the root circle is the pair (outside, root) diameter.
+    let also = [("outsideDiameter1", "rootDiameter1")];
+    let failures = bad_parameter_cases(reals, integers, &also, 0);
     assert!(
         failures.is_empty(),
         "bad parameters not rejected by name:\n{}",
@@ -835,11 +849,9 @@ fn bad_parameter_matrix() {
 }
 
 /// Lubricant: viscosity and an oil temperature outside the ATF data
-/// (25..75 degC, MODEL.md sec. 7). Issue 6 asks for these; on the
-/// dynamics branch with dampingModel = 0 the lubricant is not validated
-/// yet, so this is ignored until the lubricant module lands.
+/// (25..75 degC, MODEL.md sec. 7), with the default dampingModel = 2 (the
+/// EHL damping uses the lubricant; with dampingModel = 0 it is unused).
 #[test]
-#[ignore = "pending lubricant validation at Slave::new (issues 4-6); run with --ignored"]
 fn bad_lubricant_parameter_matrix() {
     if placeholder_slave() {
         eprintln!("NOTE: placeholder Slave validates no ranges: test skipped");
@@ -851,7 +863,7 @@ fn bad_lubricant_parameter_matrix() {
         ("oilTemperature", 200.0), // -73 degC, outside the ATF data
         ("oilTemperature", 500.0), // 227 degC, outside the ATF data
     ];
-    let failures = bad_parameter_cases(reals, &[]);
+    let failures = bad_parameter_cases(reals, &[], &[], 2);
     assert!(
         failures.is_empty(),
         "bad parameters not rejected by name:\n{}",
