@@ -11,6 +11,7 @@ usage: python examples/simulate_baseline.py [--fmu PATH] [--out-dir DIR]
 
 import argparse
 import math
+import os
 import pathlib
 import sys
 
@@ -21,7 +22,8 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--fmu", default=str(ROOT / "target" / "fmu" / "gearpair.fmu"))
+    target = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
+    p.add_argument("--fmu", default=str(target / "fmu" / "gearpair.fmu"))
     p.add_argument("--out-dir", default=str(ROOT / "out"))
     p.add_argument("--stop-time", type=float, default=0.05, help="[s], default 0.05 (about 83 mesh cycles)")
     p.add_argument("--output-interval", type=float, default=1e-5,

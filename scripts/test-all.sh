@@ -15,6 +15,8 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 export GEARPAIR_REQUIRE_FMI_HEADERS=1
 export CARGO_TERM_COLOR="${CARGO_TERM_COLOR:-never}"
+# Where packaging writes the FMU (it follows CARGO_TARGET_DIR); pytest reads GEARPAIR_FMU.
+export GEARPAIR_FMU="${CARGO_TARGET_DIR:-$root/target}/fmu/gearpair.fmu"
 
 names=()
 results=()
@@ -54,7 +56,7 @@ run_pytest() {
 stage "python venv" bash scripts/setup-venv.sh
 stage "cargo test" cargo test --workspace --release
 stage "gearpair.fmu" cargo run --release -p packaging
-stage "fmpy validate" .venv/bin/fmpy validate target/fmu/gearpair.fmu
+stage "fmpy validate" .venv/bin/fmpy validate "$GEARPAIR_FMU"
 stage "C harness" cargo test --release --test fmi_c_harness -- --nocapture
 stage "pytest" run_pytest
 stage "soak" cargo test --release --test fmi_soak -- --ignored --nocapture

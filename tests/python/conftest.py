@@ -1,7 +1,7 @@
 """Shared fixtures of the Python host tests: the packaged gearpair.fmu.
 
-The FMU is target/fmu/gearpair.fmu (scripts/test-all.sh builds it first), or
-the file named by GEARPAIR_FMU; if it is missing it is built here with
+The FMU is $CARGO_TARGET_DIR/fmu/gearpair.fmu (default target/; scripts/test-all.sh
+builds it first), or the file named by GEARPAIR_FMU; if it is missing it is built here with
 `cargo run --release -p packaging`.
 """
 
@@ -17,7 +17,8 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
 def fmu_file() -> pathlib.Path:
-    path = pathlib.Path(os.environ.get("GEARPAIR_FMU", ROOT / "target" / "fmu" / "gearpair.fmu"))
+    target = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
+    path = pathlib.Path(os.environ.get("GEARPAIR_FMU", target / "fmu" / "gearpair.fmu"))
     if not path.is_file():
         subprocess.run(["cargo", "run", "--release", "-p", "packaging"], cwd=ROOT, check=True)
     return path
