@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # README command 2: run every test of gearpair.
 #   1. the Python venv (.venv, pinned versions; created on first use)
-#   2. cargo test --workspace --release (unit, integration, dlopen host,
+#   2. cargo test --release -p gearpair (unit, integration, dlopen host,
 #      random call sequences, model description, C harness compiled
-#      against fmpy's official FMI headers)
+#      against fmpy's official FMI headers), then -p packaging. Per package,
+#      not --workspace: the library is then built with the same dependency
+#      features as the gearpair.so that packaging ships (`cargo build -p
+#      gearpair`); --workspace unifies features with packaging's zip tree.
 #   3. the FMU (cargo run --release -p packaging) and `fmpy validate`
 #   4. the C harness again, verbose
 #   5. pytest tests/python (fmpy and libcosimpy hosts)
@@ -54,7 +57,8 @@ run_pytest() {
 }
 
 stage "python venv" bash scripts/setup-venv.sh
-stage "cargo test" cargo test --workspace --release
+stage "cargo test" cargo test --release -p gearpair
+stage "cargo test packaging" cargo test --release -p packaging
 stage "gearpair.fmu" cargo run --release -p packaging
 stage "fmpy validate" .venv/bin/fmpy validate "$GEARPAIR_FMU"
 stage "C harness" cargo test --release --test fmi_c_harness -- --nocapture
@@ -64,7 +68,7 @@ stage "soak" cargo test --release --test fmi_soak -- --ignored --nocapture
 echo
 echo "=== test-all summary"
 for i in "${!names[@]}"; do
-  printf '  %-16s %-18s %5ss\n' "${names[$i]}" "${results[$i]}" "${times[$i]}"
+  printf '  %-20s %-18s %5ss\n' "${names[$i]}" "${results[$i]}" "${times[$i]}"
 done
 echo "  total ${SECONDS}s"
 echo "test-all: $(( ${#names[@]} - failed )) passed, $failed failed"
