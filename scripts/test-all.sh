@@ -57,8 +57,8 @@ run_pytest() {
 }
 
 stage "python venv" bash scripts/setup-venv.sh
-stage "cargo test" cargo test --release -p gearpair
-stage "cargo test packaging" cargo test --release -p packaging
+stage "cargo test" cargo test --release -p gearpair --no-fail-fast
+stage "cargo test packaging" cargo test --release -p packaging --no-fail-fast
 stage "gearpair.fmu" cargo run --release -p packaging
 stage "fmpy validate" .venv/bin/fmpy validate "$GEARPAIR_FMU"
 stage "C harness" cargo test --release --test fmi_c_harness -- --nocapture
