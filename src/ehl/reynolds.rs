@@ -62,10 +62,19 @@ const COMPLEMENTARITY_WEIGHT: f64 = 1.0e-3;
 const GMRES_RESTART: usize = 40;
 /// GMRES inner iterations allowed per Newton step.
 const GMRES_MAX_ITERATIONS: usize = 200;
+/// Forcing term of the inexact Newton method: GMRES stops at a relative residual
+/// GMRES_FORCING x ||D Phi|| (D the row scaling), clamped to the two limits below
+/// (Eisenstat and Walker, SIAM J. Sci. Comput. 17:16 (1996), choice "eta = c ||F||").
+const GMRES_FORCING: f64 = 0.1;
 /// Loosest GMRES relative tolerance (early Newton steps; Eisenstat-Walker style forcing).
 const GMRES_TOL_MAX: f64 = 1.0e-2;
 /// Tightest GMRES relative tolerance (final Newton steps).
 const GMRES_TOL_MIN: f64 = 1.0e-10;
+/// A transient step keeps the factorised preconditioner of an earlier Newton
+/// iteration while GMRES needs at most this many iterations with it ...
+const PRECONDITIONER_REUSE_KRYLOV: usize = 12;
+/// ... and for at most this many Newton iterations.
+const PRECONDITIONER_MAX_AGE: usize = 20;
 /// Backtracking halvings tried per Newton step.
 const MAX_BACKTRACKS: usize = 12;
 /// Armijo sufficient-decrease constant of the backtracking line search.
@@ -162,6 +171,7 @@ pub struct EhlSystem {
     active: Vec<bool>,
     fb_da: Vec<f64>,
     fb_db: Vec<f64>,
+    row_scale: Vec<f64>,
     l_stencil: Vec<[f64; 4]>,
     b_stencil: Vec<[f64; 4]>,
     s_scale: f64,
@@ -169,6 +179,8 @@ pub struct EhlSystem {
     pub squeeze: Option<Squeeze>,
     band: BandedLu,
     band_ok: bool,
+    preconditioner_age: usize,
+    last_krylov: usize,
     h0_column: Vec<f64>,
     h0_column_solved: Vec<f64>,
     load_row_dot_h0: f64,
@@ -216,6 +228,7 @@ impl EhlSystem {
             active: vec![false; n],
             fb_da: vec![0.0; n],
             fb_db: vec![1.0; n],
+            row_scale: vec![1.0; n],
             l_stencil: vec![[0.0; 4]; n],
             b_stencil: vec![[0.0; 4]; n],
             s_scale: 1.0,
@@ -223,6 +236,8 @@ impl EhlSystem {
             squeeze: None,
             band: BandedLu::new(n, m, m),
             band_ok: false,
+            preconditioner_age: 0,
+            last_krylov: 0,
             h0_column: vec![0.0; n],
             h0_column_solved: vec![0.0; n],
             load_row_dot_h0: 0.0,
@@ -385,6 +400,10 @@ impl EhlSystem {
             };
             self.fb_da[i] = da;
             self.fb_db[i] = db;
+            // Row scaling of the linear system (not of Phi): makes the dominant
+            // coefficient of each row O(1), so that the GMRES tolerance measures
+            // the physical (s0-scaled) Reynolds imbalance on pressurised nodes.
+            self.row_scale[i] = 1.0 / (da + COMPLEMENTARITY_WEIGHT * db);
             self.active[i] = db == 0.0;
             // Stencils (offsets -2, -1, 0, +1) of dF_i/dP and dF_i/dH.
             let qp2 = if i >= 2 { self.dq_dp[i - 2] } else { 0.0 };
@@ -445,8 +464,9 @@ impl EhlSystem {
                 self.h0_column[i] = 0.0;
                 continue;
             }
-            self.band.add(i, i, self.fb_da[i]);
-            let ss = s_scale * self.fb_db[i];
+            let d = self.row_scale[i];
+            self.band.add(i, i, d * self.fb_da[i]);
+            let ss = d * s_scale * self.fb_db[i];
             let l = self.l_stencil[i];
             let b = self.b_stencil[i];
             let mut col = 0.0;
@@ -505,11 +525,26 @@ impl EhlSystem {
                     krylov_iterations: krylov,
                 });
             }
-            self.build_preconditioner();
-            for k in 0..=n {
-                self.rhs[k] = -self.phi[k];
+            // Transient steps reuse the factorised preconditioner while GMRES stays fast.
+            let stale = self.squeeze.is_none()
+                || !self.band_ok
+                || self.last_krylov > PRECONDITIONER_REUSE_KRYLOV
+                || self.preconditioner_age >= PRECONDITIONER_MAX_AGE;
+            if stale {
+                self.build_preconditioner();
+                self.preconditioner_age = 0;
             }
-            let tol = (0.1 * merit).clamp(GMRES_TOL_MIN, GMRES_TOL_MAX);
+            self.preconditioner_age += 1;
+            for k in 0..=n {
+                self.rhs[k] = -self.phi[k]
+                    * if k > 0 && k < n - 1 {
+                        self.row_scale[k]
+                    } else {
+                        1.0
+                    };
+            }
+            let scaled_norm = self.rhs.iter().map(|v| v * v).sum::<f64>().sqrt();
+            let tol = (GMRES_FORCING * scaled_norm).clamp(GMRES_TOL_MIN, GMRES_TOL_MAX);
             let rhs = std::mem::take(&mut self.rhs);
             let mut step = std::mem::take(&mut self.step);
             let mut gmres = std::mem::replace(&mut self.gmres, Gmres::new(0, 0));
@@ -517,6 +552,7 @@ impl EhlSystem {
             self.gmres = gmres;
             self.rhs = rhs;
             krylov += stats.iterations;
+            self.last_krylov = stats.iterations;
             // Backtracking line search on ||Phi||, with projection on P >= 0.
             self.saved_p.copy_from_slice(&self.p);
             let saved_h0 = self.h0;
@@ -561,6 +597,16 @@ impl EhlSystem {
             }
             history[it % NONMONOTONE_MEMORY] = merit;
             history[it % NONMONOTONE_MEMORY] = merit;
+            if std::env::var("EHL_PROF").is_ok() {
+                eprintln!(
+                    "n {n} it {it} precond {:?} gmres {:?} ({} its) total {:?} alpha {}",
+                    t1,
+                    t2 - t1,
+                    stats.iterations,
+                    t0.elapsed(),
+                    if accepted { alpha } else { -best.1 }
+                );
+            }
             if std::env::var("EHL_DEBUG").is_ok() && it < 3 {
                 let mut idx: Vec<usize> = (0..n).collect();
                 idx.sort_by(|&a, &b| step[b].abs().total_cmp(&step[a].abs()));
@@ -584,16 +630,6 @@ impl EhlSystem {
                         self.grid.x[k], self.phi[k], self.p[k], self.h[k], self.eps[k], self.f[k]
                     );
                 }
-            }
-            if std::env::var("EHL_DEBUG").is_ok() {
-                eprintln!(
-                    "it {it} merit {merit:.3e} res {:.3e} alpha {} gmres {} rel {:.1e} nact {}",
-                    self.residual(),
-                    if accepted { alpha } else { -best.1 },
-                    stats.iterations,
-                    stats.relative_residual,
-                    self.active.iter().filter(|a| **a).count()
-                );
             }
             self.step = step;
         }
@@ -727,7 +763,8 @@ impl LinearOperator for EhlSystem {
                 y[i] = v[i];
                 continue;
             }
-            let (da, db) = (self.fb_da[i], self.fb_db[i]);
+            let d = self.row_scale[i];
+            let (da, db) = (d * self.fb_da[i], d * self.fb_db[i]);
             let l = &self.l_stencil[i];
             let b = &self.b_stencil[i];
             let mut acc = l[1] * v[i - 1] + l[2] * v[i] + l[3] * v[i + 1];

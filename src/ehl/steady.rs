@@ -17,7 +17,7 @@ pub const COARSEST_NODES: usize = 65;
 
 /// Residual and load tolerances of the intermediate (coarse) levels: they only
 /// provide a starting point, so a moderate accuracy suffices.
-const COARSE_TOLERANCE: f64 = 1.0e-4;
+const COARSE_TOLERANCE: f64 = 1.0e-3;
 
 /// Solves one steady line contact on the domain [inlet, outlet] x b (b the Hertz
 /// half-width of `conditions`) with `options.nodes` nodes.

@@ -17,6 +17,12 @@ use super::reynolds::{EhlSystem, NewtonStats, Scales, Squeeze};
 use super::{ContactConditions, EhlError, EhlOptions, EhlSolution, TimeScheme};
 use crate::lubricant::Lubricant;
 
+/// Default Courant number u_r dt/dx of a transient pass. At the example pitch
+/// point (N = 257, BDF2) C = 2 keeps the mean damping over the pass within 0.1%
+/// and the pressure-ripple peak after the LPSTC load jump within 3% of the
+/// C = 0.5 result (docs/ehl.md, time-step convergence table).
+pub const DEFAULT_COURANT: f64 = 2.0;
+
 /// Scalar results of one instant of a transient pass (SI, per unit face width).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StepSummary {
@@ -52,6 +58,9 @@ pub struct TransientSolver {
     scheme: TimeScheme,
     q_now: Vec<f64>,
     q_prev: Vec<f64>,
+    p_prev: Vec<f64>,
+    p_saved: Vec<f64>,
+    h0_prev: f64,
     dt_prev: Option<f64>,
     time: f64,
     conditions: ContactConditions,
@@ -77,6 +86,9 @@ impl TransientSolver {
         let q_now = system.q.clone();
         Ok(TransientSolver {
             q_prev: q_now.clone(),
+            p_prev: system.p.clone(),
+            p_saved: system.p.clone(),
+            h0_prev: system.h0,
             q_now,
             system,
             scheme: options.time_scheme,
@@ -85,6 +97,12 @@ impl TransientSolver {
             conditions: *first,
             stats,
         })
+    }
+
+    /// Default time step [s]: Courant number [`DEFAULT_COURANT`] in the rolling frame,
+    /// dt = C dx/u_r (see docs/ehl.md for the time-step convergence behind it).
+    pub fn default_time_step(&self) -> f64 {
+        DEFAULT_COURANT * self.courant_time_step()
     }
 
     /// Courant-1 time step in the rolling frame, dt = dx/u_r [s] (shared/notes/ehl-solvers.md
