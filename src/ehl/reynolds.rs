@@ -596,41 +596,6 @@ impl EhlSystem {
                 merit = self.evaluate();
             }
             history[it % NONMONOTONE_MEMORY] = merit;
-            history[it % NONMONOTONE_MEMORY] = merit;
-            if std::env::var("EHL_PROF").is_ok() {
-                eprintln!(
-                    "n {n} it {it} precond {:?} gmres {:?} ({} its) total {:?} alpha {}",
-                    t1,
-                    t2 - t1,
-                    stats.iterations,
-                    t0.elapsed(),
-                    if accepted { alpha } else { -best.1 }
-                );
-            }
-            if std::env::var("EHL_DEBUG").is_ok() && it < 3 {
-                let mut idx: Vec<usize> = (0..n).collect();
-                idx.sort_by(|&a, &b| step[b].abs().total_cmp(&step[a].abs()));
-                eprintln!("  dH0 {:.3e} H0 {:.3e}", step[n], self.h0);
-                for &k in idx.iter().take(4) {
-                    eprintln!(
-                        "   step node {k} X {:.3} dP {:.3e} P {:.3e} eps {:.2e} da {:.2} db {:.2}",
-                        self.grid.x[k],
-                        step[k],
-                        self.saved_p[k],
-                        self.eps[k],
-                        self.fb_da[k],
-                        self.fb_db[k]
-                    );
-                }
-                let mut idx: Vec<usize> = (0..n).collect();
-                idx.sort_by(|&a, &b| self.phi[b].abs().total_cmp(&self.phi[a].abs()));
-                for &k in idx.iter().take(6) {
-                    eprintln!(
-                        "   node {k} X {:.3} phi {:.3e} P {:.3e} H {:.3e} eps {:.2e} F {:.2e}",
-                        self.grid.x[k], self.phi[k], self.p[k], self.h[k], self.eps[k], self.f[k]
-                    );
-                }
-            }
             self.step = step;
         }
         Err(EhlError::NotConverged {
