@@ -260,6 +260,8 @@ impl Coefficients {
 #[derive(Clone, Debug, PartialEq)]
 struct CoefficientTable {
     phases: Vec<f64>,
+    /// 1/(phase[k+1] - phase[k]), 0 across a jump [1/m].
+    inverse_widths: Vec<f64>,
     values: Vec<[f64; N_COEF]>,
     /// For each of `buckets.len()` equal cells of the period: the last knot
     /// index at or before the cell start.
@@ -314,8 +316,19 @@ impl CoefficientTable {
             }
             buckets.push(k as u32);
         }
+        let inverse_widths = phases
+            .windows(2)
+            .map(|w| {
+                if w[1] > w[0] {
+                    1.0 / (w[1] - w[0])
+                } else {
+                    0.0
+                }
+            })
+            .collect();
         CoefficientTable {
             phases,
+            inverse_widths,
             values,
             buckets,
             bucket_density: n_buckets as f64 / period,
@@ -324,7 +337,7 @@ impl CoefficientTable {
 
     /// Linear interpolation at `phase` in [0, period) (no wrapping: the
     /// caller clamps into a segment). At a jump the right limit is taken.
-    #[inline]
+    #[inline(always)]
     fn eval(&self, phase: f64) -> Coefficients {
         let nb = self.buckets.len();
         let b = ((phase * self.bucket_density) as usize).min(nb - 1);
@@ -333,12 +346,8 @@ impl CoefficientTable {
         while k < last && self.phases[k + 1] <= phase {
             k += 1;
         }
-        let (s0, s1) = (self.phases[k], self.phases[k + 1]);
-        let f = if s1 > s0 {
-            ((phase - s0) / (s1 - s0)).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
+        // phases[k] <= phase < phases[k + 1] (or a zero-width jump): f in [0, 1).
+        let f = (phase - self.phases[k]) * self.inverse_widths[k];
         let (a, c) = (&self.values[k], &self.values[k + 1]);
         let mut out = [0.0; N_COEF];
         for i in 0..N_COEF {
@@ -369,10 +378,12 @@ pub struct Dynamics {
     zeta_constant: f64,
     /// c = 2 zeta sqrt(k_m m_e) for ConstantZeta [N s/m].
     constant_damping: f64,
-    /// Largest stiffness over the cycle [N/m].
-    max_stiffness: f64,
+    /// 2 pi sqrt(m_e / k_max) with the largest stiffness k_max of the cycle [s].
+    shortest_natural_period: f64,
     /// Segment boundaries in phase: 0 = b_0 < b_1 < ... < b_n = p_b.
     boundaries: Vec<f64>,
+    /// Per segment: (lower bound, next_down(upper bound)) [m].
+    clamp_bounds: Vec<(f64, f64)>,
     coefficients: CoefficientTable,
     /// 1/J1, 1/J2 [1/(kg m^2)], 1/r2 [1/m].
     inv_j1: f64,
@@ -463,7 +474,15 @@ impl Dynamics {
         let pitch_radii = (r1 * phi.tan(), r2 * phi.tan());
         let coefficients =
             CoefficientTable::new(&mesh, params.damping_model, tan2_phi, pitch_radii);
+        let shortest_natural_period =
+            2.0 * PI * (mesh.equivalent_mass / max_stiffness.max(f64::MIN_POSITIVE)).sqrt();
+        let clamp_bounds = boundaries
+            .windows(2)
+            .map(|w| (w[0], w[1].next_down()))
+            .collect();
         Ok(Dynamics {
+            clamp_bounds,
+            shortest_natural_period,
             coefficients,
             inv_j1: 1.0 / params.j1,
             inv_j2: 1.0 / params.j2,
@@ -480,7 +499,6 @@ impl Dynamics {
             critical_scale,
             zeta_constant: params.zeta_constant,
             constant_damping: 2.0 * params.zeta_constant * critical_scale,
-            max_stiffness,
             boundaries,
             mesh,
         })
@@ -515,7 +533,7 @@ impl Dynamics {
     /// Shortest undamped natural period 2 pi sqrt(m_e / k_max) [s] (eq. 12a
     /// with the largest stiffness of the cycle).
     pub fn shortest_natural_period(&self) -> f64 {
-        2.0 * PI * (self.mesh.equivalent_mass / self.max_stiffness.max(f64::MIN_POSITIVE)).sqrt()
+        self.shortest_natural_period
     }
 
     /// Segment boundaries (phases of the table jumps plus 0 and p_b) [m].
@@ -574,11 +592,10 @@ impl Dynamics {
 
     /// `phase` clamped into `segment`: [lower, next_down(upper)], so that a
     /// phase just beyond a jump still gets the segment's own side of it.
-    #[inline]
+    #[inline(always)]
     fn clamp_phase(&self, phase: f64, segment: usize) -> f64 {
-        let lo = self.boundaries[segment];
-        let hi = self.boundaries[segment + 1];
-        phase.max(lo).min(hi.next_down())
+        let (lo, hi) = self.clamp_bounds[segment];
+        phase.max(lo).min(hi)
     }
 
     /// The full table point at `phase` in `segment` (outputs only).
@@ -587,7 +604,7 @@ impl Dynamics {
     }
 
     /// The right-hand-side coefficients at `phase` in `segment`.
-    #[inline]
+    #[inline(always)]
     pub fn coefficients(&self, phase: f64, segment: usize) -> Coefficients {
         self.coefficients.eval(self.clamp_phase(phase, segment))
     }
@@ -600,7 +617,7 @@ impl Dynamics {
 
     /// All mesh forces at state `y`, with the force law of `contact` (eq. 2,
     /// applied without re-checking |x| vs b) and the table segment `segment`.
-    #[inline]
+    #[inline(always)]
     pub fn forces(&self, y: &StateVector, contact: Contact, segment: usize) -> MeshForces {
         let c = self.coefficients(y[PHASE], segment);
         let b = self.half_backlash;
@@ -673,7 +690,8 @@ impl Dynamics {
         self.derivatives_and_force(y, contact, segment, inputs).0
     }
 
-    /// `derivatives` plus the mesh force along the LOA (`mesh_force`) [N].
+    /// `derivatives` plus the mesh force along the LOA (`mesh_force`) [N]
+    /// and the ste e(s) [m] used.
     #[inline]
     pub fn derivatives_and_force(
         &self,
@@ -681,7 +699,7 @@ impl Dynamics {
         contact: Contact,
         segment: usize,
         inputs: &Inputs,
-    ) -> (StateVector, f64) {
+    ) -> (StateVector, f64, f64) {
         let f = self.forces(y, contact, segment);
         let w1 = y[OMEGA1];
         let w2 = f.omega2;
@@ -697,7 +715,7 @@ impl Dynamics {
             inputs.t1 * w1 - inputs.t2 * w2,
             -(w1 * tau1 + w2 * tau2),
         ];
-        (dy, self.mesh_force(&f))
+        (dy, self.mesh_force(&f), f.coefficients.ste)
     }
 
     /// Mesh force along the LOA [N]: spring plus damper, the force that

@@ -43,7 +43,7 @@
 //! last good substep.
 
 use crate::cosim::Inputs;
-use crate::dynamics::{Contact, DynState, Dynamics, OMEGA1, PHASE, STATE_LEN, StateVector};
+use crate::dynamics::{Contact, DTE, DynState, Dynamics, OMEGA1, PHASE, STATE_LEN, StateVector};
 
 /// Substep bound as a fraction of the shortest natural period (see module docs).
 pub const NATURAL_PERIOD_FRACTION: f64 = 1.0 / 40.0;
@@ -62,6 +62,10 @@ pub const CORNER_EVENT_TOLERANCE: f64 = 1.0e-6;
 /// Event location: iteration cap of the Illinois root finder (it converges
 /// superlinearly; 60 halvings would already reach 1e-18 of the step).
 const MAX_EVENT_ITERATIONS: usize = 60;
+
+/// Relative change of |w1| that triggers a new substep bound (the bound is
+/// inversely proportional to the speed; 5 % keeps it within 5 % of the rule).
+const SPEED_BAND: f64 = 0.05;
 
 /// Events allowed per communication step beyond the regular substeps
 /// before the step is declared chattering (a safety net, not physics).
@@ -145,7 +149,8 @@ pub fn rk4_step(
 }
 
 /// `rk4_step`, also returning the mesh force at the start of the step [N]
-/// (from the first stage, at no extra cost).
+/// (from the first stage) and the ste e [m] of the last stage (whose phase
+/// differs from the end state's by O(h^2)), at no extra cost.
 #[inline]
 pub fn rk4_step_with_force(
     dynamics: &Dynamics,
@@ -154,16 +159,16 @@ pub fn rk4_step_with_force(
     segment: usize,
     inputs: &Inputs,
     h: f64,
-) -> (StateVector, f64) {
-    let (k1, force) = dynamics.derivatives_and_force(y, contact, segment, inputs);
+) -> (StateVector, f64, f64) {
+    let (k1, force, _) = dynamics.derivatives_and_force(y, contact, segment, inputs);
     let k2 = dynamics.derivatives(&axpy(y, h / 2.0, &k1), contact, segment, inputs);
     let k3 = dynamics.derivatives(&axpy(y, h / 2.0, &k2), contact, segment, inputs);
-    let k4 = dynamics.derivatives(&axpy(y, h, &k3), contact, segment, inputs);
+    let (k4, _, ste) = dynamics.derivatives_and_force(&axpy(y, h, &k3), contact, segment, inputs);
     let mut out = *y;
     for i in 0..STATE_LEN {
         out[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
     }
-    (out, force)
+    (out, force, ste)
 }
 
 /// Which event a trial end state shows, with its signed event function
@@ -178,6 +183,21 @@ enum Event {
 }
 
 fn event_function(dynamics: &Dynamics, state: &DynState, y: &StateVector, event: Event) -> f64 {
+    let ste = match event {
+        Event::Corner { .. } => dynamics.coefficients(y[PHASE], state.segment).ste,
+        Event::Phase { .. } => 0.0,
+    };
+    event_function_with_ste(dynamics, state, y, event, ste)
+}
+
+/// `event_function` with a given ste e [m] for the corner functions.
+fn event_function_with_ste(
+    dynamics: &Dynamics,
+    state: &DynState,
+    y: &StateVector,
+    event: Event,
+    ste: f64,
+) -> f64 {
     match event {
         Event::Phase { forward } => {
             let (lo, hi) = dynamics.segment_bounds(state.segment);
@@ -188,7 +208,7 @@ fn event_function(dynamics: &Dynamics, state: &DynState, y: &StateVector, event:
             }
         }
         Event::Corner { upper } => {
-            let x = dynamics.relative_displacement(y, state.segment);
+            let x = y[DTE] - ste;
             let b = dynamics.half_backlash();
             // Inside the current regime the value is < 0.
             match (state.contact, upper) {
@@ -205,7 +225,10 @@ fn event_function(dynamics: &Dynamics, state: &DynState, y: &StateVector, event:
 /// matching `Contact::classify`; forward phase exits at s >= upper bound,
 /// backward ones at s < lower bound, matching `Dynamics::segment_of`.)
 fn crossed(dynamics: &Dynamics, state: &DynState, y: &StateVector, event: Event) -> bool {
-    let g = event_function(dynamics, state, y, event);
+    crossed_value(state, event, event_function(dynamics, state, y, event))
+}
+
+fn crossed_value(state: &DynState, event: Event, g: f64) -> bool {
     match event {
         Event::Phase { forward: true } => g >= 0.0,
         Event::Phase { forward: false } => g > 0.0,
@@ -216,22 +239,35 @@ fn crossed(dynamics: &Dynamics, state: &DynState, y: &StateVector, event: Event)
     }
 }
 
-/// The first event (if any) seen at the trial end state.
-fn detect(dynamics: &Dynamics, state: &DynState, y: &StateVector) -> [Option<Event>; 2] {
-    let phase = [
-        Event::Phase { forward: true },
-        Event::Phase { forward: false },
-    ]
-    .into_iter()
-    .find(|&e| crossed(dynamics, state, y, e));
-    let corner = match state.contact {
-        Contact::Separated => [
-            Event::Corner { upper: true },
-            Event::Corner { upper: false },
-        ]
-        .into_iter()
-        .find(|&e| crossed(dynamics, state, y, e)),
-        _ => Some(Event::Corner { upper: true }).filter(|&e| crossed(dynamics, state, y, e)),
+/// The events (if any) seen at the trial end state `y`, with `ste` the e of
+/// the last RK4 stage (no extra table look-up; a crossing missed because of
+/// its O(h^2) phase offset is caught at the start of the next step, where
+/// `locate` finds the state already across and switches at once).
+fn detect(dynamics: &Dynamics, state: &DynState, y: &StateVector, ste: f64) -> [Option<Event>; 2] {
+    let hit = |e: Event| {
+        crossed_value(
+            state,
+            e,
+            event_function_with_ste(dynamics, state, y, e, ste),
+        )
+    };
+    let forward = Event::Phase { forward: true };
+    let backward = Event::Phase { forward: false };
+    let phase = if hit(forward) {
+        Some(forward)
+    } else if hit(backward) {
+        Some(backward)
+    } else {
+        None
+    };
+    let upper = Event::Corner { upper: true };
+    let lower = Event::Corner { upper: false };
+    let corner = if hit(upper) {
+        Some(upper)
+    } else if state.contact == Contact::Separated && hit(lower) {
+        Some(lower)
+    } else {
+        None
     };
     [phase, corner]
 }
@@ -330,22 +366,31 @@ pub fn advance(
     let regular = (duration / h_first).ceil() as u64;
     let event_budget = MAX_EVENTS_PER_SUBSTEP * (regular + 1) + 64;
     let mut events = 0u64;
+    // Uniform substeps h = remaining / n, recomputed after an event or when
+    // |w1| has left the band the bound was computed for.
+    let mut h = 0.0;
+    let mut pieces = 0.0;
+    let mut speed_band = (f64::INFINITY, f64::NEG_INFINITY);
     while elapsed < duration {
         let remaining = duration - elapsed;
-        let h_max = max_substep(dynamics, state, settings);
-        if !(h_max > 0.0 && h_max.is_finite()) {
-            return Err(Failure {
-                elapsed,
-                message: format!("internal step bound {h_max} s is not positive"),
-            });
+        let speed = state.y[OMEGA1].abs();
+        if pieces < 1.0 || !(speed >= speed_band.0 && speed <= speed_band.1) {
+            let h_max = max_substep(dynamics, state, settings);
+            if !(h_max > 0.0 && h_max.is_finite()) {
+                return Err(Failure {
+                    elapsed,
+                    message: format!("internal step bound {h_max} s is not positive"),
+                });
+            }
+            pieces = (remaining / h_max).ceil().max(1.0);
+            h = remaining / pieces;
+            speed_band = (speed * (1.0 - SPEED_BAND), speed * (1.0 + SPEED_BAND));
         }
-        let pieces = (remaining / h_max).ceil().max(1.0);
-        let h = if pieces <= 1.0 {
-            remaining
-        } else {
-            remaining / pieces
-        };
-        let (trial, start_force) =
+        let last = pieces <= 1.0;
+        if last {
+            h = remaining;
+        }
+        let (trial, start_force, end_ste) =
             rk4_step_with_force(dynamics, &state.y, state.contact, state.segment, inputs, h);
         stats.rhs_evaluations += 4;
         stats.max_abs_mesh_force = stats.max_abs_mesh_force.max(start_force.abs());
@@ -355,15 +400,15 @@ pub fn advance(
                 message: format!(
                     "non-finite state after a substep of {h} s at {elapsed} s into the step \
                      (last finite state kept): dte = {}, omega1 = {}",
-                    state.y[crate::dynamics::DTE],
-                    state.y[OMEGA1]
+                    state.y[DTE], state.y[OMEGA1]
                 ),
             });
         }
-        let detected = detect(dynamics, state, &trial);
+        let detected = detect(dynamics, state, &trial, end_ste);
         if detected.iter().all(|e| e.is_none()) {
             state.y = trial;
-            elapsed = if pieces <= 1.0 { duration } else { elapsed + h };
+            elapsed = if last { duration } else { elapsed + h };
+            pieces -= 1.0;
         } else {
             // Earliest of the (at most two) events.
             let mut best: Option<(f64, StateVector)> = None;
@@ -384,6 +429,7 @@ pub fn advance(
             }
             let x = dynamics.relative_displacement(&state.y, state.segment);
             state.contact = Contact::classify(x, dynamics.half_backlash());
+            pieces = 0.0; // a new substep after an event
             elapsed = if tc >= remaining {
                 duration
             } else {
