@@ -457,7 +457,9 @@ impl Slave {
                 "layout version {version}, expected {STATE_VERSION}"
             )));
         }
-        let _reserved = header.u32()?;
+        if header.u32()? != 0 {
+            return Err(bad("reserved header field is not 0"));
+        }
         let len = header.u64()?;
         let hash = header.u64()?;
         let body = &bytes[HEADER_LEN..];
