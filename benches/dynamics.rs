@@ -1,0 +1,98 @@
+//! Benchmarks of the physics core (issue 2, "Performance to report"):
+//! ns per right-hand-side evaluation, wall time of one do_step over a 1e-4 s
+//! communication step, CPU time to simulate 1 s of the baseline inside the
+//! core (target: >= 20x faster than real time on one core), Slave::new time.
+//!
+//! Run: `cargo bench --bench dynamics`. Plain `Instant` loops; CPU time of
+//! this thread from /proc/thread-self/schedstat (Linux; ns on the CPU), so
+//! the real-time factor is not spoiled by other processes on a shared machine.
+
+use gearpair::cosim::{Inputs, Slave};
+use gearpair::dynamics::{Contact, PHASE};
+use gearpair::integrator::{Settings, Statistics, advance};
+use gearpair::params::{DampingModel, ModelParameters};
+use std::hint::black_box;
+use std::time::Instant;
+
+/// CPU time of the calling thread [s] (None where /proc is not available).
+fn thread_cpu_seconds() -> Option<f64> {
+    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: f64 = text.split_whitespace().next()?.parse().ok()?;
+    Some(ns * 1e-9)
+}
+
+fn baseline(model: DampingModel) -> (ModelParameters, Inputs) {
+    let p = ModelParameters { damping_model: model, ..Default::default() };
+    let inputs = Inputs { t1: 300.0, t2: 300.0 * p.z2 as f64 / p.z1 as f64 };
+    (p, inputs)
+}
+
+fn main() {
+    println!("gearpair dynamics benchmarks (interim mesh model: ISO 6336 piecewise-constant k)");
+    // --- Slave::new ---
+    let (p, inputs) = baseline(DampingModel::ConstantZeta);
+    let n_new = 200;
+    let t = Instant::now();
+    for _ in 0..n_new {
+        black_box(Slave::new(p.clone(), inputs, 0.0).unwrap());
+    }
+    println!("Slave::new (interim mesh model): {:.1} us", t.elapsed().as_secs_f64() / n_new as f64 * 1e6);
+
+    for model in [DampingModel::ConstantZeta, DampingModel::EhlFull] {
+        let (p, inputs) = baseline(model);
+        let slave = Slave::new(p.clone(), inputs, 0.0).unwrap();
+        let dynamics = slave.dynamics();
+        // --- RHS ---
+        let mut y = slave.state().y;
+        let pb = dynamics.mesh().base_pitch;
+        let n_rhs = 20_000_000usize;
+        let t = Instant::now();
+        let mut acc = 0.0;
+        for i in 0..n_rhs {
+            // Sweep the phase through the first segment (no wrapping cost).
+            y[PHASE] = (i % 1000) as f64 * 1e-3 * 0.5 * pb;
+            let dy = dynamics.derivatives(black_box(&y), Contact::Drive, 0, &inputs);
+            acc += dy[1];
+        }
+        let ns = t.elapsed().as_secs_f64() / n_rhs as f64 * 1e9;
+        black_box(acc);
+        println!("{model:?}: right-hand side: {ns:.1} ns per evaluation");
+
+        // --- do_step over 1e-4 s ---
+        let mut s = slave.clone();
+        let h = 1.0e-4;
+        let n_steps = 2000;
+        let t = Instant::now();
+        for _ in 0..n_steps {
+            let time = s.time();
+            black_box(s.do_step(time, h).unwrap());
+        }
+        println!(
+            "{model:?}: do_step(h = 1e-4 s): {:.1} us wall per call",
+            t.elapsed().as_secs_f64() / n_steps as f64 * 1e6
+        );
+
+        // --- 1 s of the baseline inside the core ---
+        let mut st = *slave.state();
+        let settings = Settings::new(p.max_step_mesh_fraction);
+        let mut stats = Statistics::default();
+        let cpu0 = thread_cpu_seconds();
+        let t = Instant::now();
+        for _ in 0..10_000 {
+            advance(dynamics, &mut st, &inputs, 1.0e-4, &settings, &mut stats).unwrap();
+        }
+        let wall = t.elapsed().as_secs_f64();
+        let cpu = cpu0.and_then(|c| thread_cpu_seconds().map(|d| d - c));
+        println!(
+            "{model:?}: 1 s of the baseline (2000 rpm, 300 N m): {:.1} ms wall, {} CPU -> {:.1}x real time (CPU); \
+             {} substeps, {} events, {} RHS evaluations ({:.0} ns per RHS incl. stepping)",
+            wall * 1e3,
+            cpu.map(|c| format!("{:.1} ms", c * 1e3)).unwrap_or_else(|| "n/a".into()),
+            1.0 / cpu.unwrap_or(wall),
+            stats.substeps,
+            stats.events,
+            stats.rhs_evaluations,
+            cpu.unwrap_or(wall) / stats.rhs_evaluations as f64 * 1e9
+        );
+    }
+}
