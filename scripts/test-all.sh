@@ -52,7 +52,7 @@ run_pytest() {
 }
 
 stage "python venv" bash scripts/setup-venv.sh
-stage "cargo test" cargo test --workspace --release
+stage "cargo test" cargo test --workspace --release --no-fail-fast
 stage "gearpair.fmu" cargo run --release -p packaging
 stage "fmpy validate" .venv/bin/fmpy validate target/fmu/gearpair.fmu
 stage "C harness" cargo test --release --test fmi_c_harness -- --nocapture
