@@ -22,8 +22,14 @@ fn thread_cpu_seconds() -> Option<f64> {
 }
 
 fn baseline(model: DampingModel) -> (ModelParameters, Inputs) {
-    let p = ModelParameters { damping_model: model, ..Default::default() };
-    let inputs = Inputs { t1: 300.0, t2: 300.0 * p.z2 as f64 / p.z1 as f64 };
+    let p = ModelParameters {
+        damping_model: model,
+        ..Default::default()
+    };
+    let inputs = Inputs {
+        t1: 300.0,
+        t2: 300.0 * p.z2 as f64 / p.z1 as f64,
+    };
     (p, inputs)
 }
 
@@ -36,7 +42,10 @@ fn main() {
     for _ in 0..n_new {
         black_box(Slave::new(p.clone(), inputs, 0.0).unwrap());
     }
-    println!("Slave::new (interim mesh model): {:.1} us", t.elapsed().as_secs_f64() / n_new as f64 * 1e6);
+    println!(
+        "Slave::new (interim mesh model): {:.1} us",
+        t.elapsed().as_secs_f64() / n_new as f64 * 1e6
+    );
 
     for model in [DampingModel::ConstantZeta, DampingModel::EhlFull] {
         let (p, inputs) = baseline(model);
@@ -87,7 +96,8 @@ fn main() {
             "{model:?}: 1 s of the baseline (2000 rpm, 300 N m): {:.1} ms wall, {} CPU -> {:.1}x real time (CPU); \
              {} substeps, {} events, {} RHS evaluations ({:.0} ns per RHS incl. stepping)",
             wall * 1e3,
-            cpu.map(|c| format!("{:.1} ms", c * 1e3)).unwrap_or_else(|| "n/a".into()),
+            cpu.map(|c| format!("{:.1} ms", c * 1e3))
+                .unwrap_or_else(|| "n/a".into()),
             1.0 / cpu.unwrap_or(wall),
             stats.substeps,
             stats.events,

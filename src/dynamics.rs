@@ -339,6 +339,13 @@ impl CoefficientTable {
     /// caller clamps into a segment). At a jump the right limit is taken.
     #[inline(always)]
     fn eval(&self, phase: f64) -> Coefficients {
+        self.eval_at(self.interval(phase), phase)
+    }
+
+    /// Index k of the knot interval holding `phase`: phases[k] <= phase <
+    /// phases[k + 1] (the last interval also takes phase = period).
+    #[inline(always)]
+    fn interval(&self, phase: f64) -> usize {
         let nb = self.buckets.len();
         let b = ((phase * self.bucket_density) as usize).min(nb - 1);
         let mut k = self.buckets[b] as usize;
@@ -346,6 +353,18 @@ impl CoefficientTable {
         while k < last && self.phases[k + 1] <= phase {
             k += 1;
         }
+        k
+    }
+
+    /// Does interval k hold `phase` (strictly inside its half-open range)?
+    #[inline(always)]
+    fn holds(&self, k: usize, phase: f64) -> bool {
+        k < self.inverse_widths.len() && self.phases[k] <= phase && phase < self.phases[k + 1]
+    }
+
+    /// Interpolation in interval k (which must hold `phase`).
+    #[inline(always)]
+    fn eval_at(&self, k: usize, phase: f64) -> Coefficients {
         // phases[k] <= phase < phases[k + 1] (or a zero-width jump): f in [0, 1).
         let f = (phase - self.phases[k]) * self.inverse_widths[k];
         let (a, c) = (&self.values[k], &self.values[k + 1]);
@@ -609,6 +628,28 @@ impl Dynamics {
         self.coefficients.eval(self.clamp_phase(phase, segment))
     }
 
+    /// `coefficients` with a hint: the knot interval found for a nearby
+    /// phase (e.g. the first RK4 stage). If that interval holds `phase` it
+    /// is used directly (knot intervals never straddle a segment bound, so
+    /// no clamping is needed and the result is bit-identical to the full
+    /// look-up); otherwise the full clamped look-up runs. Returns the
+    /// interval used.
+    #[inline(always)]
+    pub fn coefficients_hinted(
+        &self,
+        phase: f64,
+        segment: usize,
+        hint: usize,
+    ) -> (Coefficients, usize) {
+        if self.coefficients.holds(hint, phase) {
+            (self.coefficients.eval_at(hint, phase), hint)
+        } else {
+            let clamped = self.clamp_phase(phase, segment);
+            let k = self.coefficients.interval(clamped);
+            (self.coefficients.eval_at(k, clamped), k)
+        }
+    }
+
     /// x = q - e(s) [m] in the given segment.
     #[inline]
     pub fn relative_displacement(&self, y: &StateVector, segment: usize) -> f64 {
@@ -619,7 +660,12 @@ impl Dynamics {
     /// applied without re-checking |x| vs b) and the table segment `segment`.
     #[inline(always)]
     pub fn forces(&self, y: &StateVector, contact: Contact, segment: usize) -> MeshForces {
-        let c = self.coefficients(y[PHASE], segment);
+        self.forces_with(y, contact, self.coefficients(y[PHASE], segment))
+    }
+
+    /// `forces` with the table coefficients already evaluated.
+    #[inline(always)]
+    fn forces_with(&self, y: &StateVector, contact: Contact, c: Coefficients) -> MeshForces {
         let b = self.half_backlash;
         let x = y[DTE] - c.ste;
         let deflection = match contact {
@@ -700,7 +746,23 @@ impl Dynamics {
         segment: usize,
         inputs: &Inputs,
     ) -> (StateVector, f64, f64) {
-        let f = self.forces(y, contact, segment);
+        let (dy, force, ste, _) = self.derivatives_hinted(y, contact, segment, usize::MAX, inputs);
+        (dy, force, ste)
+    }
+
+    /// `derivatives_and_force` with a knot-interval hint (see
+    /// `coefficients_hinted`); also returns the interval used.
+    #[inline(always)]
+    pub fn derivatives_hinted(
+        &self,
+        y: &StateVector,
+        contact: Contact,
+        segment: usize,
+        hint: usize,
+        inputs: &Inputs,
+    ) -> (StateVector, f64, f64, usize) {
+        let (c, k) = self.coefficients_hinted(y[PHASE], segment, hint);
+        let f = self.forces_with(y, contact, c);
         let w1 = y[OMEGA1];
         let w2 = f.omega2;
         let tau1 = f.damping_torque1 + f.traction_torque1;
@@ -715,7 +777,7 @@ impl Dynamics {
             inputs.t1 * w1 - inputs.t2 * w2,
             -(w1 * tau1 + w2 * tau2),
         ];
-        (dy, self.mesh_force(&f), f.coefficients.ste)
+        (dy, self.mesh_force(&f), f.coefficients.ste, k)
     }
 
     /// Mesh force along the LOA [N]: spring plus damper, the force that

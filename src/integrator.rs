@@ -160,10 +160,14 @@ pub fn rk4_step_with_force(
     inputs: &Inputs,
     h: f64,
 ) -> (StateVector, f64, f64) {
-    let (k1, force, _) = dynamics.derivatives_and_force(y, contact, segment, inputs);
-    let k2 = dynamics.derivatives(&axpy(y, h / 2.0, &k1), contact, segment, inputs);
-    let k3 = dynamics.derivatives(&axpy(y, h / 2.0, &k2), contact, segment, inputs);
-    let (k4, _, ste) = dynamics.derivatives_and_force(&axpy(y, h, &k3), contact, segment, inputs);
+    // The knot interval of stage 1 is the hint for the later stages.
+    let (k1, force, _, hint) = dynamics.derivatives_hinted(y, contact, segment, usize::MAX, inputs);
+    let y2 = axpy(y, h / 2.0, &k1);
+    let (k2, _, _, _) = dynamics.derivatives_hinted(&y2, contact, segment, hint, inputs);
+    let y3 = axpy(y, h / 2.0, &k2);
+    let (k3, _, _, _) = dynamics.derivatives_hinted(&y3, contact, segment, hint, inputs);
+    let y4 = axpy(y, h, &k3);
+    let (k4, _, ste, _) = dynamics.derivatives_hinted(&y4, contact, segment, hint, inputs);
     let mut out = *y;
     for i in 0..STATE_LEN {
         out[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
