@@ -8,8 +8,10 @@
 //! the real-time factor is not spoiled by other processes on a shared machine.
 
 use gearpair::cosim::{Inputs, Slave};
-use gearpair::dynamics::{Contact, PHASE};
+use gearpair::dynamics::{Contact, Dynamics, PHASE};
 use gearpair::integrator::{Settings, Statistics, advance};
+use gearpair::mesh_model::MeshModel;
+use gearpair::mesh_table::MeshTable;
 use gearpair::params::{DampingModel, ModelParameters};
 use std::hint::black_box;
 use std::time::Instant;
@@ -33,6 +35,55 @@ fn baseline(model: DampingModel) -> (ModelParameters, Inputs) {
     (p, inputs)
 }
 
+/// The interim mesh model resampled to 400 knots (as `mesh_samples`
+/// default) with a 5 % stiffness ripple and D_n, tractions filled: the cost
+/// of a table like the real one (load distribution + EHL damping).
+fn dense_table(p: &ModelParameters, mesh: &MeshModel) -> Dynamics {
+    const KNOTS: usize = 400;
+    const RIPPLE: f64 = 0.05;
+    let pb = mesh.base_pitch;
+    let jumps: Vec<f64> = mesh
+        .table
+        .knots()
+        .collect::<Vec<_>>()
+        .windows(2)
+        .filter(|w| w[0].0 == w[1].0)
+        .map(|w| w[0].0)
+        .collect();
+    let mut bounds = vec![0.0];
+    bounds.extend(jumps);
+    bounds.push(pb);
+    let mut knots = Vec::new();
+    for w in bounds.windows(2) {
+        let n = ((w[1] - w[0]) / pb * KNOTS as f64).ceil() as usize;
+        for i in 0..=n {
+            let s = if i == n {
+                w[1]
+            } else {
+                w[0] + (w[1] - w[0]) * i as f64 / n as f64
+            };
+            // Left limit at the segment end: evaluate just inside.
+            let mut pt = mesh.table.eval(if i == n { s.next_down() } else { s });
+            pt.stiffness *= 1.0 + RIPPLE * (2.0 * std::f64::consts::PI * s / pb).sin();
+            for q in pt.pairs.iter_mut().filter(|q| q.in_contact) {
+                q.damping = 5.0e3;
+                q.sliding_traction = 10.0;
+                q.rolling_traction = 1.0;
+            }
+            knots.push((s, pt));
+        }
+    }
+    let table = MeshTable::new(pb, knots).unwrap();
+    Dynamics::new(
+        p,
+        MeshModel {
+            table,
+            ..mesh.clone()
+        },
+    )
+    .unwrap()
+}
+
 fn main() {
     println!("gearpair dynamics benchmarks (interim mesh model: ISO 6336 piecewise-constant k)");
     // --- Slave::new ---
@@ -47,10 +98,21 @@ fn main() {
         t.elapsed().as_secs_f64() / n_new as f64 * 1e6
     );
 
-    for model in [DampingModel::ConstantZeta, DampingModel::EhlFull] {
+    for (model, dense) in [
+        (DampingModel::ConstantZeta, false),
+        (DampingModel::EhlFull, false),
+        (DampingModel::EhlFull, true),
+    ] {
         let (p, inputs) = baseline(model);
         let slave = Slave::new(p.clone(), inputs, 0.0).unwrap();
-        let dynamics = slave.dynamics();
+        let dense_dynamics = dense.then(|| dense_table(&p, slave.dynamics().mesh()));
+        let dynamics = dense_dynamics.as_ref().unwrap_or(slave.dynamics());
+        let label = if dense {
+            format!("{model:?} (400-knot table)")
+        } else {
+            format!("{model:?}")
+        };
+        let model = &label;
         // --- RHS ---
         let mut y = slave.state().y;
         let pb = dynamics.mesh().base_pitch;
@@ -65,21 +127,23 @@ fn main() {
         }
         let ns = t.elapsed().as_secs_f64() / n_rhs as f64 * 1e9;
         black_box(acc);
-        println!("{model:?}: right-hand side: {ns:.1} ns per evaluation");
+        println!("{model}: right-hand side: {ns:.1} ns per evaluation");
 
-        // --- do_step over 1e-4 s ---
-        let mut s = slave.clone();
-        let h = 1.0e-4;
-        let n_steps = 2000;
-        let t = Instant::now();
-        for _ in 0..n_steps {
-            let time = s.time();
-            black_box(s.do_step(time, h).unwrap());
+        // --- do_step over 1e-4 s (the Slave, interim table) ---
+        if !dense {
+            let mut s = slave.clone();
+            let h = 1.0e-4;
+            let n_steps = 2000;
+            let t = Instant::now();
+            for _ in 0..n_steps {
+                let time = s.time();
+                black_box(s.do_step(time, h).unwrap());
+            }
+            println!(
+                "{model}: do_step(h = 1e-4 s): {:.1} us wall per call",
+                t.elapsed().as_secs_f64() / n_steps as f64 * 1e6
+            );
         }
-        println!(
-            "{model:?}: do_step(h = 1e-4 s): {:.1} us wall per call",
-            t.elapsed().as_secs_f64() / n_steps as f64 * 1e6
-        );
 
         // --- 1 s of the baseline inside the core ---
         let mut st = *slave.state();
@@ -93,7 +157,7 @@ fn main() {
         let wall = t.elapsed().as_secs_f64();
         let cpu = cpu0.and_then(|c| thread_cpu_seconds().map(|d| d - c));
         println!(
-            "{model:?}: 1 s of the baseline (2000 rpm, 300 N m): {:.1} ms wall, {} CPU -> {:.1}x real time (CPU); \
+            "{model}: 1 s of the baseline (2000 rpm, 300 N m): {:.1} ms wall, {} CPU -> {:.1}x real time (CPU); \
              {} substeps, {} events, {} RHS evaluations ({:.0} ns per RHS incl. stepping)",
             wall * 1e3,
             cpu.map(|c| format!("{:.1} ms", c * 1e3))

@@ -629,8 +629,8 @@ impl Dynamics {
     }
 
     /// `coefficients` with a hint: the knot interval found for a nearby
-    /// phase (e.g. the first RK4 stage). If that interval holds `phase` it
-    /// is used directly (knot intervals never straddle a segment bound, so
+    /// phase (e.g. the first RK4 stage). If that interval or a neighbour
+    /// holds `phase` it is used directly (knot intervals never straddle a segment bound, so
     /// no clamping is needed and the result is bit-identical to the full
     /// look-up); otherwise the full clamped look-up runs. Returns the
     /// interval used.
@@ -641,8 +641,13 @@ impl Dynamics {
         segment: usize,
         hint: usize,
     ) -> (Coefficients, usize) {
-        if self.coefficients.holds(hint, phase) {
-            (self.coefficients.eval_at(hint, phase), hint)
+        let t = &self.coefficients;
+        if t.holds(hint, phase) {
+            (t.eval_at(hint, phase), hint)
+        } else if t.holds(hint.wrapping_add(1), phase) {
+            (t.eval_at(hint + 1, phase), hint + 1)
+        } else if t.holds(hint.wrapping_sub(1), phase) {
+            (t.eval_at(hint - 1, phase), hint - 1)
         } else {
             let clamped = self.clamp_phase(phase, segment);
             let k = self.coefficients.interval(clamped);

@@ -160,19 +160,37 @@ pub fn rk4_step_with_force(
     inputs: &Inputs,
     h: f64,
 ) -> (StateVector, f64, f64) {
-    // The knot interval of stage 1 is the hint for the later stages.
-    let (k1, force, _, hint) = dynamics.derivatives_hinted(y, contact, segment, usize::MAX, inputs);
+    let (out, force, ste, _) =
+        rk4_step_hinted(dynamics, y, contact, segment, inputs, h, usize::MAX);
+    (out, force, ste)
+}
+
+/// `rk4_step_with_force` with a knot-interval hint for the first stage
+/// (`Dynamics::coefficients_hinted`; the result does not depend on it);
+/// also returns the interval of the last stage, the next step's hint.
+#[inline]
+pub fn rk4_step_hinted(
+    dynamics: &Dynamics,
+    y: &StateVector,
+    contact: Contact,
+    segment: usize,
+    inputs: &Inputs,
+    h: f64,
+    hint: usize,
+) -> (StateVector, f64, f64, usize) {
+    // Each stage's knot interval is the hint for the next.
+    let (k1, force, _, hint) = dynamics.derivatives_hinted(y, contact, segment, hint, inputs);
     let y2 = axpy(y, h / 2.0, &k1);
-    let (k2, _, _, _) = dynamics.derivatives_hinted(&y2, contact, segment, hint, inputs);
+    let (k2, _, _, hint) = dynamics.derivatives_hinted(&y2, contact, segment, hint, inputs);
     let y3 = axpy(y, h / 2.0, &k2);
-    let (k3, _, _, _) = dynamics.derivatives_hinted(&y3, contact, segment, hint, inputs);
+    let (k3, _, _, hint) = dynamics.derivatives_hinted(&y3, contact, segment, hint, inputs);
     let y4 = axpy(y, h, &k3);
-    let (k4, _, ste, _) = dynamics.derivatives_hinted(&y4, contact, segment, hint, inputs);
+    let (k4, _, ste, hint) = dynamics.derivatives_hinted(&y4, contact, segment, hint, inputs);
     let mut out = *y;
     for i in 0..STATE_LEN {
         out[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
     }
-    (out, force, ste)
+    (out, force, ste, hint)
 }
 
 /// Which event a trial end state shows, with its signed event function
@@ -375,6 +393,8 @@ pub fn advance(
     let mut h = 0.0;
     let mut pieces = 0.0;
     let mut speed_band = (f64::INFINITY, f64::NEG_INFINITY);
+    // Knot interval of the last stage: the look-up hint of the next step.
+    let mut hint = usize::MAX;
     while elapsed < duration {
         let remaining = duration - elapsed;
         let speed = state.y[OMEGA1].abs();
@@ -394,8 +414,16 @@ pub fn advance(
         if last {
             h = remaining;
         }
-        let (trial, start_force, end_ste) =
-            rk4_step_with_force(dynamics, &state.y, state.contact, state.segment, inputs, h);
+        let (trial, start_force, end_ste, next_hint) = rk4_step_hinted(
+            dynamics,
+            &state.y,
+            state.contact,
+            state.segment,
+            inputs,
+            h,
+            hint,
+        );
+        hint = next_hint;
         stats.rhs_evaluations += 4;
         stats.max_abs_mesh_force = stats.max_abs_mesh_force.max(start_force.abs());
         if !all_finite(&trial) {
