@@ -641,18 +641,20 @@ impl Dynamics {
         segment: usize,
         hint: usize,
     ) -> (Coefficients, usize) {
+        // Segment bounds are jumps (zero-width intervals) or the period ends,
+        // so the hint and its neighbours never lead into another segment.
         let t = &self.coefficients;
-        if t.holds(hint, phase) {
-            (t.eval_at(hint, phase), hint)
-        } else if t.holds(hint.wrapping_add(1), phase) {
-            (t.eval_at(hint + 1, phase), hint + 1)
-        } else if t.holds(hint.wrapping_sub(1), phase) {
-            (t.eval_at(hint - 1, phase), hint - 1)
-        } else {
-            let clamped = self.clamp_phase(phase, segment);
-            let k = self.coefficients.interval(clamped);
-            (self.coefficients.eval_at(k, clamped), k)
+        let n = t.inverse_widths.len();
+        if hint < n {
+            for k in [hint, hint + 1, hint.wrapping_sub(1)] {
+                if t.holds(k, phase) {
+                    return (t.eval_at(k, phase), k);
+                }
+            }
         }
+        let clamped = self.clamp_phase(phase, segment);
+        let k = t.interval(clamped);
+        (t.eval_at(k, clamped), k)
     }
 
     /// x = q - e(s) [m] in the given segment.
