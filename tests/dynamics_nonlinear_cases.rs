@@ -473,6 +473,27 @@ fn full_sweeps() {
             println!(
                 "{name}, {protocol:?}: jump up {wu:.4} ({a0:.3} -> {a1:.3}), down {wd:.4} ({b0:.3} -> {b1:.3})"
             );
+            if name == "case C" {
+                // VALIDATION.md sec. 4, case C: superharmonic windows near
+                // W = 0.32-0.35 and 0.45-0.54: the largest amplitude inside
+                // each window exceeds 1.5x the amplitude just outside it
+                // (a stated, loose criterion: the table gives no amplitudes).
+                let peak_in = |a: f64, b: f64| {
+                    s.up.iter()
+                        .filter(|p| p.0 >= a - 1e-9 && p.0 <= b + 1e-9)
+                        .map(|p| p.1)
+                        .fold(0.0, f64::max)
+                };
+                for (lo, hi, left, right) in [(0.32, 0.35, 0.28, 0.39), (0.45, 0.54, 0.40, 0.58)] {
+                    let inside = peak_in(lo, hi);
+                    let outside = at(&s.up, left).max(at(&s.up, right));
+                    println!("{name}: window {lo}-{hi}: peak {inside:.4}, outside {outside:.4}");
+                    assert!(
+                        inside > 1.5 * outside,
+                        "{name}: no superharmonic window at {lo}-{hi}"
+                    );
+                }
+            }
         }
     }
 }
