@@ -403,6 +403,8 @@ pub struct Dynamics {
     boundaries: Vec<f64>,
     /// Per segment: (lower bound, next_down(upper bound)) [m].
     clamp_bounds: Vec<(f64, f64)>,
+    /// Per segment: first and last knot-interval index inside it.
+    segment_intervals: Vec<(usize, usize)>,
     coefficients: CoefficientTable,
     /// 1/J1, 1/J2 [1/(kg m^2)], 1/r2 [1/m].
     inv_j1: f64,
@@ -499,8 +501,24 @@ impl Dynamics {
             .windows(2)
             .map(|w| (w[0], w[1].next_down()))
             .collect();
+        let segment_intervals = boundaries
+            .windows(2)
+            .map(|w| {
+                let inside: Vec<usize> = (0..coefficients.phases.len() - 1)
+                    .filter(|&k| {
+                        let (a, b) = (coefficients.phases[k], coefficients.phases[k + 1]);
+                        b > a && a >= w[0] && b <= w[1]
+                    })
+                    .collect();
+                (
+                    inside.first().copied().unwrap_or(0),
+                    inside.last().copied().unwrap_or(0),
+                )
+            })
+            .collect();
         Ok(Dynamics {
             clamp_bounds,
+            segment_intervals,
             shortest_natural_period,
             coefficients,
             inv_j1: 1.0 / params.j1,
@@ -641,13 +659,13 @@ impl Dynamics {
         segment: usize,
         hint: usize,
     ) -> (Coefficients, usize) {
-        // Segment bounds are jumps (zero-width intervals) or the period ends,
-        // so the hint and its neighbours never lead into another segment.
+        // Only intervals of this segment qualify (a stage may overshoot the
+        // segment; the full look-up then clamps).
         let t = &self.coefficients;
-        let n = t.inverse_widths.len();
-        if hint < n {
+        let (first, last) = self.segment_intervals[segment];
+        if hint >= first && hint <= last {
             for k in [hint, hint + 1, hint.wrapping_sub(1)] {
-                if t.holds(k, phase) {
+                if k >= first && k <= last && t.holds(k, phase) {
                     return (t.eval_at(k, phase), k);
                 }
             }

@@ -1,0 +1,95 @@
+//! The slave is accurate for any communication step a host chooses, and a
+//! non-finite state stops a step with the state left at the last good point.
+
+use gearpair::cosim::{Inputs, Slave};
+use gearpair::params::{DampingModel, ModelParameters};
+
+fn params(fraction: f64) -> ModelParameters {
+    ModelParameters {
+        damping_model: DampingModel::ConstantZeta,
+        max_step_mesh_fraction: fraction,
+        ..Default::default()
+    }
+}
+
+/// DTE and pinion speed at t = 10 ms with host step `h`.
+fn end_state(fraction: f64, h: f64) -> (f64, f64, f64) {
+    let p = params(fraction);
+    let inputs = Inputs {
+        t1: 300.0,
+        t2: 250.0,
+    }; // unbalanced: the pair accelerates
+    let mut s = Slave::new(p, inputs, 0.0).unwrap();
+    let end = 0.01;
+    let n = (end / h).round() as usize;
+    for i in 0..n {
+        // Host times as t0 + i h (FMI hosts do so), the last one exactly `end`.
+        let t = i as f64 * h;
+        let step = if i + 1 == n { end - t } else { h };
+        s.do_step(s.time(), step).unwrap();
+        assert!((s.time() - (t + step)).abs() <= 1e-15);
+    }
+    let o = s.outputs();
+    (o.dte, o.omega1, o.theta1)
+}
+
+#[test]
+fn result_does_not_depend_on_the_host_step() {
+    let (q_ref, w_ref, th_ref) = end_state(1.0 / 1600.0, 1.0e-4);
+    println!("host step | dte - ref [m] | omega1 - ref [rad/s] | theta1 - ref [rad]");
+    for h in [1.0e-3, 1.0e-4, 3.7e-5, 1.0e-6] {
+        let (q, w, th) = end_state(1.0 / 200.0, h);
+        println!(
+            "{h:9.1e} | {:.3e} | {:.3e} | {:.3e}",
+            q - q_ref,
+            w - w_ref,
+            th - th_ref
+        );
+        // The default 1/200 substep is within ~4e-7 of the DTE scale of a
+        // 1/3200 run (dynamics_convergence); the host step only changes how
+        // the substeps are cut. Bound: 1e-5 of the DTE (~8e-5 m here).
+        assert!(
+            (q - q_ref).abs() < 1e-5 * q_ref.abs(),
+            "h = {h}: dte {q} vs {q_ref}"
+        );
+        // omega1's vibratory part is ~2e-3 of its mean (~0.5 rad/s); the same
+        // 1e-5 relative bound on it is ~2e-8 of the mean speed.
+        assert!(
+            (w - w_ref).abs() < 2e-8 * w_ref.abs(),
+            "h = {h}: omega1 {w} vs {w_ref}"
+        );
+    }
+}
+
+#[test]
+fn non_finite_state_stops_the_step_at_the_last_good_point() {
+    let p = params(1.0 / 200.0);
+    let mut s = Slave::new(
+        p,
+        Inputs {
+            t1: 300.0,
+            t2: 300.0,
+        },
+        0.0,
+    )
+    .unwrap();
+    s.do_step(0.0, 1.0e-4).unwrap();
+    let before = s.outputs();
+    // A finite but absurd torque: the accelerations overflow to infinity.
+    s.set_inputs(Inputs {
+        t1: 1.0e308,
+        t2: -1.0e308,
+    })
+    .unwrap();
+    let e = s.do_step(1.0e-4, 1.0e-4).unwrap_err();
+    assert!(e.message.contains("non-finite"), "{}", e.message);
+    assert_eq!(e.last_successful_time, 1.0e-4, "no substep was good");
+    assert_eq!(s.time(), e.last_successful_time);
+    let after = s.outputs();
+    assert_eq!(
+        before.dte.to_bits(),
+        after.dte.to_bits(),
+        "state must stay at the last good point"
+    );
+    assert!(after.omega1.is_finite());
+}
