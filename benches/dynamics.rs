@@ -17,6 +17,9 @@ use std::hint::black_box;
 use std::time::Instant;
 
 /// CPU time of the calling thread [s] (None where /proc is not available).
+/// Simulated time of the real-time-factor measurement [s].
+const SIMULATED_SECONDS: usize = 5;
+
 fn thread_cpu_seconds() -> Option<f64> {
     let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
     let ns: f64 = text.split_whitespace().next()?.parse().ok()?;
@@ -151,22 +154,24 @@ fn main() {
         let mut stats = Statistics::default();
         let cpu0 = thread_cpu_seconds();
         let t = Instant::now();
-        for _ in 0..10_000 {
+        // 5 s simulated (the CPU clock here may tick at 4 ms), reported per second.
+        for _ in 0..SIMULATED_SECONDS * 10_000 {
             advance(dynamics, &mut st, &inputs, 1.0e-4, &settings, &mut stats).unwrap();
         }
-        let wall = t.elapsed().as_secs_f64();
-        let cpu = cpu0.and_then(|c| thread_cpu_seconds().map(|d| d - c));
+        let per_second = 1.0 / SIMULATED_SECONDS as f64;
+        let wall = t.elapsed().as_secs_f64() * per_second;
+        let cpu = cpu0.and_then(|c| thread_cpu_seconds().map(|d| (d - c) * per_second));
         println!(
             "{model}: 1 s of the baseline (2000 rpm, 300 N m): {:.1} ms wall, {} CPU -> {:.1}x real time (CPU); \
-             {} substeps, {} events, {} RHS evaluations ({:.0} ns per RHS incl. stepping)",
+             {} substeps, {} events, {} RHS evaluations per s ({:.0} ns per RHS incl. stepping)",
             wall * 1e3,
             cpu.map(|c| format!("{:.1} ms", c * 1e3))
                 .unwrap_or_else(|| "n/a".into()),
             1.0 / cpu.unwrap_or(wall),
-            stats.substeps,
-            stats.events,
-            stats.rhs_evaluations,
-            cpu.unwrap_or(wall) / stats.rhs_evaluations as f64 * 1e9
+            stats.substeps / SIMULATED_SECONDS as u64,
+            stats.events / SIMULATED_SECONDS as u64,
+            stats.rhs_evaluations / SIMULATED_SECONDS as u64,
+            cpu.unwrap_or(wall) / (stats.rhs_evaluations as f64 * per_second) * 1e9
         );
     }
 }
