@@ -86,11 +86,24 @@
 //!
 //! P_loss = -(w1 (tau1_d + tau1_f) + w2 (tau2_d + tau2_f)) [W]: minus the
 //! power that the non-elastic mesh forces (damper and tractions) deliver to
-//! the two bodies. For ConstantZeta/EhlPitch it is c v^2 >= 0; for EhlFull
-//! it is sum_n D_n g_n (R1n w1 - R2n w2) + friction power. Its time integral
-//! W_loss closes the energy balance exactly:
+//! the two bodies. For ConstantZeta it is c v^2 >= 0, for EhlPitch
+//! c v^2 + the traction power; for EhlFull sum_n D_n g_n (R1n w1 - R2n w2)
+//! + the traction power, where the damper part = sum D_n g_n^2 + sum D_n g_n
+//! (R1n Omega1 - R2n Omega2) can be locally negative (the cross term of the
+//! vibration with the nominal sliding, as eq. 7 splits the traction). The
+//! traction power is -(w1 tau1_f + w2 tau2_f) = sum_n [F_sn (R2n w2 - R1n w1)
+//! + F_rn (R1n w1 + R2n w2)] (sliding + rolling loss, eq. 10 signs). The
+//! time integral W_loss closes the energy balance exactly:
 //! W_in = Delta(J1 w1^2/2 + J2 w2^2/2) + Delta(k delta^2/2) + W_loss
-//! (for constant k and e; a varying k(s), e(s) adds the parametric work).
+//! (for constant k and e; a varying k(s), e(s) adds the parametric work), so
+//! the friction work over a mesh cycle is the cycle integral of P_loss minus
+//! the damper part (`tests/dynamics_energy.rs` checks the balance).
+//!
+//! # Mesh force (output)
+//!
+//! meshForce = k delta - tau1_d / r1: the LOA force that gives the pinion its
+//! spring + damper torque (= k delta + c v for ConstantZeta and EhlPitch;
+//! tractions are reported separately as frictionForce = sum F_sn).
 
 use crate::cosim::{Inputs, ModelError, Outputs};
 use crate::mesh_model::{MeshModel, mean_over_period};

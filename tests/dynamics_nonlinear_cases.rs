@@ -288,6 +288,18 @@ fn print(name: &str, s: &Sweep) {
 /// location, fixed 400 steps per forcing period, tau restarting at 0 for
 /// each W with the last (x, x')): the protocol of `Protocol::PhaseReset`.
 fn reference_sweep(case: &Case, ws: &[f64], carry: &mut (f64, f64)) -> Vec<f64> {
+    reference_sweep_timed(case, ws, carry, &mut None)
+}
+
+/// `reference_sweep`; with `global_tau = Some(tau)` the forcing time runs on
+/// across frequencies (cos(W tau) with a global tau: the forcing phase
+/// jumps by (W_new - W_old) tau at each change of W).
+fn reference_sweep_timed(
+    case: &Case,
+    ws: &[f64],
+    carry: &mut (f64, f64),
+    global_tau: &mut Option<f64>,
+) -> Vec<f64> {
     let g = |x: f64| {
         if x > 1.0 {
             x - 1.0
@@ -314,8 +326,9 @@ fn reference_sweep(case: &Case, ws: &[f64], carry: &mut (f64, f64)) -> Vec<f64> 
         let h = 2.0 * PI / w / STEPS_PER_PERIOD as f64;
         let (mut x, mut v) = *carry;
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        let t0 = global_tau.unwrap_or(0.0);
         for n in 0..PERIODS * STEPS_PER_PERIOD {
-            let t = n as f64 * h;
+            let t = t0 + n as f64 * h;
             let (a1, b1) = f(t, x, v);
             let (a2, b2) = f(t + h / 2.0, x + h / 2.0 * a1, v + h / 2.0 * b1);
             let (a3, b3) = f(t + h / 2.0, x + h / 2.0 * a2, v + h / 2.0 * b2);
@@ -328,6 +341,9 @@ fn reference_sweep(case: &Case, ws: &[f64], carry: &mut (f64, f64)) -> Vec<f64> 
             }
         }
         *carry = (x, v);
+        if let Some(tau) = global_tau.as_mut() {
+            *tau = t0 + (PERIODS * STEPS_PER_PERIOD) as f64 * h;
+        }
         out.push((hi - lo) / 2.0);
     }
     out
@@ -464,6 +480,26 @@ fn case_c_primary_resonance() {
 #[test]
 #[ignore]
 fn full_sweeps() {
+    // The reference ODE with a global tau (forcing phase jumps at each W).
+    for (name, case) in [("case B", &CASE_B), ("case C", &CASE_C)] {
+        let ws = grid(0.70, 0.85, 0.005);
+        let back: Vec<f64> = ws.iter().rev().copied().collect();
+        let (mut carry, mut tau) = ((1.0 + case.fm, 0.0), Some(0.0));
+        let up: Vec<(f64, f64)> = ws
+            .iter()
+            .copied()
+            .zip(reference_sweep_timed(case, &ws, &mut carry, &mut tau))
+            .collect();
+        let down: Vec<(f64, f64)> = back
+            .iter()
+            .copied()
+            .zip(reference_sweep_timed(case, &back, &mut carry, &mut tau))
+            .collect();
+        print(
+            &format!("{name}, independent RK4 with a global tau"),
+            &Sweep { up, down },
+        );
+    }
     for (name, case) in [("case B", &CASE_B), ("case C", &CASE_C)] {
         for protocol in [Protocol::PhaseReset, Protocol::PhaseContinuous] {
             let s = up_and_down(case, 0.25, 1.0, 0.005, protocol);
