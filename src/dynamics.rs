@@ -86,11 +86,24 @@
 //!
 //! P_loss = -(w1 (tau1_d + tau1_f) + w2 (tau2_d + tau2_f)) [W]: minus the
 //! power that the non-elastic mesh forces (damper and tractions) deliver to
-//! the two bodies. For ConstantZeta/EhlPitch it is c v^2 >= 0; for EhlFull
-//! it is sum_n D_n g_n (R1n w1 - R2n w2) + friction power. Its time integral
-//! W_loss closes the energy balance exactly:
+//! the two bodies. For ConstantZeta it is c v^2 >= 0, for EhlPitch
+//! c v^2 + the traction power; for EhlFull sum_n D_n g_n (R1n w1 - R2n w2)
+//! + the traction power, where the damper part = sum D_n g_n^2 + sum D_n g_n
+//! (R1n Omega1 - R2n Omega2) can be locally negative (the cross term of the
+//! vibration with the nominal sliding, as eq. 7 splits the traction). The
+//! traction power is -(w1 tau1_f + w2 tau2_f) = sum_n [F_sn (R2n w2 - R1n w1)
+//! + F_rn (R1n w1 + R2n w2)] (sliding + rolling loss, eq. 10 signs). The
+//! time integral W_loss closes the energy balance exactly:
 //! W_in = Delta(J1 w1^2/2 + J2 w2^2/2) + Delta(k delta^2/2) + W_loss
-//! (for constant k and e; a varying k(s), e(s) adds the parametric work).
+//! (for constant k and e; a varying k(s), e(s) adds the parametric work), so
+//! the friction work over a mesh cycle is the cycle integral of P_loss minus
+//! the damper part (`tests/dynamics_energy.rs` checks the balance).
+//!
+//! # Mesh force (output)
+//!
+//! meshForce = k delta - tau1_d / r1: the LOA force that gives the pinion its
+//! spring + damper torque (= k delta + c v for ConstantZeta and EhlPitch;
+//! tractions are reported separately as frictionForce = sum F_sn).
 
 use crate::cosim::{Inputs, ModelError, Outputs};
 use crate::mesh_model::{MeshModel, mean_over_period};
@@ -339,6 +352,13 @@ impl CoefficientTable {
     /// caller clamps into a segment). At a jump the right limit is taken.
     #[inline(always)]
     fn eval(&self, phase: f64) -> Coefficients {
+        self.eval_at(self.interval(phase), phase)
+    }
+
+    /// Index k of the knot interval holding `phase`: phases[k] <= phase <
+    /// phases[k + 1] (the last interval also takes phase = period).
+    #[inline(always)]
+    fn interval(&self, phase: f64) -> usize {
         let nb = self.buckets.len();
         let b = ((phase * self.bucket_density) as usize).min(nb - 1);
         let mut k = self.buckets[b] as usize;
@@ -346,6 +366,18 @@ impl CoefficientTable {
         while k < last && self.phases[k + 1] <= phase {
             k += 1;
         }
+        k
+    }
+
+    /// Does interval k hold `phase` (strictly inside its half-open range)?
+    #[inline(always)]
+    fn holds(&self, k: usize, phase: f64) -> bool {
+        k < self.inverse_widths.len() && self.phases[k] <= phase && phase < self.phases[k + 1]
+    }
+
+    /// Interpolation in interval k (which must hold `phase`).
+    #[inline(always)]
+    fn eval_at(&self, k: usize, phase: f64) -> Coefficients {
         // phases[k] <= phase < phases[k + 1] (or a zero-width jump): f in [0, 1).
         let f = (phase - self.phases[k]) * self.inverse_widths[k];
         let (a, c) = (&self.values[k], &self.values[k + 1]);
@@ -384,6 +416,8 @@ pub struct Dynamics {
     boundaries: Vec<f64>,
     /// Per segment: (lower bound, next_down(upper bound)) [m].
     clamp_bounds: Vec<(f64, f64)>,
+    /// Per segment: first and last knot-interval index inside it.
+    segment_intervals: Vec<(usize, usize)>,
     coefficients: CoefficientTable,
     /// 1/J1, 1/J2 [1/(kg m^2)], 1/r2 [1/m].
     inv_j1: f64,
@@ -480,8 +514,24 @@ impl Dynamics {
             .windows(2)
             .map(|w| (w[0], w[1].next_down()))
             .collect();
+        let segment_intervals = boundaries
+            .windows(2)
+            .map(|w| {
+                let inside: Vec<usize> = (0..coefficients.phases.len() - 1)
+                    .filter(|&k| {
+                        let (a, b) = (coefficients.phases[k], coefficients.phases[k + 1]);
+                        b > a && a >= w[0] && b <= w[1]
+                    })
+                    .collect();
+                (
+                    inside.first().copied().unwrap_or(0),
+                    inside.last().copied().unwrap_or(0),
+                )
+            })
+            .collect();
         Ok(Dynamics {
             clamp_bounds,
+            segment_intervals,
             shortest_natural_period,
             coefficients,
             inv_j1: 1.0 / params.j1,
@@ -609,6 +659,35 @@ impl Dynamics {
         self.coefficients.eval(self.clamp_phase(phase, segment))
     }
 
+    /// `coefficients` with a hint: the knot interval found for a nearby
+    /// phase (e.g. the first RK4 stage). If that interval or a neighbour
+    /// holds `phase` it is used directly (knot intervals never straddle a segment bound, so
+    /// no clamping is needed and the result is bit-identical to the full
+    /// look-up); otherwise the full clamped look-up runs. Returns the
+    /// interval used.
+    #[inline(always)]
+    pub fn coefficients_hinted(
+        &self,
+        phase: f64,
+        segment: usize,
+        hint: usize,
+    ) -> (Coefficients, usize) {
+        // Only intervals of this segment qualify (a stage may overshoot the
+        // segment; the full look-up then clamps).
+        let t = &self.coefficients;
+        let (first, last) = self.segment_intervals[segment];
+        if hint >= first && hint <= last {
+            for k in [hint, hint + 1, hint.wrapping_sub(1)] {
+                if k >= first && k <= last && t.holds(k, phase) {
+                    return (t.eval_at(k, phase), k);
+                }
+            }
+        }
+        let clamped = self.clamp_phase(phase, segment);
+        let k = t.interval(clamped);
+        (t.eval_at(k, clamped), k)
+    }
+
     /// x = q - e(s) [m] in the given segment.
     #[inline]
     pub fn relative_displacement(&self, y: &StateVector, segment: usize) -> f64 {
@@ -619,7 +698,12 @@ impl Dynamics {
     /// applied without re-checking |x| vs b) and the table segment `segment`.
     #[inline(always)]
     pub fn forces(&self, y: &StateVector, contact: Contact, segment: usize) -> MeshForces {
-        let c = self.coefficients(y[PHASE], segment);
+        self.forces_with(y, contact, self.coefficients(y[PHASE], segment))
+    }
+
+    /// `forces` with the table coefficients already evaluated.
+    #[inline(always)]
+    fn forces_with(&self, y: &StateVector, contact: Contact, c: Coefficients) -> MeshForces {
         let b = self.half_backlash;
         let x = y[DTE] - c.ste;
         let deflection = match contact {
@@ -700,7 +784,23 @@ impl Dynamics {
         segment: usize,
         inputs: &Inputs,
     ) -> (StateVector, f64, f64) {
-        let f = self.forces(y, contact, segment);
+        let (dy, force, ste, _) = self.derivatives_hinted(y, contact, segment, usize::MAX, inputs);
+        (dy, force, ste)
+    }
+
+    /// `derivatives_and_force` with a knot-interval hint (see
+    /// `coefficients_hinted`); also returns the interval used.
+    #[inline(always)]
+    pub fn derivatives_hinted(
+        &self,
+        y: &StateVector,
+        contact: Contact,
+        segment: usize,
+        hint: usize,
+        inputs: &Inputs,
+    ) -> (StateVector, f64, f64, usize) {
+        let (c, k) = self.coefficients_hinted(y[PHASE], segment, hint);
+        let f = self.forces_with(y, contact, c);
         let w1 = y[OMEGA1];
         let w2 = f.omega2;
         let tau1 = f.damping_torque1 + f.traction_torque1;
@@ -715,7 +815,7 @@ impl Dynamics {
             inputs.t1 * w1 - inputs.t2 * w2,
             -(w1 * tau1 + w2 * tau2),
         ];
-        (dy, self.mesh_force(&f), f.coefficients.ste)
+        (dy, self.mesh_force(&f), f.coefficients.ste, k)
     }
 
     /// Mesh force along the LOA [N]: spring plus damper, the force that
