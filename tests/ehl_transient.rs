@@ -1,0 +1,222 @@
+//! Transient line-contact EHL: squeeze response to a load step, a full tooth pass of
+//! the example pair, time-step convergence (issue 4; MODEL.md secs. 6, 8).
+//! `cargo test --test ehl_transient -- --nocapture` prints the tables;
+//! `cargo test --release --test ehl_transient -- --ignored --nocapture` runs the long
+//! time-step study of the full pass.
+
+use gearpair::ehl::*;
+use gearpair::lubricant::Lubricant;
+use gearpair::params::ModelParameters;
+
+fn atf50() -> Lubricant {
+    Lubricant::from_params(&ModelParameters::default()).unwrap()
+}
+
+/// Example pair at 300 N m, 500 rpm (VALIDATION.md sec. 1): positions along the LOA [m].
+const S_SAP: f64 = 17.882e-3;
+const S_LPSTC: f64 = 24.565e-3;
+const S_PITCH: f64 = 25.652e-3;
+const S_HPSTC: f64 = 26.738e-3;
+const S_TIP: f64 = 33.422e-3;
+const T1T2: f64 = 51.303e-3;
+const BASE_RADIUS: f64 = 70.4769e-3;
+/// Single-pair load per unit face width, W = T1/rb over 20 mm [N/m] (VALIDATION.md sec. 1).
+const W_SINGLE: f64 = 2.128e5;
+const E_PRIME: f64 = 226.4e9;
+
+/// Conditions at LOA position s: R1 = s, R2 = T1T2 - s, u_k = R_k omega (unity ratio), and
+/// a load per pair that is W/2 in the double-contact zones and W in the single zone (an
+/// idealised load sharing with the jumps at LPSTC and HPSTC; the load-distribution module
+/// supplies the real one).
+fn conditions_at(s: f64, omega: f64) -> ContactConditions {
+    let (r1, r2) = (s, T1T2 - s);
+    let w = if (S_LPSTC..=S_HPSTC).contains(&s) {
+        W_SINGLE
+    } else {
+        W_SINGLE / 2.0
+    };
+    ContactConditions {
+        load_per_length: w,
+        reduced_radius: r1 * r2 / (r1 + r2),
+        surface_speed1: r1 * omega,
+        surface_speed2: r2 * omega,
+        e_prime: E_PRIME,
+    }
+}
+
+/// The instants of one pass SAP -> tip at Courant number `courant` on an `nodes` grid.
+fn tooth_pass(nodes: usize, courant: f64) -> Vec<(f64, ContactConditions)> {
+    let omega = 500.0 * std::f64::consts::PI / 30.0;
+    let a_max = conditions_at(S_PITCH, omega).hertz_half_width();
+    let dx = (1.5 + 2.5) * a_max / (nodes - 1) as f64;
+    let u_r = conditions_at(S_PITCH, omega).rolling_speed();
+    let duration = (S_TIP - S_SAP) / (BASE_RADIUS * omega);
+    let steps = (duration / (courant * dx / u_r)).ceil() as usize;
+    (0..=steps)
+        .map(|k| {
+            let t = duration * k as f64 / steps as f64;
+            (t, conditions_at(S_SAP + BASE_RADIUS * omega * t, omega))
+        })
+        .collect()
+}
+
+/// Squeeze: a sudden load step (w -> 1.5 w at fixed R, u) gives a transient in which the
+/// film thins gradually (the squeeze term delays it: the central film right after the step
+/// is above the new steady value) with a pressure overshoot, and relaxes to the new steady
+/// solution (oracle: solve_steady at the new load; tolerance 0.5% for h_c, h_min, p_max, D
+/// after 20 inlet transit times a/u_r).
+#[test]
+fn load_step_relaxes_to_the_new_steady_solution() {
+    let lub = atf50();
+    let c0 =
+        ContactConditions::from_rolling_sliding(W_SINGLE / 1.5, 12.826e-3, 1.343, 0.0, E_PRIME);
+    let c1 = ContactConditions {
+        load_per_length: W_SINGLE,
+        ..c0
+    };
+    let opts = EhlOptions::default();
+    let steady1 = solve_steady(&lub, &c1, &opts).unwrap();
+    let mut solver = TransientSolver::new(&lub, &c1, 0.0, &c0, &opts).unwrap();
+    let dt = solver.default_time_step();
+    let transit = c1.hertz_half_width() / c1.rolling_speed();
+    let steps = (20.0 * transit / dt).ceil() as usize;
+    let mut history = Vec::new();
+    for k in 1..=steps {
+        history.push(solver.step(k as f64 * dt, &c1).unwrap());
+    }
+    println!("  t/(a/u_r)   h_c [um]   h_min [um]   p_max [GPa]   D [N s/m^2]");
+    for s in history.iter().step_by((steps / 20).max(1)) {
+        println!(
+            "{:10.2} {:10.5} {:11.5} {:12.4} {:14.5e}",
+            s.time / transit,
+            s.central_film * 1e6,
+            s.min_film * 1e6,
+            s.max_pressure * 1e-9,
+            s.damping_per_length
+        );
+    }
+    println!(
+        "steady at the new load: h_c {:.5} um, h_min {:.5} um, p_max {:.4} GPa, D {:.5e}",
+        steady1.central_film * 1e6,
+        steady1.min_film * 1e6,
+        steady1.max_pressure * 1e-9,
+        steady1.damping_per_length
+    );
+    assert!(
+        history[0].central_film > steady1.central_film * 1.01,
+        "squeeze keeps the film thick at first"
+    );
+    let peak = history.iter().map(|s| s.max_pressure).fold(0.0, f64::max);
+    assert!(
+        peak > steady1.max_pressure * 1.01,
+        "pressure overshoot during the squeeze"
+    );
+    let last = history.last().unwrap();
+    for (name, a, b) in [
+        ("h_c", last.central_film, steady1.central_film),
+        ("h_min", last.min_film, steady1.min_film),
+        ("p_max", last.max_pressure, steady1.max_pressure),
+        ("D", last.damping_per_length, steady1.damping_per_length),
+    ] {
+        assert!(
+            (a / b - 1.0).abs() < 0.005,
+            "{name}: transient {a} vs steady {b}"
+        );
+    }
+}
+
+/// A steady load held in the transient solver stays at the steady solution (no spurious
+/// drift from the time discretisation; tolerance 1e-4 relative after 50 steps).
+#[test]
+fn constant_conditions_stay_steady() {
+    let lub = atf50();
+    let c = ContactConditions::from_rolling_sliding(W_SINGLE, 12.826e-3, 1.343, 0.1, E_PRIME);
+    let opts = EhlOptions::default();
+    let mut solver = TransientSolver::new(&lub, &c, 0.0, &c, &opts).unwrap();
+    let s0 = solver.summary();
+    let dt = solver.default_time_step();
+    let mut last = s0;
+    for k in 1..=50 {
+        last = solver.step(k as f64 * dt, &c).unwrap();
+    }
+    assert!((last.central_film / s0.central_film - 1.0).abs() < 1e-4);
+    assert!((last.damping_per_length / s0.damping_per_length - 1.0).abs() < 1e-4);
+}
+
+/// One tooth pass SAP -> tip of the example pair (300 N m, 500 rpm, 50 degC) at the default
+/// grid and time step: D peaks at the pitch point (pure rolling, eta* = eta) and is much
+/// lower in the double-contact zones; the load jump at LPSTC produces a pressure ripple
+/// above the steady p_max of the single-pair zone (MODEL.md sec. 8).
+#[test]
+fn tooth_pass_shows_the_lk2011_shape() {
+    let lub = atf50();
+    let pass = tooth_pass(DEFAULT_NODES, transient::DEFAULT_COURANT);
+    let out = transient_pass(&lub, &pass, &EhlOptions::default()).unwrap();
+    let omega = 500.0 * std::f64::consts::PI / 30.0;
+    let pos = |t: f64| S_SAP + BASE_RADIUS * omega * t;
+    let (kmax, dmax) = out
+        .iter()
+        .enumerate()
+        .map(|(k, s)| (k, s.damping_per_length))
+        .fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
+    println!(
+        "{} steps; D_max = {dmax:.4e} at s = {:.3} mm (pitch {:.3} mm)",
+        out.len() - 1,
+        pos(out[kmax].time) * 1e3,
+        S_PITCH * 1e3
+    );
+    assert!((pos(out[kmax].time) - S_PITCH).abs() < 0.1e-3);
+    let double = out
+        .iter()
+        .filter(|s| pos(s.time) < S_LPSTC - 0.5e-3)
+        .map(|s| s.damping_per_length)
+        .fold(0.0, f64::max);
+    assert!(
+        double < 0.2 * dmax,
+        "double-contact D {double} vs pitch {dmax}"
+    );
+    let steady_single = solve_steady(
+        &lub,
+        &conditions_at(S_LPSTC + 0.01e-3, omega),
+        &EhlOptions::default(),
+    )
+    .unwrap();
+    let ripple = out
+        .iter()
+        .filter(|s| pos(s.time) > S_LPSTC && pos(s.time) < S_LPSTC + 0.3e-3)
+        .map(|s| s.max_pressure)
+        .fold(0.0, f64::max);
+    println!(
+        "p_max after LPSTC {ripple:.4e} Pa vs steady {:.4e} Pa",
+        steady_single.max_pressure
+    );
+    assert!(ripple > 1.05 * steady_single.max_pressure);
+}
+
+/// Time-step convergence of the tooth pass (printed; the long run behind #[ignore]):
+/// mean D over the pass, the ripple peak after LPSTC, and h_c at s = 25.0 mm, for
+/// Courant numbers 0.5 .. 8.
+#[test]
+#[ignore]
+fn time_step_convergence_table() {
+    let lub = atf50();
+    println!("  C   steps   mean D [N s/m^2]   p_max over pass [GPa]   h_c(25.0 mm) [um]");
+    for c in [0.5, 1.0, 2.0, 4.0, 8.0] {
+        let pass = tooth_pass(DEFAULT_NODES, c);
+        let out = transient_pass(&lub, &pass, &EhlOptions::default()).unwrap();
+        let mean = out.iter().map(|s| s.damping_per_length).sum::<f64>() / out.len() as f64;
+        let pmax = out.iter().map(|s| s.max_pressure).fold(0.0, f64::max);
+        let k = pass
+            .iter()
+            .position(|(t, _)| {
+                S_SAP + BASE_RADIUS * 500.0 * std::f64::consts::PI / 30.0 * t >= 25.0e-3
+            })
+            .unwrap();
+        println!(
+            "{c:4} {:6} {mean:16.6e} {:20.4} {:18.5}",
+            out.len() - 1,
+            pmax * 1e-9,
+            out[k].central_film * 1e6
+        );
+    }
+}
