@@ -1,5 +1,208 @@
-//! The `gearpair` command line: `gearpair study ...`, `gearpair ehl ...` (FMU.md).
-fn main() {
-    eprintln!("gearpair: no subcommands yet (study and ehl are being written)");
-    std::process::exit(2);
+//! The `gearpair` command line (FMU.md): a dispatcher over subcommands.
+//!
+//! - `gearpair ehl --load W --radius R --rolling-speed U [--sliding-speed S]
+//!   [--oil-temp T_degC] [--nodes N] [--e-prime E] [--tau0 TAU] [--json]`:
+//!   one steady line contact (FMU.md "The single-contact EHL command").
+//! - `gearpair study ...`: the damping study (issue 5; not implemented yet).
+//!
+//! Bad arguments exit with status 2 and a message on stderr; a solve that does not
+//! converge exits with status 1.
+
+use gearpair::ehl::{ContactConditions, DEFAULT_NODES, EhlOptions, solve_steady};
+use gearpair::lubricant::Lubricant;
+use gearpair::params::ModelParameters;
+use std::process::ExitCode;
+
+/// Exit status for bad arguments (the usual "usage" status).
+const EXIT_USAGE: u8 = 2;
+/// Exit status for a failed solve.
+const EXIT_FAILURE: u8 = 1;
+/// 0 degC in K.
+const CELSIUS_OFFSET: f64 = 273.15;
+
+const USAGE: &str = "usage: gearpair <command> [options]
+commands:
+  ehl    --load N/m --radius m --rolling-speed m/s [--sliding-speed m/s (0)]
+         [--oil-temp degC (50)] [--nodes N (257)] [--e-prime Pa] [--tau0 Pa] [--json]
+  study  --speed-rpm RPM --torque Nm --oil-temp degC [--model full|pitch] --json";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let Some((command, rest)) = args.split_first() else {
+        eprintln!("gearpair: missing command\n{USAGE}");
+        return ExitCode::from(EXIT_USAGE);
+    };
+    match command.as_str() {
+        "ehl" => run_ehl(rest),
+        "study" => {
+            eprintln!("gearpair study: not implemented yet");
+            ExitCode::from(EXIT_USAGE)
+        }
+        "-h" | "--help" | "help" => {
+            println!("{USAGE}");
+            ExitCode::SUCCESS
+        }
+        other => {
+            eprintln!("gearpair: unknown command '{other}'\n{USAGE}");
+            ExitCode::from(EXIT_USAGE)
+        }
+    }
+}
+
+/// Options of `gearpair ehl`, SI units except the oil temperature (degC).
+struct EhlArgs {
+    load: Option<f64>,
+    radius: Option<f64>,
+    rolling_speed: Option<f64>,
+    sliding_speed: f64,
+    oil_temp_c: f64,
+    nodes: usize,
+    e_prime: Option<f64>,
+    tau0: Option<f64>,
+    json: bool,
+}
+
+fn parse_ehl(args: &[String]) -> Result<EhlArgs, String> {
+    let mut a = EhlArgs {
+        load: None,
+        radius: None,
+        rolling_speed: None,
+        sliding_speed: 0.0,
+        oil_temp_c: 50.0,
+        nodes: DEFAULT_NODES,
+        e_prime: None,
+        tau0: None,
+        json: false,
+    };
+    let mut it = args.iter();
+    while let Some(flag) = it.next() {
+        if flag == "--json" {
+            a.json = true;
+            continue;
+        }
+        let value = it
+            .next()
+            .ok_or_else(|| format!("option {flag} needs a value"))?;
+        let real = || -> Result<f64, String> {
+            value
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| format!("option {flag}: '{value}' is not a finite number"))
+        };
+        match flag.as_str() {
+            "--load" => a.load = Some(real()?),
+            "--radius" => a.radius = Some(real()?),
+            "--rolling-speed" => a.rolling_speed = Some(real()?),
+            "--sliding-speed" => a.sliding_speed = real()?,
+            "--oil-temp" => a.oil_temp_c = real()?,
+            "--e-prime" => a.e_prime = Some(real()?),
+            "--tau0" => a.tau0 = Some(real()?),
+            "--nodes" => {
+                a.nodes = value
+                    .parse::<usize>()
+                    .map_err(|_| format!("option --nodes: '{value}' is not a positive integer"))?
+            }
+            other => return Err(format!("unknown option '{other}'")),
+        }
+    }
+    Ok(a)
+}
+
+/// The JSON object of FMU.md, field order as there.
+#[derive(serde::Serialize)]
+struct EhlReport {
+    central_film: f64,
+    min_film: f64,
+    max_pressure: f64,
+    hertz_pressure: f64,
+    damping_per_length: f64,
+    iterations: usize,
+    residual: f64,
+    converged: bool,
+}
+
+fn run_ehl(args: &[String]) -> ExitCode {
+    let a = match parse_ehl(args) {
+        Ok(a) => a,
+        Err(msg) => {
+            eprintln!("gearpair ehl: {msg}\n{USAGE}");
+            return ExitCode::from(EXIT_USAGE);
+        }
+    };
+    let (Some(load), Some(radius), Some(rolling)) = (a.load, a.radius, a.rolling_speed) else {
+        eprintln!("gearpair ehl: --load, --radius and --rolling-speed are required\n{USAGE}");
+        return ExitCode::from(EXIT_USAGE);
+    };
+    let mut params = ModelParameters {
+        oil_temperature: a.oil_temp_c + CELSIUS_OFFSET,
+        ..Default::default()
+    };
+    if let Some(t) = a.tau0 {
+        params.tau0 = t;
+    }
+    // E' = 2/((1-nu^2)/E + (1-nu^2)/E) = E/(1-nu^2) for two gears of the same steel.
+    let e_prime = a
+        .e_prime
+        .unwrap_or(params.youngs_modulus / (1.0 - params.poisson_ratio * params.poisson_ratio));
+    let lub = match Lubricant::from_params(&params) {
+        Ok(l) => l,
+        Err(e) => {
+            eprintln!("gearpair ehl: {e}");
+            return ExitCode::from(EXIT_USAGE);
+        }
+    };
+    let conditions =
+        ContactConditions::from_rolling_sliding(load, radius, rolling, a.sliding_speed, e_prime);
+    let options = EhlOptions {
+        nodes: a.nodes,
+        ..Default::default()
+    };
+    let s = match solve_steady(&lub, &conditions, &options) {
+        Ok(s) => s,
+        Err(e @ gearpair::ehl::EhlError::InvalidInput { .. }) => {
+            eprintln!("gearpair ehl: {e}");
+            return ExitCode::from(EXIT_USAGE);
+        }
+        Err(e) => {
+            eprintln!("gearpair ehl: {e}");
+            return ExitCode::from(EXIT_FAILURE);
+        }
+    };
+    let report = EhlReport {
+        central_film: s.central_film,
+        min_film: s.min_film,
+        max_pressure: s.max_pressure,
+        hertz_pressure: s.hertz_pressure,
+        damping_per_length: s.damping_per_length,
+        iterations: s.iterations,
+        residual: s.residual,
+        converged: s.converged,
+    };
+    if a.json {
+        match serde_json::to_string(&report) {
+            Ok(text) => println!("{text}"),
+            Err(e) => {
+                eprintln!("gearpair ehl: {e}");
+                return ExitCode::from(EXIT_FAILURE);
+            }
+        }
+    } else {
+        println!("central film        {:.4} um", report.central_film * 1e6);
+        println!("minimum film        {:.4} um", report.min_film * 1e6);
+        println!("maximum pressure    {:.4} GPa", report.max_pressure * 1e-9);
+        println!(
+            "Hertz pressure      {:.4} GPa",
+            report.hertz_pressure * 1e-9
+        );
+        println!(
+            "damping per length  {:.4e} N s/m per m",
+            report.damping_per_length
+        );
+        println!(
+            "iterations          {} (residual {:.2e})",
+            report.iterations, report.residual
+        );
+    }
+    ExitCode::SUCCESS
 }

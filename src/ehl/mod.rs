@@ -40,7 +40,7 @@ pub mod steady;
 pub mod transient;
 
 pub use steady::solve_steady;
-pub use transient::{StepSummary, TransientSolver, transient_pass};
+pub use transient::{DEFAULT_COURANT, StepSummary, TransientSolver, transient_pass};
 
 use crate::lubricant::LubricantError;
 
