@@ -11,17 +11,36 @@ use gearpair::lubricant::Lubricant;
 use gearpair::params::ModelParameters;
 use std::time::Instant;
 
-/// Median of `reps` timings of `f` [s].
-fn median_time<F: FnMut()>(reps: usize, mut f: F) -> f64 {
-    let mut t: Vec<f64> = (0..reps)
+/// CPU time of this thread [s] from /proc/thread-self/schedstat (first field: ns on the
+/// CPU, Linux), so that other processes sharing the cores do not inflate the figures;
+/// falls back to wall-clock time elsewhere.
+fn cpu_time(start: Instant) -> f64 {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|s| {
+            s.split_whitespace()
+                .next()
+                .and_then(|v| v.parse::<f64>().ok())
+        })
+        .map(|ns| ns * 1e-9)
+        .unwrap_or_else(|| start.elapsed().as_secs_f64())
+}
+
+/// Timings of `reps` runs of `f` [s]: (mean CPU time, median wall time). The CPU time is
+/// taken over all runs together (schedstat advances in scheduler ticks).
+fn median_time<F: FnMut()>(reps: usize, mut f: F) -> (f64, f64) {
+    let origin = Instant::now();
+    let c0 = cpu_time(origin);
+    let mut wall: Vec<f64> = (0..reps)
         .map(|_| {
-            let s = Instant::now();
+            let w0 = Instant::now();
             f();
-            s.elapsed().as_secs_f64()
+            w0.elapsed().as_secs_f64()
         })
         .collect();
-    t.sort_by(f64::total_cmp);
-    t[reps / 2]
+    let cpu = (cpu_time(origin) - c0) / reps as f64;
+    wall.sort_by(f64::total_cmp);
+    (cpu, wall[reps / 2])
 }
 
 fn main() {
@@ -29,7 +48,7 @@ fn main() {
     let c = ContactConditions::from_rolling_sliding(2.128e5, 12.826e-3, 1.343, 0.0, 226.4e9);
 
     println!("steady solve at the example pitch point");
-    println!("     N    median [ms]   Newton its (finest)");
+    println!("     N   CPU median [ms]   wall [ms]   Newton its (finest)");
     let mut points = Vec::new();
     for n in [257, 513, 1025, 2049, 4097] {
         let opts = EhlOptions {
@@ -37,12 +56,12 @@ fn main() {
             ..Default::default()
         };
         let its = solve_steady(&lub, &c, &opts).unwrap().iterations;
-        let reps = if n <= 1025 { 21 } else { 7 };
+        let reps = 200_000 / n;
         let t = median_time(reps, || {
             std::hint::black_box(solve_steady(&lub, &c, &opts).unwrap());
         });
-        println!("{n:6} {:13.3} {:12}", t * 1e3, its);
-        points.push(((n as f64).ln(), t.ln()));
+        println!("{n:6} {:16.3} {:11.3} {:12}", t.0 * 1e3, t.1 * 1e3, its);
+        points.push(((n as f64).ln(), t.0.ln()));
     }
     // Least-squares slope of ln t vs ln N.
     let m = points.len() as f64;
@@ -53,7 +72,9 @@ fn main() {
         .iter()
         .fold((0.0, 0.0), |a, p| (a.0 + p.0 * p.0, a.1 + p.0 * p.1));
     let k = (m * sxy - sx * sy) / (m * sxx - sx * sx);
-    println!("fitted exponent t ~ N^k: k = {k:.2} (N log N over this range: about 1.1)");
+    println!(
+        "fitted exponent of CPU time t ~ N^k: k = {k:.2} (N log N over this range: about 1.1)"
+    );
 
     // Transient tooth pass (same idealised pass as tests/ehl_transient.rs).
     let (sa, sb, sp, sd, se, t1t2, rb) = (
@@ -91,7 +112,7 @@ fn main() {
         std::hint::black_box(transient_pass(&lub, &pass, &opts).unwrap());
     });
     println!(
-        "transient tooth pass SAP -> tip: N = {DEFAULT_NODES}, C = {DEFAULT_COURANT}, {steps} steps: {:.3} s",
-        t
+        "transient tooth pass SAP -> tip: N = {DEFAULT_NODES}, C = {DEFAULT_COURANT}, {steps} steps: CPU {:.3} s (wall {:.3} s)",
+        t.0, t.1
     );
 }

@@ -14,6 +14,10 @@ pub struct BandedLu {
     width: usize,
     data: Vec<f64>,
     pivots: Vec<usize>,
+    /// Multipliers of column k (rows k+1 ..= k+kl), contiguous for the forward solve.
+    multipliers: Vec<f64>,
+    /// 1/U_kk (a multiply instead of a division on the back-substitution chain).
+    inverse_diagonal: Vec<f64>,
 }
 
 impl BandedLu {
@@ -26,6 +30,8 @@ impl BandedLu {
             width,
             data: vec![0.0; n * width],
             pivots: vec![0; n],
+            multipliers: vec![0.0; n * kl],
+            inverse_diagonal: vec![0.0; n],
         }
     }
 
@@ -78,10 +84,12 @@ impl BandedLu {
                 }
             }
             let d = self.data[self.index(k, k)];
+            self.inverse_diagonal[k] = 1.0 / d;
             for r in k + 1..=last_row {
                 let ir = self.index(r, k);
                 let l = self.data[ir] / d;
                 self.data[ir] = l;
+                self.multipliers[k * kl + (r - k - 1)] = l;
                 if l != 0.0 {
                     for j in k + 1..=last_col {
                         let (a, b) = (self.index(r, j), self.index(k, j));
@@ -95,7 +103,8 @@ impl BandedLu {
 
     /// Solves A x = b in place after [`factor`](Self::factor).
     pub fn solve(&self, b: &mut [f64]) {
-        let (n, kl, ku) = (self.n, self.kl, self.ku);
+        let (n, kl, w) = (self.n, self.kl, self.width);
+        let b = &mut b[..n];
         for k in 0..n {
             let piv = self.pivots[k];
             if piv != k {
@@ -103,17 +112,23 @@ impl BandedLu {
             }
             let bk = b[k];
             if bk != 0.0 {
-                for r in k + 1..=(k + kl).min(n - 1) {
-                    b[r] -= self.data[self.index(r, k)] * bk;
+                let rows = kl.min(n - 1 - k);
+                let l = &self.multipliers[k * kl..k * kl + rows];
+                for (bi, li) in b[k + 1..k + 1 + rows].iter_mut().zip(l) {
+                    *bi -= li * bk;
                 }
             }
         }
         for k in (0..n).rev() {
-            let mut s = b[k];
-            for j in k + 1..=(k + kl + ku).min(n - 1) {
-                s -= self.data[self.index(k, j)] * b[j];
-            }
-            b[k] = s / self.data[self.index(k, k)];
+            // Row k of U: columns k ..= k + kl + ku, stored contiguously from offset kl.
+            let cols = (w - kl).min(n - k);
+            let row = &self.data[k * w + kl..k * w + kl + cols];
+            let s: f64 = row[1..]
+                .iter()
+                .zip(&b[k + 1..k + cols])
+                .map(|(u, x)| u * x)
+                .sum();
+            b[k] = (b[k] - s) * self.inverse_diagonal[k];
         }
     }
 }
