@@ -43,17 +43,10 @@ pub fn build(params: &ModelParameters) -> Result<MeshModel, ModelError> {
     crate::damping::build_mesh_model(params).map(|(model, _pass)| model)
 }
 
-/// Phase average (1/p_b) int_0^p_b f ds of a quantity of the piecewise-linear
-/// table: exact trapezoid rule on each knot interval (jumps have zero width);
-/// exact for any `f` linear in the table's fields.
+/// Phase average of a table quantity; see `MeshTable::period_mean`.
 pub fn mean_over_period(
     table: &MeshTable,
     f: impl Fn(&crate::mesh_table::MeshPoint) -> f64,
 ) -> f64 {
-    let knots: Vec<_> = table.knots().collect();
-    let mut sum = 0.0;
-    for w in knots.windows(2) {
-        sum += (w[1].0 - w[0].0) * (f(w[0].1) + f(w[1].1)) / 2.0;
-    }
-    sum / table.period()
+    table.period_mean(f)
 }

@@ -209,6 +209,18 @@ impl MeshTable {
         &mut self.points
     }
 
+    /// Phase average (1/p_b) int_0^p_b f ds of a quantity of the table: the
+    /// exact trapezoid rule on each knot interval (jumps have zero width), so
+    /// exact for any `f` linear in the table's fields (k_m, mean sum D_n, ...).
+    pub fn period_mean(&self, f: impl Fn(&MeshPoint) -> f64) -> f64 {
+        let mut sum = 0.0;
+        for i in 1..self.phases.len() {
+            let ds = self.phases[i] - self.phases[i - 1];
+            sum += ds * (f(&self.points[i - 1]) + f(&self.points[i])) / 2.0;
+        }
+        sum / self.period
+    }
+
     /// Wraps any phase (even negative) into `[0, period)`.
     pub fn wrap(&self, phase: f64) -> f64 {
         let r = phase.rem_euclid(self.period);

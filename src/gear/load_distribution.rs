@@ -254,12 +254,7 @@ pub fn build_mesh_table(
 
 /// Mean mesh stiffness k_m over one period (L5) [N/m].
 pub fn mean_mesh_stiffness(table: &MeshTable) -> f64 {
-    let knots: Vec<(f64, f64)> = table.knots().map(|(x, p)| (x, p.stiffness)).collect();
-    let integral: f64 = knots
-        .windows(2)
-        .map(|w| 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0))
-        .sum();
-    integral / table.period()
+    table.period_mean(|p| p.stiffness)
 }
 
 /// Figures of a mesh table (SI).
