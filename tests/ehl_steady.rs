@@ -402,3 +402,54 @@ fn failures_are_errors() {
         Err(EhlError::InvalidInput { field: "nodes", .. })
     ));
 }
+
+/// Convergence over the whole required range at the default grid (issue 4: Moes M 5..200,
+/// L 2..15): every point converges to the stated residual and load error. (Accuracy at
+/// N = 257 degrades for M >= 100: the film-formula tests use N = 1025; docs/ehl.md.)
+#[test]
+fn converges_over_the_moes_range_at_the_default_grid() {
+    for m in MOES_M {
+        for l in MOES_L {
+            for compressible in [false, true] {
+                let (lub, c, _, _) = moes_case(m, l);
+                let opts = EhlOptions {
+                    compressible,
+                    ..Default::default()
+                };
+                let s =
+                    solve_steady(&lub, &c, &opts).unwrap_or_else(|e| panic!("M {m} L {l}: {e}"));
+                assert!(
+                    s.residual <= opts.residual_tolerance && s.load_error <= opts.load_tolerance
+                );
+            }
+        }
+    }
+}
+
+/// The gear's operating envelope at the default grid: ATF at 25/50/75 degC, Hertz pressure
+/// 0.45/0.8/1.0 GPa at the pitch radius, 500..2000 rpm, slide-to-roll ratio 0..0.606 (the
+/// ends of the path, VALIDATION.md sec. 1): all 108 contacts converge.
+#[test]
+fn converges_over_the_gear_operating_envelope() {
+    let (r, ep) = (12.826e-3, 226.4e9);
+    for temp in [298.15, 323.15, 348.15] {
+        let lub = Lubricant::from_params(&ModelParameters {
+            oil_temperature: temp,
+            ..Default::default()
+        })
+        .unwrap();
+        for ph in [0.45e9, 0.8e9, 1.0e9] {
+            let w = 2.0 * std::f64::consts::PI * r * ph * ph / ep;
+            for rpm in [500.0, 1000.0, 2000.0] {
+                let u = 1.343 * rpm / 500.0;
+                for srr in [0.0, 0.085, 0.3, 0.606] {
+                    let c = ContactConditions::from_rolling_sliding(w, r, u, srr * u, ep);
+                    let s = solve_steady(&lub, &c, &EhlOptions::default()).unwrap_or_else(|e| {
+                        panic!("T {temp} K, p_h {ph} Pa, {rpm} rpm, SRR {srr}: {e}")
+                    });
+                    assert!((s.hertz_pressure / ph - 1.0).abs() < 1e-9);
+                }
+            }
+        }
+    }
+}

@@ -42,8 +42,54 @@ pub fn solve_steady(
 ) -> Result<EhlSolution, EhlError> {
     conditions.validate()?;
     options.validate()?;
-    let (system, stats) = solve_system(lubricant, conditions, options, Scales::hertz(conditions))?;
+    let scales = Scales::hertz(conditions);
+    let (system, stats) = match solve_system(lubricant, conditions, options, scales) {
+        Ok(ok) => ok,
+        Err(error) => load_continuation(lubricant, conditions, options).ok_or(error)?,
+    };
     Ok(system.solution(conditions, &stats))
+}
+
+/// Load halvings tried by the continuation fallback (down to w/2^5).
+const MAX_LOAD_HALVINGS: usize = 5;
+/// Load increments per halving on the way back up (factor sqrt(2) each).
+const STEPS_PER_HALVING: usize = 2;
+
+/// Fallback when the direct solve fails (heavily loaded, highly piezoviscous contacts on a
+/// coarse grid): solve at a lighter load w/2^k, then march back to w in factors of
+/// sqrt(2), each solve started from the previous one. P is carried over in Hertz units
+/// (the same grid in x/b), and H0 so that the central film in metres is unchanged:
+/// H0' = H0 + H(0) (h_s/h_s' - 1), h_s = b^2/R the film scale.
+fn load_continuation(
+    lubricant: &Lubricant,
+    conditions: &ContactConditions,
+    options: &EhlOptions,
+) -> Option<(EhlSystem, NewtonStats)> {
+    let with_load = |w: f64| ContactConditions {
+        load_per_length: w,
+        ..*conditions
+    };
+    let w = conditions.load_per_length;
+    let (mut state, halvings) = (1..=MAX_LOAD_HALVINGS).find_map(|k| {
+        let c = with_load(w / 2f64.powi(k as i32));
+        solve_system(lubricant, &c, options, Scales::hertz(&c))
+            .ok()
+            .map(|(s, _)| (s, k))
+    })?;
+    let total = halvings * STEPS_PER_HALVING;
+    let mut last = None;
+    for j in (0..total).rev() {
+        let c = with_load(w / 2f64.powf(j as f64 / STEPS_PER_HALVING as f64));
+        let mut next = EhlSystem::new(lubricant, options, Scales::hertz(&c));
+        next.initialize(&c);
+        next.p.copy_from_slice(&state.p);
+        let hc_old = state.grid.interpolate(&state.h, 0.0);
+        next.h0 = state.h0 + hc_old * (state.scales.hs() / next.scales.hs() - 1.0);
+        let stats = next.newton().ok()?;
+        state = next;
+        last = Some(stats);
+    }
+    last.map(|stats| (state, stats))
 }
 
 /// Nested-iteration solve of the steady problem on the scales given; returns the

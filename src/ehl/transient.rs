@@ -21,7 +21,7 @@ use crate::lubricant::Lubricant;
 /// point (N = 257, BDF2) C = 2 keeps the mean damping over the pass within 0.1%
 /// and the pressure-ripple peak after the LPSTC load jump within 3% of the
 /// C = 0.5 result (docs/ehl.md, time-step convergence table).
-pub const DEFAULT_COURANT: f64 = 2.0;
+pub const DEFAULT_COURANT: f64 = 1.0;
 
 /// Scalar results of one instant of a transient pass (SI, per unit face width).
 #[derive(Clone, Copy, Debug, PartialEq)]
