@@ -79,10 +79,6 @@ const PRECONDITIONER_MAX_AGE: usize = 20;
 const MAX_BACKTRACKS: usize = 12;
 /// Armijo sufficient-decrease constant of the backtracking line search.
 const ARMIJO: f64 = 1.0e-4;
-/// Memory of the nonmonotone line search (Grippo, Lampariello and Lucidi,
-/// SIAM J. Numer. Anal. 23:707 (1986)): a step must decrease the largest of
-/// the last NONMONOTONE_MEMORY merits.
-const NONMONOTONE_MEMORY: usize = 1;
 
 /// Reference scales of the dimensionless problem.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -513,9 +509,7 @@ impl EhlSystem {
                 load_error: f64::INFINITY,
             });
         }
-        let mut history = [merit; NONMONOTONE_MEMORY];
         for it in 0..self.opts.max_iterations {
-            let reference = history.iter().cloned().fold(0.0, f64::max);
             let (res, lerr) = (self.residual(), self.load_error());
             if res <= self.opts.residual_tolerance && lerr <= self.opts.load_tolerance {
                 return Ok(NewtonStats {
@@ -569,7 +563,7 @@ impl EhlSystem {
                 if trial < best.0 {
                     best = (trial, alpha);
                 }
-                if trial <= (1.0 - ARMIJO * alpha) * reference {
+                if trial <= (1.0 - ARMIJO * alpha) * merit {
                     accepted = true;
                     merit = trial;
                     break;
@@ -595,7 +589,6 @@ impl EhlSystem {
                 self.h0 = saved_h0 + a * step[n];
                 merit = self.evaluate();
             }
-            history[it % NONMONOTONE_MEMORY] = merit;
             self.step = step;
         }
         Err(EhlError::NotConverged {
@@ -766,7 +759,7 @@ mod tests {
     use super::*;
     use crate::params::EyringForm;
 
-    /// The Jacobian-vector product equals central finite differences of Phi
+    /// The Jacobian-vector product equals central finite differences of Phi (row-scaled)
     /// (oracle: (Phi(x + d v) - Phi(x - d v))/(2 d), d = 1e-7; tolerance 1e-5
     /// relative to max |J v|, the truncation + round-off level of the difference).
     #[test]
@@ -827,6 +820,10 @@ mod tests {
                     fd[k] = (fd[k] - sys.phi[k]) / (2.0 * d);
                 }
             }
+        }
+        // apply() returns the row-scaled Jacobian D J_Phi (D = row_scale on interior rows).
+        for k in 1..n - 1 {
+            fd[k] *= sys.row_scale[k];
         }
         let scale = jv.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
         for k in 0..=n {

@@ -17,10 +17,10 @@ use super::reynolds::{EhlSystem, NewtonStats, Scales, Squeeze};
 use super::{ContactConditions, EhlError, EhlOptions, EhlSolution, TimeScheme};
 use crate::lubricant::Lubricant;
 
-/// Default Courant number u_r dt/dx of a transient pass. At the example pitch
-/// point (N = 257, BDF2) C = 2 keeps the mean damping over the pass within 0.1%
-/// and the pressure-ripple peak after the LPSTC load jump within 3% of the
-/// C = 0.5 result (docs/ehl.md, time-step convergence table).
+/// Default Courant number u_r dt/dx of a transient pass. Over the example tooth pass
+/// (N = 257, BDF2; docs/ehl.md) C = 1 is within 0.5% of C = 0.5 in the squeeze film
+/// after the LPSTC jump (h_c) and the pressure-ripple peak, and within 0.02% in the
+/// mean damping; C = 2 is 3% off in the ripple, C = 4 10%.
 pub const DEFAULT_COURANT: f64 = 1.0;
 
 /// Scalar results of one instant of a transient pass (SI, per unit face width).
