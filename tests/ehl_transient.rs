@@ -193,6 +193,20 @@ fn tooth_pass_shows_the_lk2011_shape() {
     assert!(ripple > 1.05 * steady_single.max_pressure);
 }
 
+/// One step per instant, no sub-stepping (for the time-step study).
+fn pass_without_substeps(lub: &Lubricant, pass: &[(f64, ContactConditions)]) -> Vec<StepSummary> {
+    let omega = 500.0 * std::f64::consts::PI / 30.0;
+    let reference = conditions_at(S_PITCH, omega);
+    let (t0, first) = pass[0];
+    let mut solver =
+        TransientSolver::new(lub, &reference, t0, &first, &EhlOptions::default()).unwrap();
+    let mut out = vec![solver.summary()];
+    for (t, c) in &pass[1..] {
+        out.push(solver.step(*t, c).unwrap());
+    }
+    out
+}
+
 /// Time-step convergence of the tooth pass (printed; the long run behind #[ignore]):
 /// mean D over the pass, the ripple peak after LPSTC, and h_c at s = 25.0 mm, for
 /// Courant numbers 0.5 .. 8.
@@ -203,7 +217,7 @@ fn time_step_convergence_table() {
     println!("  C   steps   mean D [N s/m^2]   p_max over pass [GPa]   h_c(25.0 mm) [um]");
     for c in [0.5, 1.0, 2.0, 4.0, 8.0] {
         let pass = tooth_pass(DEFAULT_NODES, c);
-        let out = transient_pass(&lub, &pass, &EhlOptions::default()).unwrap();
+        let out = pass_without_substeps(&lub, &pass);
         let mean = out.iter().map(|s| s.damping_per_length).sum::<f64>() / out.len() as f64;
         let pmax = out.iter().map(|s| s.max_pressure).fold(0.0, f64::max);
         let k = pass
@@ -219,4 +233,29 @@ fn time_step_convergence_table() {
             out[k].central_film * 1e6
         );
     }
+}
+
+/// Sparse sampling is sub-stepped: a pass given at Courant 4 (e.g. a 400-sample load table)
+/// is advanced at Courant 1 internally; its mean damping matches the finely sampled pass
+/// within 0.1% (the C = 0.5..2 spread of the time-step table), and profiles come back at
+/// the requested stride.
+#[test]
+fn sparse_instants_are_sub_stepped() {
+    let lub = atf50();
+    let fine = transient_pass(
+        &lub,
+        &tooth_pass(DEFAULT_NODES, 1.0),
+        &EhlOptions::default(),
+    )
+    .unwrap();
+    let sparse_instants = tooth_pass(DEFAULT_NODES, 4.0);
+    let (sparse, profiles) =
+        transient_pass_with_profiles(&lub, &sparse_instants, &EhlOptions::default(), 100).unwrap();
+    let mean =
+        |v: &[StepSummary]| v.iter().map(|s| s.damping_per_length).sum::<f64>() / v.len() as f64;
+    let (a, b) = (mean(&fine), mean(&sparse));
+    println!("mean D: fine {a:.6e}, sparse + sub-steps {b:.6e}");
+    assert!((a / b - 1.0).abs() < 1e-3);
+    assert_eq!(profiles.len(), 1 + (sparse_instants.len() - 1) / 100);
+    assert_eq!(profiles[1].1.p.len(), DEFAULT_NODES);
 }

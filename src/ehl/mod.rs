@@ -40,7 +40,9 @@ pub mod steady;
 pub mod transient;
 
 pub use steady::solve_steady;
-pub use transient::{DEFAULT_COURANT, StepSummary, TransientSolver, transient_pass};
+pub use transient::{
+    DEFAULT_COURANT, StepSummary, TransientSolver, transient_pass, transient_pass_with_profiles,
+};
 
 use crate::lubricant::LubricantError;
 

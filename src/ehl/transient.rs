@@ -199,6 +199,55 @@ impl TransientSolver {
         Ok(self.summary())
     }
 
+    /// Advances to `t_next` in equal sub-steps of Courant number at most `max_courant`
+    /// (u_r dt/dx with the reference u_r and dx), the conditions interpolated linearly in
+    /// time between the current instant and `conditions` (load, radius, speeds, E').
+    /// With instants sampled at or below `max_courant` this is one [`step`](Self::step).
+    /// A load jump between two samples becomes a ramp over that interval.
+    pub fn advance(
+        &mut self,
+        t_next: f64,
+        conditions: &ContactConditions,
+        max_courant: f64,
+    ) -> Result<StepSummary, EhlError> {
+        if !(max_courant > 0.0) {
+            return Err(EhlError::InvalidInput {
+                field: "max_courant",
+                value: max_courant,
+                allowed: "> 0".into(),
+            });
+        }
+        let dt = t_next - self.time;
+        let substeps = (dt / (max_courant * self.courant_time_step()))
+            .ceil()
+            .max(1.0);
+        if !substeps.is_finite() || substeps > MAX_SUBSTEPS as f64 {
+            return Err(EhlError::InvalidInput {
+                field: "time",
+                value: t_next,
+                allowed: format!(
+                    "a step of at most {MAX_SUBSTEPS} sub-steps after {} s",
+                    self.time
+                ),
+            });
+        }
+        let (t0, c0) = (self.time, self.conditions);
+        let k = substeps as usize;
+        let lerp = |a: f64, b: f64, f: f64| a + f * (b - a);
+        for j in 1..k {
+            let f = j as f64 / k as f64;
+            let c = ContactConditions {
+                load_per_length: lerp(c0.load_per_length, conditions.load_per_length, f),
+                reduced_radius: lerp(c0.reduced_radius, conditions.reduced_radius, f),
+                surface_speed1: lerp(c0.surface_speed1, conditions.surface_speed1, f),
+                surface_speed2: lerp(c0.surface_speed2, conditions.surface_speed2, f),
+                e_prime: lerp(c0.e_prime, conditions.e_prime, f),
+            };
+            self.step(lerp(t0, t_next, f), &c)?;
+        }
+        self.step(t_next, conditions)
+    }
+
     /// Scalar results of the current state.
     pub fn summary(&self) -> StepSummary {
         let s = self.system.summary(&self.conditions);
@@ -224,15 +273,30 @@ impl TransientSolver {
     }
 }
 
+/// Sub-steps allowed between two instants in [`TransientSolver::advance`].
+pub const MAX_SUBSTEPS: usize = 100_000;
+
 /// Follows one tooth pair through the instants `conditions` = [(t_k, conditions_k)]
-/// (t increasing): the steady solution at t_0, then one transient step per instant.
-/// The grid is built on the largest Hertz half-width among the instants.
+/// (t increasing): the steady solution at t_0, then [`TransientSolver::advance`] to each
+/// instant with Courant number at most [`DEFAULT_COURANT`] (sub-stepping when the instants
+/// are farther apart). The grid is built on the largest Hertz half-width among the instants.
 /// Returns one summary per instant (the first is the steady start).
 pub fn transient_pass(
     lubricant: &Lubricant,
     conditions: &[(f64, ContactConditions)],
     options: &EhlOptions,
 ) -> Result<Vec<StepSummary>, EhlError> {
+    transient_pass_with_profiles(lubricant, conditions, options, 0).map(|(summaries, _)| summaries)
+}
+
+/// As [`transient_pass`], and also the full profiles (p, h, eta*, tau1, tau2, ...) at every
+/// `profile_stride`-th instant (0: none), as (instant index, solution) pairs, for figures.
+pub fn transient_pass_with_profiles(
+    lubricant: &Lubricant,
+    conditions: &[(f64, ContactConditions)],
+    options: &EhlOptions,
+    profile_stride: usize,
+) -> Result<(Vec<StepSummary>, Vec<(usize, EhlSolution)>), EhlError> {
     let Some(&(t0, first)) = conditions.first() else {
         return Err(EhlError::InvalidInput {
             field: "conditions",
@@ -249,9 +313,16 @@ pub fn transient_pass(
     }
     let mut solver = TransientSolver::new(lubricant, &reference, t0, &first, options)?;
     let mut out = Vec::with_capacity(conditions.len());
+    let mut profiles = Vec::new();
     out.push(solver.summary());
-    for (t, c) in &conditions[1..] {
-        out.push(solver.step(*t, c)?);
+    if profile_stride > 0 {
+        profiles.push((0, solver.solution()));
     }
-    Ok(out)
+    for (k, (t, c)) in conditions.iter().enumerate().skip(1) {
+        out.push(solver.advance(*t, c, DEFAULT_COURANT)?);
+        if profile_stride > 0 && k % profile_stride == 0 {
+            profiles.push((k, solver.solution()));
+        }
+    }
+    Ok((out, profiles))
 }
