@@ -64,7 +64,7 @@ fn tooth_pass(nodes: usize, courant: f64) -> Vec<(f64, ContactConditions)> {
 /// film thins gradually (the squeeze term delays it: the central film right after the step
 /// is above the new steady value) with a pressure overshoot, and relaxes to the new steady
 /// solution (oracle: solve_steady at the new load; tolerance 0.5% for h_c, h_min, p_max, D
-/// after 20 inlet transit times a/u_r).
+/// after 20 inlet transit times a/u_r). Both time schemes (BDF2, implicit Euler).
 #[test]
 fn load_step_relaxes_to_the_new_steady_solution() {
     let lub = atf50();
@@ -74,54 +74,60 @@ fn load_step_relaxes_to_the_new_steady_solution() {
         load_per_length: W_SINGLE,
         ..c0
     };
-    let opts = EhlOptions::default();
-    let steady1 = solve_steady(&lub, &c1, &opts).unwrap();
-    let mut solver = TransientSolver::new(&lub, &c1, 0.0, &c0, &opts).unwrap();
-    let dt = solver.default_time_step();
-    let transit = c1.hertz_half_width() / c1.rolling_speed();
-    let steps = (20.0 * transit / dt).ceil() as usize;
-    let mut history = Vec::new();
-    for k in 1..=steps {
-        history.push(solver.step(k as f64 * dt, &c1).unwrap());
-    }
-    println!("  t/(a/u_r)   h_c [um]   h_min [um]   p_max [GPa]   D [N s/m^2]");
-    for s in history.iter().step_by((steps / 20).max(1)) {
+    for scheme in [TimeScheme::Bdf2, TimeScheme::ImplicitEuler] {
+        println!("{scheme:?}");
+        let opts = EhlOptions {
+            time_scheme: scheme,
+            ..Default::default()
+        };
+        let steady1 = solve_steady(&lub, &c1, &opts).unwrap();
+        let mut solver = TransientSolver::new(&lub, &c1, 0.0, &c0, &opts).unwrap();
+        let dt = solver.default_time_step();
+        let transit = c1.hertz_half_width() / c1.rolling_speed();
+        let steps = (20.0 * transit / dt).ceil() as usize;
+        let mut history = Vec::new();
+        for k in 1..=steps {
+            history.push(solver.step(k as f64 * dt, &c1).unwrap());
+        }
+        println!("  t/(a/u_r)   h_c [um]   h_min [um]   p_max [GPa]   D [N s/m^2]");
+        for s in history.iter().step_by((steps / 20).max(1)) {
+            println!(
+                "{:10.2} {:10.5} {:11.5} {:12.4} {:14.5e}",
+                s.time / transit,
+                s.central_film * 1e6,
+                s.min_film * 1e6,
+                s.max_pressure * 1e-9,
+                s.damping_per_length
+            );
+        }
         println!(
-            "{:10.2} {:10.5} {:11.5} {:12.4} {:14.5e}",
-            s.time / transit,
-            s.central_film * 1e6,
-            s.min_film * 1e6,
-            s.max_pressure * 1e-9,
-            s.damping_per_length
+            "steady at the new load: h_c {:.5} um, h_min {:.5} um, p_max {:.4} GPa, D {:.5e}",
+            steady1.central_film * 1e6,
+            steady1.min_film * 1e6,
+            steady1.max_pressure * 1e-9,
+            steady1.damping_per_length
         );
-    }
-    println!(
-        "steady at the new load: h_c {:.5} um, h_min {:.5} um, p_max {:.4} GPa, D {:.5e}",
-        steady1.central_film * 1e6,
-        steady1.min_film * 1e6,
-        steady1.max_pressure * 1e-9,
-        steady1.damping_per_length
-    );
-    assert!(
-        history[0].central_film > steady1.central_film * 1.01,
-        "squeeze keeps the film thick at first"
-    );
-    let peak = history.iter().map(|s| s.max_pressure).fold(0.0, f64::max);
-    assert!(
-        peak > steady1.max_pressure * 1.01,
-        "pressure overshoot during the squeeze"
-    );
-    let last = history.last().unwrap();
-    for (name, a, b) in [
-        ("h_c", last.central_film, steady1.central_film),
-        ("h_min", last.min_film, steady1.min_film),
-        ("p_max", last.max_pressure, steady1.max_pressure),
-        ("D", last.damping_per_length, steady1.damping_per_length),
-    ] {
         assert!(
-            (a / b - 1.0).abs() < 0.005,
-            "{name}: transient {a} vs steady {b}"
+            history[0].central_film > steady1.central_film * 1.01,
+            "squeeze keeps the film thick at first"
         );
+        let peak = history.iter().map(|s| s.max_pressure).fold(0.0, f64::max);
+        assert!(
+            peak > steady1.max_pressure * 1.01,
+            "pressure overshoot during the squeeze"
+        );
+        let last = history.last().unwrap();
+        for (name, a, b) in [
+            ("h_c", last.central_film, steady1.central_film),
+            ("h_min", last.min_film, steady1.min_film),
+            ("p_max", last.max_pressure, steady1.max_pressure),
+            ("D", last.damping_per_length, steady1.damping_per_length),
+        ] {
+            assert!(
+                (a / b - 1.0).abs() < 0.005,
+                "{name}: transient {a} vs steady {b}"
+            );
+        }
     }
 }
 

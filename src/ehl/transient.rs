@@ -14,6 +14,7 @@
 //! first instant; each step is a Newton solve started from the previous state.
 
 use super::reynolds::{EhlSystem, NewtonStats, Scales, Squeeze};
+use super::steady::solve_system;
 use super::{ContactConditions, EhlError, EhlOptions, EhlSolution, TimeScheme};
 use crate::lubricant::Lubricant;
 
@@ -83,9 +84,8 @@ impl TransientSolver {
         reference.validate()?;
         first.validate()?;
         options.validate()?;
-        let mut system = EhlSystem::new(lubricant, options, Scales::hertz(reference));
-        system.initialize(first);
-        let stats = system.newton()?;
+        // Steady start on the pass's grid (nested iteration, see steady.rs).
+        let (system, stats) = solve_system(lubricant, first, options, Scales::hertz(reference))?;
         let q_now = system.q.clone();
         Ok(TransientSolver {
             q_prev: q_now.clone(),
