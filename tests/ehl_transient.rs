@@ -265,3 +265,54 @@ fn sparse_instants_are_sub_stepped() {
     assert_eq!(profiles.len(), 1 + (sparse_instants.len() - 1) / 100);
     assert_eq!(profiles[1].1.p.len(), DEFAULT_NODES);
 }
+
+/// Position [m] and value [Pa] of the largest local pressure maximum with x in (lo, hi).
+fn largest_peak(s: &EhlSolution, lo: f64, hi: f64) -> Option<(f64, f64)> {
+    (1..s.p.len() - 1)
+        .filter(|&i| s.x[i] > lo && s.x[i] < hi && s.p[i] > s.p[i - 1] && s.p[i] >= s.p[i + 1])
+        .map(|i| (s.x[i], s.p[i]))
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+}
+
+/// The pressure ripple of the LPSTC load jump (W/2 -> W, SRR 0.085 as at LPSTC): a
+/// pressure peak forms at the inlet, above the steady maximum, and travels through the
+/// contact with the entrainment speed (the squeeze wave is convected by u_r: Venner and
+/// Lubrecht 2000, transient line contacts). Asserted: the peak exceeds the steady p_max by
+/// 20% at t = 0.5 a/u_r; it moves downstream at 0.75..1.25 u_r between 0.5 and 1.5 a/u_r.
+#[test]
+fn load_jump_ripple_travels_with_the_entrainment_speed() {
+    let lub = atf50();
+    let c0 =
+        ContactConditions::from_rolling_sliding(W_SINGLE / 2.0, 12.826e-3, 1.343, 0.114, E_PRIME);
+    let c1 = ContactConditions {
+        load_per_length: W_SINGLE,
+        ..c0
+    };
+    let opts = EhlOptions::default();
+    let steady = solve_steady(&lub, &c1, &opts).unwrap();
+    let mut solver = TransientSolver::new(&lub, &c1, 0.0, &c0, &opts).unwrap();
+    let b = c1.hertz_half_width();
+    let transit = b / c1.rolling_speed();
+    let dt = solver.default_time_step();
+    let mut peaks = Vec::new();
+    for target in [0.5, 1.5] {
+        while solver.time() < target * transit - 0.5 * dt {
+            let t = solver.time() + dt;
+            solver.step(t, &c1).unwrap();
+        }
+        let s = solver.solution();
+        let (x, p) = largest_peak(&s, -b, b).expect("a pressure peak in the contact");
+        println!(
+            "t = {:.2} a/u_r: peak {:.3} GPa at x = {:.2} b (steady p_max {:.3} GPa)",
+            solver.time() / transit,
+            p * 1e-9,
+            x / b,
+            steady.max_pressure * 1e-9
+        );
+        peaks.push((solver.time(), x, p));
+    }
+    assert!(peaks[0].2 > 1.2 * steady.max_pressure && peaks[0].1 < 0.0);
+    let speed = (peaks[1].1 - peaks[0].1) / (peaks[1].0 - peaks[0].0);
+    println!("ripple speed {:.3} u_r", speed / c1.rolling_speed());
+    assert!((speed / c1.rolling_speed() - 1.0).abs() < 0.25);
+}
