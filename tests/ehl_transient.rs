@@ -316,3 +316,28 @@ fn load_jump_ripple_travels_with_the_entrainment_speed() {
     println!("ripple speed {:.3} u_r", speed / c1.rolling_speed());
     assert!((speed / c1.rolling_speed() - 1.0).abs() < 0.25);
 }
+
+/// Grid convergence of the tooth pass (printed; behind #[ignore] with the time-step study):
+/// mean and maximum D, and p_max over the pass for N = 129, 257, 513 at C = 1.
+#[test]
+#[ignore]
+fn transient_grid_convergence_table() {
+    let lub = atf50();
+    println!("    N   steps   mean D [N s/m^2]   max D [N s/m^2]   p_max [GPa]");
+    for n in [129, 257, 513] {
+        let pass = tooth_pass(n, 1.0);
+        let opts = EhlOptions {
+            nodes: n,
+            ..Default::default()
+        };
+        let out = transient_pass(&lub, &pass, &opts).unwrap();
+        let mean = out.iter().map(|s| s.damping_per_length).sum::<f64>() / out.len() as f64;
+        let dmax = out.iter().map(|s| s.damping_per_length).fold(0.0, f64::max);
+        let pmax = out.iter().map(|s| s.max_pressure).fold(0.0, f64::max);
+        println!(
+            "{n:5} {:7} {mean:16.6e} {dmax:16.6e} {:12.4}",
+            out.len() - 1,
+            pmax * 1e-9
+        );
+    }
+}

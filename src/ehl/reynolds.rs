@@ -180,7 +180,8 @@ pub struct EhlSystem {
     h0_column: Vec<f64>,
     h0_column_solved: Vec<f64>,
     load_row_dot_h0: f64,
-    gmres: Gmres,
+    /// GMRES workspace (an Option so that it can be taken out while `self` is the operator).
+    gmres: Option<Gmres>,
     dh: Vec<f64>,
     kv: Vec<f64>,
     rhs: Vec<f64>,
@@ -237,7 +238,7 @@ impl EhlSystem {
             h0_column: vec![0.0; n],
             h0_column_solved: vec![0.0; n],
             load_row_dot_h0: 0.0,
-            gmres: Gmres::new(n + 1, GMRES_RESTART),
+            gmres: Some(Gmres::new(n + 1, GMRES_RESTART)),
             dh: vec![0.0; n],
             kv: vec![0.0; n],
             rhs: vec![0.0; n + 1],
@@ -541,9 +542,12 @@ impl EhlSystem {
             let tol = (GMRES_FORCING * scaled_norm).clamp(GMRES_TOL_MIN, GMRES_TOL_MAX);
             let rhs = std::mem::take(&mut self.rhs);
             let mut step = std::mem::take(&mut self.step);
-            let mut gmres = std::mem::replace(&mut self.gmres, Gmres::new(0, 0));
+            let mut gmres = self
+                .gmres
+                .take()
+                .unwrap_or_else(|| Gmres::new(n + 1, GMRES_RESTART));
             let stats = gmres.solve(self, &rhs, &mut step, tol, GMRES_MAX_ITERATIONS);
-            self.gmres = gmres;
+            self.gmres = Some(gmres);
             self.rhs = rhs;
             krylov += stats.iterations;
             self.last_krylov = stats.iterations;
