@@ -148,7 +148,8 @@ fn film_thickness_vs_pan_hamrock_compressible() {
 /// Hertzian limit: as M grows the pressure approaches the Hertz ellipse
 /// p = p_h sqrt(1 - (x/b)^2). Oracle: Hertz (Johnson, Contact Mechanics eq. 4.45). The
 /// RMS deviation over |x| < 0.9 b must fall with M and be below 3% of p_h at M = 200;
-/// max pressure within 3% of p_h at M = 200 (the spike has merged into the Hertz zone).
+/// max pressure within 3% of p_h at M = 200 (the spike has merged into the Hertz zone), and
+/// the loaded width (p > 1% p_h) within 3% of b at the outlet and 5% at the inlet.
 #[test]
 fn hertzian_limit_at_high_load() {
     let mut last = f64::INFINITY;
@@ -175,14 +176,26 @@ fn hertzian_limit_at_high_load() {
             }
         }
         let rms = (sum / count as f64).sqrt();
+        // Contact width: the extent of p > 1% p_h, against the Hertz -b .. b.
+        let loaded: Vec<f64> =
+            s.x.iter()
+                .zip(&s.p)
+                .filter(|(_, p)| **p > 0.01 * ph)
+                .map(|(x, _)| x / b)
+                .collect();
+        let (start, end) = (loaded[0], loaded[loaded.len() - 1]);
         println!(
-            "M {m:5}: rms(p - Hertz)/p_h = {rms:.4}, p_max/p_h = {:.4}",
+            "M {m:5}: rms(p - Hertz)/p_h = {rms:.4}, p_max/p_h = {:.4}, p > 1% p_h on {start:.3} b .. {end:.3} b",
             s.max_pressure / ph
         );
         assert!(rms < last, "deviation from Hertz must fall with load");
         last = rms;
         if m == 200.0 {
             assert!(rms < 0.03);
+            assert!(
+                (end - 1.0).abs() < 0.03 && (start + 1.0).abs() < 0.05,
+                "width {start} .. {end}"
+            );
             assert!((s.max_pressure / ph - 1.0).abs() < 0.03);
         }
     }
