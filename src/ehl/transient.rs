@@ -178,15 +178,25 @@ impl TransientSolver {
             }
             self.system.h0 = h0_saved + w * (h0_saved - self.h0_prev);
         }
-        let stats = match self.system.newton() {
-            Ok(s) => s,
+        let result = match self.system.newton() {
             Err(_) if self.predictor && self.dt_prev.is_some() => {
                 // Retry from the last converged state (no extrapolation).
                 self.system.p.copy_from_slice(&self.p_saved);
                 self.system.h0 = h0_saved;
-                self.system.newton()?
+                self.system.newton()
             }
-            Err(e) => return Err(e),
+            other => other,
+        };
+        let stats = match result {
+            Ok(s) => s,
+            Err(e) => {
+                // Leave the solver at its last converged state, so that the caller
+                // (or `advance`) can retry with a smaller step.
+                self.system.p.copy_from_slice(&self.p_saved);
+                self.system.h0 = h0_saved;
+                self.system.set_conditions(&self.conditions);
+                return Err(e);
+            }
         };
         std::mem::swap(&mut self.p_prev, &mut self.p_saved);
         self.h0_prev = h0_saved;
@@ -203,7 +213,8 @@ impl TransientSolver {
     /// (u_r dt/dx with the reference u_r and dx), the conditions interpolated linearly in
     /// time between the current instant and `conditions` (load, radius, speeds, E').
     /// With instants sampled at or below `max_courant` this is one [`step`](Self::step).
-    /// A load jump between two samples becomes a ramp over that interval.
+    /// A load jump between two samples becomes a ramp over that interval. A sub-step whose
+    /// Newton solve fails is split in two, up to [`MAX_STEP_HALVINGS`] times.
     pub fn advance(
         &mut self,
         t_next: f64,
@@ -243,9 +254,36 @@ impl TransientSolver {
                 surface_speed2: lerp(c0.surface_speed2, conditions.surface_speed2, f),
                 e_prime: lerp(c0.e_prime, conditions.e_prime, f),
             };
-            self.step(lerp(t0, t_next, f), &c)?;
+            self.step_halving(lerp(t0, t_next, f), &c, MAX_STEP_HALVINGS)?;
         }
-        self.step(t_next, conditions)
+        self.step_halving(t_next, conditions, MAX_STEP_HALVINGS)
+    }
+
+    /// One step to (t_next, conditions); if Newton fails, the interval is halved (the
+    /// conditions interpolated linearly) up to `halvings` times.
+    fn step_halving(
+        &mut self,
+        t_next: f64,
+        conditions: &ContactConditions,
+        halvings: usize,
+    ) -> Result<StepSummary, EhlError> {
+        match self.step(t_next, conditions) {
+            Ok(s) => Ok(s),
+            Err(EhlError::NotConverged { .. }) if halvings > 0 => {
+                let (t0, c0) = (self.time, self.conditions);
+                let mid = |a: f64, b: f64| (a + b) / 2.0;
+                let c_mid = ContactConditions {
+                    load_per_length: mid(c0.load_per_length, conditions.load_per_length),
+                    reduced_radius: mid(c0.reduced_radius, conditions.reduced_radius),
+                    surface_speed1: mid(c0.surface_speed1, conditions.surface_speed1),
+                    surface_speed2: mid(c0.surface_speed2, conditions.surface_speed2),
+                    e_prime: mid(c0.e_prime, conditions.e_prime),
+                };
+                self.step_halving(mid(t0, t_next), &c_mid, halvings - 1)?;
+                self.step_halving(t_next, conditions, halvings - 1)
+            }
+            Err(e) => Err(e),
+        }
     }
 
     /// Scalar results of the current state.
@@ -272,6 +310,9 @@ impl TransientSolver {
         self.system.solution(&self.conditions, &self.stats)
     }
 }
+
+/// Times a failed step is split in two by [`TransientSolver::advance`] (down to 1/16).
+pub const MAX_STEP_HALVINGS: usize = 4;
 
 /// Sub-steps allowed between two instants in [`TransientSolver::advance`].
 pub const MAX_SUBSTEPS: usize = 100_000;
