@@ -154,6 +154,7 @@ pub struct EhlOptions {
     /// Number of grid nodes N (>= 17). 2^k + 1 puts a node at x = 0 on the default domain.
     pub nodes: usize,
     /// Domain inlet in units of the Hertz half-width (default -2.5, MODEL.md sec. 6).
+    /// Below Moes M ~ 5 the inlet meniscus is longer than that: widen it (docs/ehl.md).
     pub inlet: f64,
     /// Domain outlet in units of the Hertz half-width (default 1.5).
     pub outlet: f64,
