@@ -378,6 +378,16 @@ fn sliding_thins_the_film_viscosity() {
     assert!(sec.damping_per_length < rolling.damping_per_length);
     // Sliding traction opposes u1 > u2 on surface 1: F_s = sum dx eta*(u2 - u1)/h < 0.
     assert!(cosh.sliding_traction_per_length < 0.0);
+    // LK2011 eqs. (6), (7): sum dx tau1 = F_s - F_r and sum dx tau2 = F_s + F_r
+    // (tau from MODEL.md eq. 4; identity up to round-off, 1e-9 relative).
+    let dx = cosh.x[1] - cosh.x[0];
+    let f1: f64 = cosh.tau1.iter().sum::<f64>() * dx;
+    let f2: f64 = cosh.tau2.iter().sum::<f64>() * dx;
+    let (fs, fr) = (
+        cosh.sliding_traction_per_length,
+        cosh.rolling_traction_per_length,
+    );
+    assert!((f1 - (fs - fr)).abs() < 1e-9 * fs.abs() && (f2 - (fs + fr)).abs() < 1e-9 * fs.abs());
 }
 
 /// A solve that cannot converge in the allowed iterations is an error, never an answer;
