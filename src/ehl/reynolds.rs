@@ -82,7 +82,7 @@ const ARMIJO: f64 = 1.0e-4;
 
 /// Reference scales of the dimensionless problem.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Scales {
+pub(crate) struct Scales {
     /// x scale a [m].
     pub a: f64,
     /// Pressure scale p_s [Pa].
@@ -122,7 +122,7 @@ struct Instant {
 
 /// The squeeze term of one time step: (dX/dT)(beta0 q - hist).
 #[derive(Clone, Debug, PartialEq)]
-pub struct Squeeze {
+pub(crate) struct Squeeze {
     /// Time step in units of a/u_ref.
     pub dt: f64,
     /// Coefficient of q^{n+1}.
@@ -133,7 +133,7 @@ pub struct Squeeze {
 
 /// Newton outcome.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct NewtonStats {
+pub(crate) struct NewtonStats {
     pub iterations: usize,
     pub residual: f64,
     pub load_error: f64,
@@ -142,7 +142,7 @@ pub struct NewtonStats {
 
 /// The discrete system, its state and all workspace (allocated once).
 #[derive(Clone, Debug)]
-pub struct EhlSystem {
+pub(crate) struct EhlSystem {
     lub: Lubricant,
     opts: EhlOptions,
     pub grid: Grid,
@@ -694,7 +694,7 @@ impl EhlSystem {
 
 /// Scalar outputs of one state (SI, per unit face width).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Summary {
+pub(crate) struct Summary {
     pub central_film: f64,
     pub min_film: f64,
     pub max_pressure: f64,
