@@ -109,14 +109,8 @@ pub struct Slave {
 }
 
 impl Slave {
-    pub fn new(
-        params: ModelParameters,
-        inputs: Inputs,
-        start_time: f64,
-    ) -> Result<Slave, ModelError> {
-        params
-            .check_finite()
-            .map_err(|e| ModelError(e.to_string()))?;
+    pub fn new(params: ModelParameters, inputs: Inputs, start_time: f64) -> Result<Slave, ModelError> {
+        params.check_finite().map_err(|e| ModelError(e.to_string()))?;
         let mut s = Slave {
             omega1: params.nominal_speed,
             omega2: params.nominal_speed * params.z1 as f64 / params.z2 as f64,
@@ -135,16 +129,10 @@ impl Slave {
 
     pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), ModelError> {
         if !inputs.t1.is_finite() {
-            return Err(ModelError(format!(
-                "input T1 = {} must be finite",
-                inputs.t1
-            )));
+            return Err(ModelError(format!("input T1 = {} must be finite", inputs.t1)));
         }
         if !inputs.t2.is_finite() {
-            return Err(ModelError(format!(
-                "input T2 = {} must be finite",
-                inputs.t2
-            )));
+            return Err(ModelError(format!("input T2 = {} must be finite", inputs.t2)));
         }
         self.inputs = inputs;
         Ok(())
@@ -187,8 +175,6 @@ impl Slave {
     /// foreign buffers with an error (never panics).
     pub fn from_bytes(bytes: &[u8]) -> Result<Slave, ModelError> {
         let _ = bytes;
-        Err(ModelError(
-            "FMU state deserialization not implemented yet".into(),
-        ))
+        Err(ModelError("FMU state deserialization not implemented yet".into()))
     }
 }

@@ -9,14 +9,14 @@
 //! Two layers, one direction: the physics core (every module but `fmi2`) is
 //! safe Rust with no FFI types; `fmi2` is the thin C ABI over `cosim::Slave`.
 
-pub mod cosim;
+pub mod params;
+pub mod mesh_table;
+pub mod mesh_model;
+pub mod gear;
+pub mod lubricant;
+pub mod ehl;
 pub mod damping;
 pub mod dynamics;
-pub mod ehl;
-pub mod fmi2;
-pub mod gear;
 pub mod integrator;
-pub mod lubricant;
-pub mod mesh_model;
-pub mod mesh_table;
-pub mod params;
+pub mod cosim;
+pub mod fmi2;
