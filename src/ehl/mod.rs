@@ -200,6 +200,9 @@ impl Default for EhlOptions {
 
 /// Smallest grid the solver accepts (a few nodes across the contact).
 pub const MIN_NODES: usize = 17;
+/// Largest grid the solver accepts (2^16 + 1; about 60 MB of workspace, most of it the
+/// GMRES basis), so that a mistyped parameter cannot exhaust memory.
+pub const MAX_NODES: usize = 65537;
 
 impl EhlOptions {
     pub fn validate(&self) -> Result<(), EhlError> {
@@ -210,8 +213,8 @@ impl EhlOptions {
                 allowed: allowed.to_string(),
             })
         };
-        if self.nodes < MIN_NODES {
-            return bad("nodes", self.nodes as f64, ">= 17");
+        if !(MIN_NODES..=MAX_NODES).contains(&self.nodes) {
+            return bad("nodes", self.nodes as f64, "17 ..= 65537");
         }
         if !(self.inlet.is_finite() && self.inlet < 0.0) {
             return bad("inlet", self.inlet, "< 0 (units of the Hertz half-width)");
