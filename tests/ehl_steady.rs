@@ -148,7 +148,8 @@ fn film_thickness_vs_pan_hamrock_compressible() {
 /// Hertzian limit: as M grows the pressure approaches the Hertz ellipse
 /// p = p_h sqrt(1 - (x/b)^2). Oracle: Hertz (Johnson, Contact Mechanics eq. 4.45). The
 /// RMS deviation over |x| < 0.9 b must fall with M and be below 3% of p_h at M = 200;
-/// max pressure within 3% of p_h at M = 200 (the spike has merged into the Hertz zone).
+/// max pressure within 3% of p_h at M = 200 (the spike has merged into the Hertz zone), and
+/// the loaded width (p > 1% p_h) within 3% of b at the outlet and 5% at the inlet.
 #[test]
 fn hertzian_limit_at_high_load() {
     let mut last = f64::INFINITY;
@@ -175,14 +176,26 @@ fn hertzian_limit_at_high_load() {
             }
         }
         let rms = (sum / count as f64).sqrt();
+        // Contact width: the extent of p > 1% p_h, against the Hertz -b .. b.
+        let loaded: Vec<f64> =
+            s.x.iter()
+                .zip(&s.p)
+                .filter(|(_, p)| **p > 0.01 * ph)
+                .map(|(x, _)| x / b)
+                .collect();
+        let (start, end) = (loaded[0], loaded[loaded.len() - 1]);
         println!(
-            "M {m:5}: rms(p - Hertz)/p_h = {rms:.4}, p_max/p_h = {:.4}",
+            "M {m:5}: rms(p - Hertz)/p_h = {rms:.4}, p_max/p_h = {:.4}, p > 1% p_h on {start:.3} b .. {end:.3} b",
             s.max_pressure / ph
         );
         assert!(rms < last, "deviation from Hertz must fall with load");
         last = rms;
         if m == 200.0 {
             assert!(rms < 0.03);
+            assert!(
+                (end - 1.0).abs() < 0.03 && (start + 1.0).abs() < 0.05,
+                "width {start} .. {end}"
+            );
             assert!((s.max_pressure / ph - 1.0).abs() < 0.03);
         }
     }
@@ -365,6 +378,16 @@ fn sliding_thins_the_film_viscosity() {
     assert!(sec.damping_per_length < rolling.damping_per_length);
     // Sliding traction opposes u1 > u2 on surface 1: F_s = sum dx eta*(u2 - u1)/h < 0.
     assert!(cosh.sliding_traction_per_length < 0.0);
+    // LK2011 eqs. (6), (7): sum dx tau1 = F_s - F_r and sum dx tau2 = F_s + F_r
+    // (tau from MODEL.md eq. 4; identity up to round-off, 1e-9 relative).
+    let dx = cosh.x[1] - cosh.x[0];
+    let f1: f64 = cosh.tau1.iter().sum::<f64>() * dx;
+    let f2: f64 = cosh.tau2.iter().sum::<f64>() * dx;
+    let (fs, fr) = (
+        cosh.sliding_traction_per_length,
+        cosh.rolling_traction_per_length,
+    );
+    assert!((f1 - (fs - fr)).abs() < 1e-9 * fs.abs() && (f2 - (fs + fr)).abs() < 1e-9 * fs.abs());
 }
 
 /// A solve that cannot converge in the allowed iterations is an error, never an answer;
@@ -401,4 +424,55 @@ fn failures_are_errors() {
         solve_steady(&atf50(), &pitch_point(), &few),
         Err(EhlError::InvalidInput { field: "nodes", .. })
     ));
+}
+
+/// Convergence over the whole required range at the default grid (issue 4: Moes M 5..200,
+/// L 2..15): every point converges to the stated residual and load error. (Accuracy at
+/// N = 257 degrades for M >= 100: the film-formula tests use N = 1025; docs/ehl.md.)
+#[test]
+fn converges_over_the_moes_range_at_the_default_grid() {
+    for m in MOES_M {
+        for l in MOES_L {
+            for compressible in [false, true] {
+                let (lub, c, _, _) = moes_case(m, l);
+                let opts = EhlOptions {
+                    compressible,
+                    ..Default::default()
+                };
+                let s =
+                    solve_steady(&lub, &c, &opts).unwrap_or_else(|e| panic!("M {m} L {l}: {e}"));
+                assert!(
+                    s.residual <= opts.residual_tolerance && s.load_error <= opts.load_tolerance
+                );
+            }
+        }
+    }
+}
+
+/// The gear's operating envelope at the default grid: ATF at 25/50/75 degC, Hertz pressure
+/// 0.45/0.8/1.0 GPa at the pitch radius, 500..2000 rpm, slide-to-roll ratio 0..0.606 (the
+/// ends of the path, VALIDATION.md sec. 1): all 108 contacts converge.
+#[test]
+fn converges_over_the_gear_operating_envelope() {
+    let (r, ep) = (12.826e-3, 226.4e9);
+    for temp in [298.15, 323.15, 348.15] {
+        let lub = Lubricant::from_params(&ModelParameters {
+            oil_temperature: temp,
+            ..Default::default()
+        })
+        .unwrap();
+        for ph in [0.45e9, 0.8e9, 1.0e9] {
+            let w = 2.0 * std::f64::consts::PI * r * ph * ph / ep;
+            for rpm in [500.0, 1000.0, 2000.0] {
+                let u = 1.343 * rpm / 500.0;
+                for srr in [0.0, 0.085, 0.3, 0.606] {
+                    let c = ContactConditions::from_rolling_sliding(w, r, u, srr * u, ep);
+                    let s = solve_steady(&lub, &c, &EhlOptions::default()).unwrap_or_else(|e| {
+                        panic!("T {temp} K, p_h {ph} Pa, {rpm} rpm, SRR {srr}: {e}")
+                    });
+                    assert!((s.hertz_pressure / ph - 1.0).abs() < 1e-9);
+                }
+            }
+        }
+    }
 }

@@ -79,14 +79,10 @@ const PRECONDITIONER_MAX_AGE: usize = 20;
 const MAX_BACKTRACKS: usize = 12;
 /// Armijo sufficient-decrease constant of the backtracking line search.
 const ARMIJO: f64 = 1.0e-4;
-/// Memory of the nonmonotone line search (Grippo, Lampariello and Lucidi,
-/// SIAM J. Numer. Anal. 23:707 (1986)): a step must decrease the largest of
-/// the last NONMONOTONE_MEMORY merits.
-const NONMONOTONE_MEMORY: usize = 1;
 
 /// Reference scales of the dimensionless problem.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Scales {
+pub(crate) struct Scales {
     /// x scale a [m].
     pub a: f64,
     /// Pressure scale p_s [Pa].
@@ -126,7 +122,7 @@ struct Instant {
 
 /// The squeeze term of one time step: (dX/dT)(beta0 q - hist).
 #[derive(Clone, Debug, PartialEq)]
-pub struct Squeeze {
+pub(crate) struct Squeeze {
     /// Time step in units of a/u_ref.
     pub dt: f64,
     /// Coefficient of q^{n+1}.
@@ -137,7 +133,7 @@ pub struct Squeeze {
 
 /// Newton outcome.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct NewtonStats {
+pub(crate) struct NewtonStats {
     pub iterations: usize,
     pub residual: f64,
     pub load_error: f64,
@@ -146,7 +142,7 @@ pub struct NewtonStats {
 
 /// The discrete system, its state and all workspace (allocated once).
 #[derive(Clone, Debug)]
-pub struct EhlSystem {
+pub(crate) struct EhlSystem {
     lub: Lubricant,
     opts: EhlOptions,
     pub grid: Grid,
@@ -184,7 +180,8 @@ pub struct EhlSystem {
     h0_column: Vec<f64>,
     h0_column_solved: Vec<f64>,
     load_row_dot_h0: f64,
-    gmres: Gmres,
+    /// GMRES workspace (an Option so that it can be taken out while `self` is the operator).
+    gmres: Option<Gmres>,
     dh: Vec<f64>,
     kv: Vec<f64>,
     rhs: Vec<f64>,
@@ -241,7 +238,7 @@ impl EhlSystem {
             h0_column: vec![0.0; n],
             h0_column_solved: vec![0.0; n],
             load_row_dot_h0: 0.0,
-            gmres: Gmres::new(n + 1, GMRES_RESTART),
+            gmres: Some(Gmres::new(n + 1, GMRES_RESTART)),
             dh: vec![0.0; n],
             kv: vec![0.0; n],
             rhs: vec![0.0; n + 1],
@@ -513,9 +510,7 @@ impl EhlSystem {
                 load_error: f64::INFINITY,
             });
         }
-        let mut history = [merit; NONMONOTONE_MEMORY];
         for it in 0..self.opts.max_iterations {
-            let reference = history.iter().cloned().fold(0.0, f64::max);
             let (res, lerr) = (self.residual(), self.load_error());
             if res <= self.opts.residual_tolerance && lerr <= self.opts.load_tolerance {
                 return Ok(NewtonStats {
@@ -547,9 +542,12 @@ impl EhlSystem {
             let tol = (GMRES_FORCING * scaled_norm).clamp(GMRES_TOL_MIN, GMRES_TOL_MAX);
             let rhs = std::mem::take(&mut self.rhs);
             let mut step = std::mem::take(&mut self.step);
-            let mut gmres = std::mem::replace(&mut self.gmres, Gmres::new(0, 0));
+            let mut gmres = self
+                .gmres
+                .take()
+                .unwrap_or_else(|| Gmres::new(n + 1, GMRES_RESTART));
             let stats = gmres.solve(self, &rhs, &mut step, tol, GMRES_MAX_ITERATIONS);
-            self.gmres = gmres;
+            self.gmres = Some(gmres);
             self.rhs = rhs;
             krylov += stats.iterations;
             self.last_krylov = stats.iterations;
@@ -569,7 +567,7 @@ impl EhlSystem {
                 if trial < best.0 {
                     best = (trial, alpha);
                 }
-                if trial <= (1.0 - ARMIJO * alpha) * reference {
+                if trial <= (1.0 - ARMIJO * alpha) * merit {
                     accepted = true;
                     merit = trial;
                     break;
@@ -595,7 +593,6 @@ impl EhlSystem {
                 self.h0 = saved_h0 + a * step[n];
                 merit = self.evaluate();
             }
-            history[it % NONMONOTONE_MEMORY] = merit;
             self.step = step;
         }
         Err(EhlError::NotConverged {
@@ -697,7 +694,7 @@ impl EhlSystem {
 
 /// Scalar outputs of one state (SI, per unit face width).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Summary {
+pub(crate) struct Summary {
     pub central_film: f64,
     pub min_film: f64,
     pub max_pressure: f64,
@@ -766,7 +763,7 @@ mod tests {
     use super::*;
     use crate::params::EyringForm;
 
-    /// The Jacobian-vector product equals central finite differences of Phi
+    /// The Jacobian-vector product equals central finite differences of Phi (row-scaled)
     /// (oracle: (Phi(x + d v) - Phi(x - d v))/(2 d), d = 1e-7; tolerance 1e-5
     /// relative to max |J v|, the truncation + round-off level of the difference).
     #[test]
@@ -827,6 +824,10 @@ mod tests {
                     fd[k] = (fd[k] - sys.phi[k]) / (2.0 * d);
                 }
             }
+        }
+        // apply() returns the row-scaled Jacobian D J_Phi (D = row_scale on interior rows).
+        for k in 1..n - 1 {
+            fd[k] *= sys.row_scale[k];
         }
         let scale = jv.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
         for k in 0..=n {

@@ -14,14 +14,15 @@
 //! first instant; each step is a Newton solve started from the previous state.
 
 use super::reynolds::{EhlSystem, NewtonStats, Scales, Squeeze};
+use super::steady::solve_system;
 use super::{ContactConditions, EhlError, EhlOptions, EhlSolution, TimeScheme};
 use crate::lubricant::Lubricant;
 
-/// Default Courant number u_r dt/dx of a transient pass. At the example pitch
-/// point (N = 257, BDF2) C = 2 keeps the mean damping over the pass within 0.1%
-/// and the pressure-ripple peak after the LPSTC load jump within 3% of the
-/// C = 0.5 result (docs/ehl.md, time-step convergence table).
-pub const DEFAULT_COURANT: f64 = 2.0;
+/// Default Courant number u_r dt/dx of a transient pass. Over the example tooth pass
+/// (N = 257, BDF2; docs/ehl.md) C = 1 is within 0.5% of C = 0.5 in the squeeze film
+/// after the LPSTC jump (h_c) and the pressure-ripple peak, and within 0.02% in the
+/// mean damping; C = 2 is 3% off in the ripple, C = 4 10%.
+pub const DEFAULT_COURANT: f64 = 1.0;
 
 /// Scalar results of one instant of a transient pass (SI, per unit face width).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -83,9 +84,8 @@ impl TransientSolver {
         reference.validate()?;
         first.validate()?;
         options.validate()?;
-        let mut system = EhlSystem::new(lubricant, options, Scales::hertz(reference));
-        system.initialize(first);
-        let stats = system.newton()?;
+        // Steady start on the pass's grid (nested iteration, see steady.rs).
+        let (system, stats) = solve_system(lubricant, first, options, Scales::hertz(reference))?;
         let q_now = system.q.clone();
         Ok(TransientSolver {
             q_prev: q_now.clone(),
@@ -178,15 +178,25 @@ impl TransientSolver {
             }
             self.system.h0 = h0_saved + w * (h0_saved - self.h0_prev);
         }
-        let stats = match self.system.newton() {
-            Ok(s) => s,
+        let result = match self.system.newton() {
             Err(_) if self.predictor && self.dt_prev.is_some() => {
                 // Retry from the last converged state (no extrapolation).
                 self.system.p.copy_from_slice(&self.p_saved);
                 self.system.h0 = h0_saved;
-                self.system.newton()?
+                self.system.newton()
             }
-            Err(e) => return Err(e),
+            other => other,
+        };
+        let stats = match result {
+            Ok(s) => s,
+            Err(e) => {
+                // Leave the solver at its last converged state, so that the caller
+                // (or `advance`) can retry with a smaller step.
+                self.system.p.copy_from_slice(&self.p_saved);
+                self.system.h0 = h0_saved;
+                self.system.set_conditions(&self.conditions);
+                return Err(e);
+            }
         };
         std::mem::swap(&mut self.p_prev, &mut self.p_saved);
         self.h0_prev = h0_saved;
@@ -197,6 +207,83 @@ impl TransientSolver {
         self.conditions = *conditions;
         self.stats = stats;
         Ok(self.summary())
+    }
+
+    /// Advances to `t_next` in equal sub-steps of Courant number at most `max_courant`
+    /// (u_r dt/dx with the reference u_r and dx), the conditions interpolated linearly in
+    /// time between the current instant and `conditions` (load, radius, speeds, E').
+    /// With instants sampled at or below `max_courant` this is one [`step`](Self::step).
+    /// A load jump between two samples becomes a ramp over that interval. A sub-step whose
+    /// Newton solve fails is split in two, up to [`MAX_STEP_HALVINGS`] times.
+    pub fn advance(
+        &mut self,
+        t_next: f64,
+        conditions: &ContactConditions,
+        max_courant: f64,
+    ) -> Result<StepSummary, EhlError> {
+        if !(max_courant > 0.0) {
+            return Err(EhlError::InvalidInput {
+                field: "max_courant",
+                value: max_courant,
+                allowed: "> 0".into(),
+            });
+        }
+        let dt = t_next - self.time;
+        let substeps = (dt / (max_courant * self.courant_time_step()))
+            .ceil()
+            .max(1.0);
+        if !substeps.is_finite() || substeps > MAX_SUBSTEPS as f64 {
+            return Err(EhlError::InvalidInput {
+                field: "time",
+                value: t_next,
+                allowed: format!(
+                    "a step of at most {MAX_SUBSTEPS} sub-steps after {} s",
+                    self.time
+                ),
+            });
+        }
+        let (t0, c0) = (self.time, self.conditions);
+        let k = substeps as usize;
+        let lerp = |a: f64, b: f64, f: f64| a + f * (b - a);
+        for j in 1..k {
+            let f = j as f64 / k as f64;
+            let c = ContactConditions {
+                load_per_length: lerp(c0.load_per_length, conditions.load_per_length, f),
+                reduced_radius: lerp(c0.reduced_radius, conditions.reduced_radius, f),
+                surface_speed1: lerp(c0.surface_speed1, conditions.surface_speed1, f),
+                surface_speed2: lerp(c0.surface_speed2, conditions.surface_speed2, f),
+                e_prime: lerp(c0.e_prime, conditions.e_prime, f),
+            };
+            self.step_halving(lerp(t0, t_next, f), &c, MAX_STEP_HALVINGS)?;
+        }
+        self.step_halving(t_next, conditions, MAX_STEP_HALVINGS)
+    }
+
+    /// One step to (t_next, conditions); if Newton fails, the interval is halved (the
+    /// conditions interpolated linearly) up to `halvings` times.
+    fn step_halving(
+        &mut self,
+        t_next: f64,
+        conditions: &ContactConditions,
+        halvings: usize,
+    ) -> Result<StepSummary, EhlError> {
+        match self.step(t_next, conditions) {
+            Ok(s) => Ok(s),
+            Err(EhlError::NotConverged { .. }) if halvings > 0 => {
+                let (t0, c0) = (self.time, self.conditions);
+                let mid = |a: f64, b: f64| (a + b) / 2.0;
+                let c_mid = ContactConditions {
+                    load_per_length: mid(c0.load_per_length, conditions.load_per_length),
+                    reduced_radius: mid(c0.reduced_radius, conditions.reduced_radius),
+                    surface_speed1: mid(c0.surface_speed1, conditions.surface_speed1),
+                    surface_speed2: mid(c0.surface_speed2, conditions.surface_speed2),
+                    e_prime: mid(c0.e_prime, conditions.e_prime),
+                };
+                self.step_halving(mid(t0, t_next), &c_mid, halvings - 1)?;
+                self.step_halving(t_next, conditions, halvings - 1)
+            }
+            Err(e) => Err(e),
+        }
     }
 
     /// Scalar results of the current state.
@@ -224,15 +311,33 @@ impl TransientSolver {
     }
 }
 
+/// Times a failed step is split in two by [`TransientSolver::advance`] (down to 1/16).
+pub const MAX_STEP_HALVINGS: usize = 4;
+
+/// Sub-steps allowed between two instants in [`TransientSolver::advance`].
+pub const MAX_SUBSTEPS: usize = 100_000;
+
 /// Follows one tooth pair through the instants `conditions` = [(t_k, conditions_k)]
-/// (t increasing): the steady solution at t_0, then one transient step per instant.
-/// The grid is built on the largest Hertz half-width among the instants.
+/// (t increasing): the steady solution at t_0, then [`TransientSolver::advance`] to each
+/// instant with Courant number at most [`DEFAULT_COURANT`] (sub-stepping when the instants
+/// are farther apart). The grid is built on the largest Hertz half-width among the instants.
 /// Returns one summary per instant (the first is the steady start).
 pub fn transient_pass(
     lubricant: &Lubricant,
     conditions: &[(f64, ContactConditions)],
     options: &EhlOptions,
 ) -> Result<Vec<StepSummary>, EhlError> {
+    transient_pass_with_profiles(lubricant, conditions, options, 0).map(|(summaries, _)| summaries)
+}
+
+/// As [`transient_pass`], and also the full profiles (p, h, eta*, tau1, tau2, ...) at every
+/// `profile_stride`-th instant (0: none), as (instant index, solution) pairs, for figures.
+pub fn transient_pass_with_profiles(
+    lubricant: &Lubricant,
+    conditions: &[(f64, ContactConditions)],
+    options: &EhlOptions,
+    profile_stride: usize,
+) -> Result<(Vec<StepSummary>, Vec<(usize, EhlSolution)>), EhlError> {
     let Some(&(t0, first)) = conditions.first() else {
         return Err(EhlError::InvalidInput {
             field: "conditions",
@@ -249,9 +354,16 @@ pub fn transient_pass(
     }
     let mut solver = TransientSolver::new(lubricant, &reference, t0, &first, options)?;
     let mut out = Vec::with_capacity(conditions.len());
+    let mut profiles = Vec::new();
     out.push(solver.summary());
-    for (t, c) in &conditions[1..] {
-        out.push(solver.step(*t, c)?);
+    if profile_stride > 0 {
+        profiles.push((0, solver.solution()));
     }
-    Ok(out)
+    for (k, (t, c)) in conditions.iter().enumerate().skip(1) {
+        out.push(solver.advance(*t, c, DEFAULT_COURANT)?);
+        if profile_stride > 0 && k % profile_stride == 0 {
+            profiles.push((k, solver.solution()));
+        }
+    }
+    Ok((out, profiles))
 }
