@@ -136,7 +136,9 @@ impl MeshTable {
             return Err(TableError("needs at least two knots".into()));
         }
         if knots[0].0 != 0.0 || knots[knots.len() - 1].0 != period {
-            return Err(TableError("knots must start at phase 0 and end at the period".into()));
+            return Err(TableError(
+                "knots must start at phase 0 and end at the period".into(),
+            ));
         }
         for w in knots.windows(2) {
             if !(w[1].0 >= w[0].0) {
@@ -152,7 +154,9 @@ impl MeshTable {
             }
         }
         for (s, p) in &knots {
-            let finite = [p.stiffness, p.ste, p.loaded_ste].iter().all(|v| v.is_finite())
+            let finite = [p.stiffness, p.ste, p.loaded_ste]
+                .iter()
+                .all(|v| v.is_finite())
                 && p.pairs.iter().all(|q| {
                     [
                         q.position,
@@ -234,7 +238,11 @@ impl MeshTable {
             k += 1;
         }
         let (s0, s1) = (self.phases[k], self.phases[k + 1]);
-        let f = if s1 > s0 { ((s - s0) / (s1 - s0)).clamp(0.0, 1.0) } else { 0.0 };
+        let f = if s1 > s0 {
+            ((s - s0) / (s1 - s0)).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
         MeshPoint::lerp(&self.points[k], &self.points[k + 1], f)
     }
 }
@@ -255,7 +263,12 @@ mod tests {
         // A unit-period table: k rises 1 -> 2 on [0, 0.5], jumps to 5, flat to 1.
         let t = MeshTable::new(
             1.0,
-            vec![(0.0, point(1.0)), (0.5, point(2.0)), (0.5, point(5.0)), (1.0, point(5.0))],
+            vec![
+                (0.0, point(1.0)),
+                (0.5, point(2.0)),
+                (0.5, point(5.0)),
+                (1.0, point(5.0)),
+            ],
         )
         .unwrap();
         assert!((t.eval(0.25).stiffness - 1.5).abs() < 1e-15);

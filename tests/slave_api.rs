@@ -78,11 +78,17 @@ fn calculated_parameters_follow_the_mesh_model() {
     let s = Slave::new(p.clone(), balanced(&p, 300.0), 0.0).unwrap();
     let c = *s.calculated();
     let m = s.dynamics().mesh();
-    // FMU.md: naturalFrequency = sqrt(k_m/m_e)/(2 pi); VALIDATION.md sec. 4:
-    // "near 3.5-3.8 kHz" for k_m ~ 4e8 N/m, m_e ~ 0.78 kg.
+    // FMU.md: naturalFrequency = sqrt(k_m/m_e)/(2 pi).
     let f = (m.mean_stiffness / m.equivalent_mass).sqrt() / (2.0 * std::f64::consts::PI);
     assert_eq!(c.natural_frequency, f);
-    assert!(f > 3.3e3 && f < 3.9e3, "natural frequency {f} Hz");
+    // VALIDATION.md sec. 4 quotes 3.5-3.8 kHz for k_m ~ 4e8 N/m; our PEM k_m
+    // is 3.05e8 N/m (README "Validation"). The band that follows from
+    // VALIDATION.md sec. 2's PEM mean mesh stiffness band, 13-20 N/(mm um)
+    // x 20 mm face, with m_e = 0.776 kg (notes sec. 7), is 2.91-3.61 kHz.
+    let band = |k_per_mm_um: f64| {
+        (k_per_mm_um * 1e9 * 0.020 / 0.776).sqrt() / (2.0 * std::f64::consts::PI)
+    };
+    assert!(f > band(13.0) && f < band(20.0), "natural frequency {f} Hz");
     // dampingModel 0: zeta mean = max = min = zetaConstant (eq. 14 not used).
     assert_eq!((c.zeta_mean, c.zeta_max, c.zeta_min), (0.05, 0.05, 0.05));
     assert_eq!(c.contact_ratio, m.contact_ratio);
