@@ -729,3 +729,144 @@ fn discarded_step_reports_the_last_successful_time() {
     assert_eq!(i.terminate(), OK);
     assert_eq!(i.reset(), OK);
 }
+
+/// FMI 2.0.4 sec. 4.2.1: the first communication point is the startTime of
+/// fmi2SetupExperiment; a start time that is not finite, or a stop time
+/// before it, is refused.
+#[test]
+fn start_time_of_setup_experiment_is_the_first_communication_point() {
+    let i = Instance::fast(api(), "start");
+    assert_eq!(i.setup(f64::NAN, None), ERROR);
+    assert_eq!(i.setup(2.0, Some(1.0)), ERROR);
+    assert!(i.env.last().contains("stopTime"), "{}", i.env.last());
+    assert_eq!(i.setup(1.5, None), OK);
+    assert_eq!(i.enter(), OK);
+    assert_eq!(i.exit(), OK);
+    assert_eq!(i.step(0.0, H), ERROR);
+    assert_eq!(i.step(1.5, H), OK, "{}", i.env.last());
+    let last = i.last_successful_time().unwrap();
+    assert!((last - (1.5 + H)).abs() < 1e-12, "{last}"); // 1.5 + H up to round-off
+}
+
+/// Issue 6: an input torque beyond the tooth strength is still stepped;
+/// the step returns fmi2Warning and logs a logStatusWarning line. 5000 N m
+/// on the 70.5 mm base radius is a mesh force of about 71 kN, far above
+/// the few 10 kN the teeth of the LK2011 pair carry (pitch Hertz pressure
+/// of several GPa). Needs the real Slave (the placeholder never warns).
+#[test]
+fn overload_is_stepped_with_a_warning() {
+    if placeholder_slave() {
+        eprintln!("NOTE: placeholder Slave never warns: test skipped");
+        return;
+    }
+    let i = Instance::fast(api(), "overload");
+    i.init(None);
+    assert_eq!(i.set_real("T1", 5000.0), OK);
+    assert_eq!(i.set_real("T2", 5000.0), OK);
+    assert_eq!(i.step(0.0, H), WARNING, "{}", i.env.last());
+    let line = i.env.messages().last().cloned().unwrap();
+    assert_eq!(line.category, "logStatusWarning");
+    assert_eq!(line.status, WARNING);
+    assert!(i.real("meshForce").is_finite());
+}
+
+/// Issue 6 "Bad parameters": each bad value gives fmi2Error from
+/// fmi2ExitInitializationMode (the call that can detect it, the ranges
+/// being checked by the core at construction) with a message naming the
+/// variable; the instance is reset, and a correct run follows. Returns the
+/// cases that were not rejected by name.
+/// A message naming a variable of `also` counts too (an inconsistency of
+/// two parameters may be reported under either name).
+fn bad_parameter_cases(
+    reals: &[(&str, f64)],
+    integers: &[(&str, i32)],
+    also: &[(&str, &str)],
+    damping_model: i32,
+) -> Vec<String> {
+    let a = api();
+    let mut failures = Vec::new();
+    let mut check = |name: &str, value: String, set: &dyn Fn(&Instance) -> Status| {
+        let i = Instance::new(a, &format!("bad-{name}"));
+        assert_eq!(i.set_integer("dampingModel", damping_model), OK);
+        assert_eq!(
+            set(&i),
+            OK,
+            "{name} = {value} is accepted by the set (ranges are checked at initialization)"
+        );
+        assert_eq!(i.setup(0.0, None), OK);
+        assert_eq!(i.enter(), OK);
+        let status = i.exit();
+        let msg = i.env.last();
+        let named = msg.contains(name)
+            || also
+                .iter()
+                .any(|(n, other)| *n == name && msg.contains(other));
+        if status != ERROR || !named {
+            failures.push(format!("{name} = {value}: status {status}, log: {msg}"));
+        }
+        assert_eq!(i.reset(), OK);
+        assert_eq!(i.set_integer("dampingModel", 0), OK);
+        i.init(None);
+        assert_eq!(i.step(0.0, H), OK, "after reset, {name}");
+    };
+    for &(name, x) in reals {
+        check(name, x.to_string(), &|i: &Instance| i.set_real(name, x));
+    }
+    for &(name, n) in integers {
+        check(name, n.to_string(), &|i: &Instance| i.set_integer(name, n));
+    }
+    failures
+}
+
+/// Geometry, inertias and material. Needs the real Slave (the placeholder
+/// validates nothing but finiteness).
+#[test]
+fn bad_parameter_matrix() {
+    if placeholder_slave() {
+        eprintln!("NOTE: placeholder Slave validates no ranges: test skipped");
+        return;
+    }
+    let reals: &[(&str, f64)] = &[
+        ("faceWidth", 0.0),         // zero dimension
+        ("faceWidth", -0.02),       // negative dimension
+        ("module", -3.0e-3),        // negative dimension
+        ("centerDistance", 0.10),   // impossible geometry: below r_b1 + r_b2
+        ("outsideDiameter1", 0.14), // impossible geometry: tip inside the root
+        ("J1", 0.0),                // zero inertia
+        ("J2", -1.0),               // negative inertia
+        ("youngsModulus", 0.0),     // zero modulus
+        ("poissonRatio", 0.6),      // beyond the thermodynamic limit 0.5
+    ];
+    let integers: &[(&str, i32)] = &[("z1", 0), ("z2", -5), ("z1", 3)];
+    // A tip circle inside the root circle is the pair (outside, root) diameter.
+    let also = [("outsideDiameter1", "rootDiameter1")];
+    let failures = bad_parameter_cases(reals, integers, &also, 0);
+    assert!(
+        failures.is_empty(),
+        "bad parameters not rejected by name:\n{}",
+        failures.join("\n")
+    );
+}
+
+/// Lubricant: viscosity and an oil temperature outside the ATF data
+/// (25..75 degC, MODEL.md sec. 7), with the default dampingModel = 2 (the
+/// EHL damping uses the lubricant; with dampingModel = 0 it is unused).
+#[test]
+fn bad_lubricant_parameter_matrix() {
+    if placeholder_slave() {
+        eprintln!("NOTE: placeholder Slave validates no ranges: test skipped");
+        return;
+    }
+    let reals: &[(&str, f64)] = &[
+        ("eta0", -0.01),           // negative viscosity
+        ("eta0", 0.0),             // zero viscosity
+        ("oilTemperature", 200.0), // -73 degC, outside the ATF data
+        ("oilTemperature", 500.0), // 227 degC, outside the ATF data
+    ];
+    let failures = bad_parameter_cases(reals, &[], &[], 2);
+    assert!(
+        failures.is_empty(),
+        "bad parameters not rejected by name:\n{}",
+        failures.join("\n")
+    );
+}
