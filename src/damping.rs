@@ -185,6 +185,13 @@ use crate::lubricant::Lubricant;
 /// example's slowest case) at a cost below 1% of the cycle's mean damping.
 pub const MIN_LOAD_FRACTION: f64 = 0.01;
 
+/// Default time step of the tooth pass in Courant steps dx/u_r. The
+/// convergence table of docs/damping.md (257 nodes, 500 and 2000 rpm) shows
+/// zeta's mean and first three harmonics within 0.2% of the Courant-0.5 and
+/// 513-node results at Courant 2, and the peak zeta within 1%; Courant 1
+/// changes them by < 0.1% at twice the initialization time.
+pub const DEFAULT_COURANT_NUMBER: f64 = 2.0;
+
 /// Numerical options of the tooth pass.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PassOptions {
@@ -198,7 +205,7 @@ impl Default for PassOptions {
     fn default() -> Self {
         PassOptions {
             ehl: EhlOptions::default(),
-            courant_number: 1.0,
+            courant_number: DEFAULT_COURANT_NUMBER,
         }
     }
 }
@@ -366,13 +373,44 @@ fn load_breaks(gear: &GearPair) -> Vec<f64> {
     b
 }
 
+/// The positions the pass's time grid lands on, sorted, ending at s_E, each
+/// flagged `true` for a load break (a jump, `load_breaks`). Besides the
+/// breaks: the pitch point (so the pass has a knot at pure rolling, where
+/// eta* = eta and D peaks) and the snapshot positions (so each snapshot is
+/// taken exactly there). A non-break position closer than half a step
+/// `ds` [m] to another stop is dropped (a snapshot there is then taken at
+/// the first step after it): a very short step next to a normal one would
+/// push the variable-step BDF2 ratio past its zero-stability limit
+/// 1 + sqrt(2) (Hairer, Norsett and Wanner, Solving ODEs I, sec. III.5).
+fn pass_stops(gear: &GearPair, ds: f64, extra: &[f64]) -> Vec<(f64, bool)> {
+    let (sa, se) = (gear.sap, gear.pinion_tip);
+    let mut stops: Vec<(f64, bool)> = load_breaks(gear).into_iter().map(|s| (s, true)).collect();
+    stops.push((se, true));
+    let mut candidates: Vec<f64> = std::iter::once(gear.pitch_point)
+        .chain(extra.iter().copied())
+        .filter(|&s| s.is_finite() && s > sa && s < se)
+        .collect();
+    candidates.sort_by(f64::total_cmp);
+    for s in candidates {
+        let clear =
+            (s - sa).abs() >= 0.5 * ds && stops.iter().all(|&(t, _)| (t - s).abs() >= 0.5 * ds);
+        if clear {
+            stops.push((s, false));
+        }
+    }
+    stops.sort_by(|a, b| a.0.total_cmp(&b.0));
+    stops
+}
+
 /// EHL contact conditions of the pair at `s` carrying `load` [N] at pinion
 /// speed `omega1` [rad/s] (MODEL.md secs. 4, 6): R = R1 R2/(R1 + R2),
-/// u1 = R1 w1, u2 = R2 w2, w = max(load, floor)/b.
+/// u1 = R1 w1, u2 = R2 w2, w = max(|load|, floor)/b. The magnitude: with
+/// T1 < 0 the table's loads act on the back flanks, whose film is taken as
+/// the mirror image of the drive flanks' (as in `dynamics`).
 fn conditions(gear: &GearPair, s: f64, load: f64, floor: f64, omega1: f64) -> ContactConditions {
     let (u1, u2) = gear.surface_speeds(s, omega1);
     ContactConditions {
-        load_per_length: load.max(floor) / gear.face_width,
+        load_per_length: load.abs().max(floor) / gear.face_width,
         reduced_radius: gear.reduced_radius(s),
         surface_speed1: u1,
         surface_speed2: u2,
@@ -384,8 +422,20 @@ fn conditions(gear: &GearPair, s: f64, load: f64, floor: f64, omega1: f64) -> Co
 /// EHL solver (LK2011 sec. 2.2): the pair's contact moves along the LOA at
 /// r_b1 w1, so t = (s - s_A)/(r_b1 w1). Loads come from the load table at
 /// its torque; the time step is `courant_number` dx/u_r, and the time grid
-/// lands exactly on every load jump (LPSTC, HPSTC) so each jump is a knot
-/// whose right limit is the first transient step after the load change.
+/// lands exactly on every load jump (LPSTC, HPSTC), on the pitch point and
+/// on the snapshot positions (`pass_stops`).
+///
+/// **Jumps.** Landing on a load break, the step uses the load before it, so
+/// that knot is the left limit. The right limit is the first transient step
+/// after the load change (one step ds later), stored as a second knot at the
+/// break: over [s_b, s_b + ds] the pass holds that value, an O(ds) choice
+/// that converges with the time step (docs/damping.md). The squeeze term
+/// keeps h continuous across the jump while p (and with it eta, eta*)
+/// follows the new load at once, which is what that first step resolves.
+///
+/// **Load floor.** A pair's load is clamped below at `MIN_LOAD_FRACTION`
+/// of `nominal_load` (see there); without profile relief the loads of the
+/// example never come near it (> 40% of W along the whole path).
 pub fn tooth_pass(
     gear: &GearPair,
     table: &MeshTable,
@@ -460,11 +510,10 @@ pub fn tooth_pass(
     }
     let mut steps = 0usize;
     let mut max_iterations = solver.summary().iterations;
-    let mut stops = load_breaks(gear);
-    stops.push(se);
+    let stops = pass_stops(gear, ds_target, snapshot_at);
     let mut s_prev = sa;
     let mut after_break = false;
-    for &stop in &stops {
+    for &(stop, is_break) in &stops {
         let n = ((stop - s_prev) / ds_target).ceil().max(1.0) as usize;
         for i in 1..=n {
             let s = if i == n {
@@ -472,8 +521,12 @@ pub fn tooth_pass(
             } else {
                 s_prev + (stop - s_prev) * i as f64 / n as f64
             };
-            let landing = i == n && stop < se;
-            let side = if landing { Side::Left } else { Side::Right };
+            // Landing on a load break: the left limit (the load before it).
+            let side = if i == n && is_break {
+                Side::Left
+            } else {
+                Side::Right
+            };
             let c = conditions(gear, s, pair_load(gear, table, s, side), floor, omega1);
             let summary = solver.step((s - sa) / v_loa, &c).map_err(ehl_err(s))?;
             steps += 1;
@@ -491,7 +544,7 @@ pub fn tooth_pass(
             }
             knots.push((s, values));
         }
-        after_break = stop < se;
+        after_break = is_break;
         s_prev = stop;
     }
     Ok(ToothPass {
@@ -505,7 +558,13 @@ pub fn tooth_pass(
 /// Writes D_n, F_sn, F_rn and the film outputs of `pass` into every pair
 /// slot of `table` that is in contact (slot j at s = s_A + phase + j p_b),
 /// using the left limit on the first and the right limit on the second of
-/// two knots at one phase.
+/// two knots at one phase, and the left limit at phase p_b (the end of the
+/// period). The table's jump phases are exactly the images of the pass's
+/// load breaks (pair j leaves at s_E, enters at s_A), so each jump of the
+/// table takes both limits from the pass. Between knots the table is linear
+/// in phase; the pass's own knots are denser (about ds = 2 dx r_b1/u_r), and
+/// the cycle statistics of the filled table agree with the exact path
+/// integral of the pass to about 1e-4 (tests/damping_table.rs).
 pub fn fill_table(table: &mut MeshTable, gear: &GearPair, pass: &ToothPass) {
     let phases: Vec<f64> = table.knots().map(|(s, _)| s).collect();
     let n = phases.len();
