@@ -1,2 +1,748 @@
-//! EHL mesh damping D_n, tractions, C_mesh and zeta(t) over the mesh cycle
-//! (LK2011 eqs. 6-14, MODEL.md secs. 2-3). (issue 5; being written)
+//! EHL mesh damping over the mesh cycle (LK2011 secs. 2.2-2.3; MODEL.md secs. 2-3).
+//!
+//! Equations held here:
+//! - (8)   D_n = sum_i A (eta*/h)_i, the viscous damping of pair n [N s/m];
+//! - (9)   F_sn = sum_i A eta*(U2 - U1)/h, F_rn = sum_i A (h/2) dp/dx [N];
+//! - (10c) C_mesh = sum_n D_n [R1n^2, -R1n R2n; -R1n R2n, R2n^2] (full radii);
+//! - (11c) C_mesh = tan^2(phi) sum_n D_n [r1^2, -r1 r2; -r1 r2, r2^2] (pitch radii);
+//! - (12a) m_e = J1 J2 / (J1 r2^2 + J2 r1^2), the LOA damper tan^2(phi) sum D_n;
+//! - (14)  zeta(t) = tan^2(phi) sum_n D_n(t) / (2 sqrt(k_m m_e)).
+//!
+//! **Equivalent LOA damper of the full model.** Eq. (14) is written for the
+//! pitch-radii model. For the full model (10c) we use the damping that the
+//! relative (mesh) vibration mode actually sees. That mode has
+//! th1 = Theta m_e r1/J1, th2 = -Theta m_e r2/J2 (so r1 th1 - r2 th2 = Theta,
+//! since 1/m_e = r1^2/J1 + r2^2/J2); its dissipation th'^T C th' gives
+//!
+//! ```text
+//! c_eq(t) = sum_n D_n [ m_e (R1n r1/J1 + R2n r2/J2) ]^2          (*)
+//! ```
+//!
+//! With pitch radii R_kn = r_k tan(phi), (*) reduces to tan^2(phi) sum D_n,
+//! i.e. eq. (12a) exactly. For a unity-ratio pair (J1 = J2, r1 = r2) the
+//! bracket is (R1n + R2n)/(2 r_b) = T1T2/(2 r_b) = tan(phi) for every n, so
+//! the two models give the same mesh-mode damping and differ only in how the
+//! damping couples into the rigid-body mode (the R1n - R2n part); for other
+//! ratios they differ by the radius ratio along the path.
+
+use crate::cosim::ModelError;
+use crate::mesh_model::MeshModel;
+use crate::mesh_table::{MeshPoint, MeshTable};
+use crate::params::{DampingModel, ModelParameters};
+
+/// The gear data the equivalent damping needs (SI units).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ModalData {
+    /// Base radii r1, r2 [m].
+    pub base_radius1: f64,
+    pub base_radius2: f64,
+    /// Polar inertias J1, J2 [kg m^2].
+    pub j1: f64,
+    pub j2: f64,
+    /// Operating pressure angle phi [rad].
+    pub pressure_angle: f64,
+    /// Mean mesh stiffness k_m [N/m].
+    pub mean_stiffness: f64,
+}
+
+impl ModalData {
+    /// m_e = J1 J2 / (J1 r2^2 + J2 r1^2) [kg], LK2011 eq. (12a).
+    pub fn equivalent_mass(&self) -> f64 {
+        let (r1, r2) = (self.base_radius1, self.base_radius2);
+        self.j1 * self.j2 / (self.j1 * r2 * r2 + self.j2 * r1 * r1)
+    }
+
+    /// Critical damping of the mesh mode, 2 sqrt(k_m m_e) [N s/m] (eq. 14).
+    pub fn critical_damping(&self) -> f64 {
+        2.0 * (self.mean_stiffness * self.equivalent_mass()).sqrt()
+    }
+
+    /// Equivalent damper on the LOA at one mesh state [N s/m]:
+    /// tan^2(phi) sum D_n for the pitch model (eq. 12a), (*) of the module
+    /// doc for the full model. Zero for the constant-zeta model (its damper
+    /// is not a table quantity).
+    pub fn loa_damping(&self, model: DampingModel, point: &MeshPoint) -> f64 {
+        match model {
+            DampingModel::ConstantZeta => 0.0,
+            DampingModel::EhlPitch => {
+                let t = self.pressure_angle.tan();
+                t * t * point.total_damping()
+            }
+            DampingModel::EhlFull => {
+                let me = self.equivalent_mass();
+                let (r1, r2) = (self.base_radius1, self.base_radius2);
+                point
+                    .pairs
+                    .iter()
+                    .filter(|p| p.in_contact)
+                    .map(|p| {
+                        let g = me * (p.radius1 * r1 / self.j1 + p.radius2 * r2 / self.j2);
+                        p.damping * g * g
+                    })
+                    .sum()
+            }
+        }
+    }
+
+    /// zeta(t) of eq. (14) (for the full model with c_eq of (*)).
+    pub fn zeta(&self, model: DampingModel, point: &MeshPoint) -> f64 {
+        self.loa_damping(model, point) / self.critical_damping()
+    }
+}
+
+/// Statistics of a periodic quantity over one mesh cycle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CycleStats {
+    pub mean: f64,
+    pub max: f64,
+    pub min: f64,
+    /// Amplitudes of the first three Fourier harmonics,
+    /// q = mean + sum_k a_k cos(k w_mesh t + psi_k).
+    pub harmonics: [f64; 3],
+}
+
+/// Nodes and weights of 8-point Gauss-Legendre quadrature on [-1, 1]
+/// (Abramowitz & Stegun 25.4, table 25.4).
+const GAUSS8: [(f64, f64); 8] = [
+    (-0.960_289_856_497_536_2, 0.101_228_536_290_376_26),
+    (-0.796_666_477_413_626_7, 0.222_381_034_453_374_47),
+    (-0.525_532_409_916_329_0, 0.313_706_645_877_887_3),
+    (-0.183_434_642_495_649_8, 0.362_683_783_378_362_0),
+    (0.183_434_642_495_649_8, 0.362_683_783_378_362_0),
+    (0.525_532_409_916_329_0, 0.313_706_645_877_887_3),
+    (0.796_666_477_413_626_7, 0.222_381_034_453_374_47),
+    (0.960_289_856_497_536_2, 0.101_228_536_290_376_26),
+];
+
+/// Mean, extremes and the first three harmonic amplitudes of `f(point)`
+/// over one period of `table`.
+///
+/// The table is piecewise linear between knots (jumps exact), so `f` of a
+/// linear blend is integrated segment by segment with 8-point Gauss-Legendre
+/// (exact for polynomials to degree 15 times the smooth Fourier kernel to
+/// within ~1e-12 for the >= 200 knots of a mesh table). Extremes are taken
+/// over the knots and the quadrature points.
+pub fn cycle_stats(table: &MeshTable, f: impl Fn(&MeshPoint) -> f64) -> CycleStats {
+    let period = table.period();
+    let knots: Vec<(f64, MeshPoint)> = table.knots().map(|(s, p)| (s, *p)).collect();
+    let mut mean = 0.0;
+    let mut c = [(0.0f64, 0.0f64); 3];
+    let mut max = f64::NEG_INFINITY;
+    let mut min = f64::INFINITY;
+    for (_, p) in &knots {
+        let v = f(p);
+        max = max.max(v);
+        min = min.min(v);
+    }
+    for w in knots.windows(2) {
+        let (s0, s1) = (w[0].0, w[1].0);
+        if s1 <= s0 {
+            continue;
+        }
+        let half = 0.5 * (s1 - s0);
+        let mid = 0.5 * (s1 + s0);
+        for (xi, wt) in GAUSS8 {
+            let s = mid + half * xi;
+            // Evaluate through the table so the blend matches run time.
+            let v = f(&table.eval(s.min(s1 - 1e-15 * period)));
+            max = max.max(v);
+            min = min.min(v);
+            let dw = wt * half / period;
+            mean += v * dw;
+            for (k, ck) in c.iter_mut().enumerate() {
+                let arg = 2.0 * std::f64::consts::PI * (k + 1) as f64 * s / period;
+                ck.0 += v * arg.cos() * dw;
+                ck.1 += v * arg.sin() * dw;
+            }
+        }
+    }
+    let harmonics = c.map(|(a, b)| 2.0 * (a * a + b * b).sqrt());
+    CycleStats {
+        mean,
+        max,
+        min,
+        harmonics,
+    }
+}
+
+// ---------------------------------------------------------------------------
+// The transient tooth pass (LK2011 sec. 2.2; MODEL.md sec. 6): one tooth pair
+// followed from the SAP to the pinion tip with R(t), u1(t), u2(t), w(t).
+// ---------------------------------------------------------------------------
+
+use crate::ehl::{
+    ContactConditions, EhlError, EhlOptions, EhlSolution, StepSummary, TransientSolver,
+};
+use crate::gear::GearPair;
+use crate::lubricant::Lubricant;
+
+/// Smallest load per unit face width handed to the EHL solver, as a fraction
+/// of the nominal single-pair load W/b. With tip or root relief a pair's load
+/// goes to zero at the ends of the path, where the line-contact EHL problem
+/// (a loaded, elastic film) no longer applies; the film is then a wide
+/// hydrodynamic gap whose damping is negligible next to the loaded pairs.
+/// Clamping at 1% keeps the solver in its validated range (M >= ~0.3 at the
+/// example's slowest case) at a cost below 1% of the cycle's mean damping.
+pub const MIN_LOAD_FRACTION: f64 = 0.01;
+
+/// Default time step of the tooth pass in Courant steps dx/u_r. The
+/// convergence table of docs/damping.md (257 nodes, 500 and 2000 rpm) shows
+/// zeta's mean and first three harmonics within 0.2% of the Courant-0.5 and
+/// 513-node results at Courant 2, and the peak zeta within 1%; Courant 1
+/// changes them by < 0.1% at twice the initialization time.
+pub const DEFAULT_COURANT_NUMBER: f64 = 2.0;
+
+/// Numerical options of the tooth pass.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PassOptions {
+    pub ehl: EhlOptions,
+    /// Time step as a multiple of the Courant step dx/u_r (1 = Courant 1 in
+    /// the rolling frame; shared/notes/ehl-solvers.md sec. 8).
+    pub courant_number: f64,
+}
+
+impl Default for PassOptions {
+    fn default() -> Self {
+        PassOptions {
+            ehl: EhlOptions::default(),
+            courant_number: DEFAULT_COURANT_NUMBER,
+        }
+    }
+}
+
+/// Which limit to take at a position where the load jumps.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Side {
+    Left,
+    Right,
+}
+
+/// Results of the pass at one contact position, whole face width (SI).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PassValues {
+    /// Normal load W_n [N].
+    pub load: f64,
+    /// D_n = b sum dx eta*/h [N s/m] (eq. 8).
+    pub damping: f64,
+    /// F_sn [N], F_rn [N] (eq. 9).
+    pub sliding_traction: f64,
+    pub rolling_traction: f64,
+    pub central_film: f64,
+    pub min_film: f64,
+    pub max_pressure: f64,
+    pub max_effective_viscosity: f64,
+}
+
+impl PassValues {
+    fn from_summary(s: &StepSummary, face_width: f64) -> Self {
+        PassValues {
+            load: s.load_per_length * face_width,
+            damping: s.damping_per_length * face_width,
+            sliding_traction: s.sliding_traction_per_length * face_width,
+            rolling_traction: s.rolling_traction_per_length * face_width,
+            central_film: s.central_film,
+            min_film: s.min_film,
+            max_pressure: s.max_pressure,
+            max_effective_viscosity: s.max_effective_viscosity,
+        }
+    }
+
+    fn lerp(a: &Self, b: &Self, f: f64) -> Self {
+        let l = |x: f64, y: f64| x + f * (y - x);
+        PassValues {
+            load: l(a.load, b.load),
+            damping: l(a.damping, b.damping),
+            sliding_traction: l(a.sliding_traction, b.sliding_traction),
+            rolling_traction: l(a.rolling_traction, b.rolling_traction),
+            central_film: l(a.central_film, b.central_film),
+            min_film: l(a.min_film, b.min_film),
+            max_pressure: l(a.max_pressure, b.max_pressure),
+            max_effective_viscosity: l(a.max_effective_viscosity, b.max_effective_viscosity),
+        }
+    }
+}
+
+/// The EHL results of one tooth pair along its path, piecewise linear in
+/// the contact position s, with exact jumps where the load per pair jumps.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ToothPass {
+    /// (s [m], values); a repeated s is a jump, left limit first.
+    knots: Vec<(f64, PassValues)>,
+    /// Number of transient EHL steps taken.
+    pub steps: usize,
+    /// Largest Newton iteration count of a step.
+    pub max_iterations: usize,
+    /// Full EHL profiles at the requested positions (first step at or after
+    /// each), for figures; empty unless asked for.
+    pub snapshots: Vec<(f64, EhlSolution)>,
+}
+
+impl ToothPass {
+    /// The pass values at contact position `s` (clamped to the path).
+    pub fn eval(&self, s: f64, side: Side) -> PassValues {
+        let k = &self.knots;
+        let s = s.clamp(k[0].0, k[k.len() - 1].0);
+        // First index with position > s (Left: >= s).
+        let i = match side {
+            Side::Right => k.partition_point(|(x, _)| *x <= s),
+            Side::Left => k.partition_point(|(x, _)| *x < s),
+        };
+        if i == 0 {
+            return k[0].1;
+        }
+        if i >= k.len() {
+            return k[k.len() - 1].1;
+        }
+        let (s0, a) = (&k[i - 1].0, &k[i - 1].1);
+        let (s1, b) = (&k[i].0, &k[i].1);
+        if side == Side::Left && (*s1 - s).abs() == 0.0 {
+            return *b;
+        }
+        let f = if s1 > s0 { (s - s0) / (s1 - s0) } else { 0.0 };
+        PassValues::lerp(a, b, f)
+    }
+
+    pub fn knots(&self) -> &[(f64, PassValues)] {
+        &self.knots
+    }
+}
+
+/// Failure of the damping tables.
+#[derive(Clone, Debug, PartialEq)]
+pub enum DampingError {
+    /// A parameter makes the EHL damping impossible (names it).
+    Parameter {
+        field: &'static str,
+        value: f64,
+        reason: String,
+    },
+    /// The EHL solver failed at a contact position.
+    Ehl { position: f64, source: EhlError },
+}
+
+impl std::fmt::Display for DampingError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            DampingError::Parameter {
+                field,
+                value,
+                reason,
+            } => {
+                write!(
+                    f,
+                    "parameter {field} = {value} is invalid for the EHL damping: {reason}"
+                )
+            }
+            DampingError::Ehl { position, source } => write!(
+                f,
+                "EHL solution failed at contact position s = {:.4} mm along the line of action: {source}",
+                position * 1e3
+            ),
+        }
+    }
+}
+
+impl std::error::Error for DampingError {}
+
+/// Load W_n [N] of the pair at contact position `s` from the load table
+/// (slot j at phase s - s_A - j p_b; see `mesh_table`), one-sided at jumps.
+pub fn pair_load(gear: &GearPair, table: &MeshTable, s: f64, side: Side) -> f64 {
+    let pb = gear.base_pitch;
+    let eps = 1e-9 * pb;
+    let probe = match side {
+        Side::Left => s - eps,
+        Side::Right => s + eps,
+    };
+    let rel = (probe - gear.sap).clamp(0.0, gear.path_length());
+    let j = ((rel / pb).floor() as usize).min(crate::mesh_table::MAX_PAIRS - 1);
+    let phase = (rel - j as f64 * pb).clamp(0.0, pb);
+    table.eval(phase.min(pb * (1.0 - 1e-12))).pairs[j].load
+}
+
+/// Positions in (s_A, s_E) where the load of a pair can jump: where another
+/// pair enters (s_A + j p_b) or leaves (s_E - j p_b).
+fn load_breaks(gear: &GearPair) -> Vec<f64> {
+    let (sa, se, pb) = (gear.sap, gear.pinion_tip, gear.base_pitch);
+    let tol = 1e-9 * pb;
+    let mut b: Vec<f64> = (1..=crate::mesh_table::MAX_PAIRS)
+        .flat_map(|j| [sa + j as f64 * pb, se - j as f64 * pb])
+        .filter(|&s| s > sa + tol && s < se - tol)
+        .collect();
+    b.sort_by(f64::total_cmp);
+    b.dedup_by(|a, c| (*a - *c).abs() <= tol);
+    b
+}
+
+/// The positions the pass's time grid lands on, sorted, ending at s_E, each
+/// flagged `true` for a load break (a jump, `load_breaks`). Besides the
+/// breaks: the pitch point (so the pass has a knot at pure rolling, where
+/// eta* = eta and D peaks) and the snapshot positions (so each snapshot is
+/// taken exactly there). A non-break position closer than half a step
+/// `ds` [m] to another stop is dropped (a snapshot there is then taken at
+/// the first step after it): a very short step next to a normal one would
+/// push the variable-step BDF2 ratio past its zero-stability limit
+/// 1 + sqrt(2) (Hairer, Norsett and Wanner, Solving ODEs I, sec. III.5).
+fn pass_stops(gear: &GearPair, ds: f64, extra: &[f64]) -> Vec<(f64, bool)> {
+    let (sa, se) = (gear.sap, gear.pinion_tip);
+    let mut stops: Vec<(f64, bool)> = load_breaks(gear).into_iter().map(|s| (s, true)).collect();
+    stops.push((se, true));
+    let mut candidates: Vec<f64> = std::iter::once(gear.pitch_point)
+        .chain(extra.iter().copied())
+        .filter(|&s| s.is_finite() && s > sa && s < se)
+        .collect();
+    candidates.sort_by(f64::total_cmp);
+    for s in candidates {
+        let clear =
+            (s - sa).abs() >= 0.5 * ds && stops.iter().all(|&(t, _)| (t - s).abs() >= 0.5 * ds);
+        if clear {
+            stops.push((s, false));
+        }
+    }
+    stops.sort_by(|a, b| a.0.total_cmp(&b.0));
+    stops
+}
+
+/// EHL contact conditions of the pair at `s` carrying `load` [N] at pinion
+/// speed `omega1` [rad/s] (MODEL.md secs. 4, 6): R = R1 R2/(R1 + R2),
+/// u1 = R1 w1, u2 = R2 w2, w = max(|load|, floor)/b. The magnitude: with
+/// T1 < 0 the table's loads act on the back flanks, whose film is taken as
+/// the mirror image of the drive flanks' (as in `dynamics`).
+fn conditions(gear: &GearPair, s: f64, load: f64, floor: f64, omega1: f64) -> ContactConditions {
+    let (u1, u2) = gear.surface_speeds(s, omega1);
+    ContactConditions {
+        load_per_length: load.abs().max(floor) / gear.face_width,
+        reduced_radius: gear.reduced_radius(s),
+        surface_speed1: u1,
+        surface_speed2: u2,
+        e_prime: gear.contact_modulus(),
+    }
+}
+
+/// Follows one tooth pair from the SAP to the pinion tip with the transient
+/// EHL solver (LK2011 sec. 2.2): the pair's contact moves along the LOA at
+/// r_b1 w1, so t = (s - s_A)/(r_b1 w1). Loads come from the load table at
+/// its torque; the time step is `courant_number` dx/u_r, and the time grid
+/// lands exactly on every load jump (LPSTC, HPSTC), on the pitch point and
+/// on the snapshot positions (`pass_stops`).
+///
+/// **Jumps.** Landing on a load break, the step uses the load before it, so
+/// that knot is the left limit. The right limit is the first transient step
+/// after the load change (one step ds later), stored as a second knot at the
+/// break: over [s_b, s_b + ds] the pass holds that value, an O(ds) choice
+/// that converges with the time step (docs/damping.md). The squeeze term
+/// keeps h continuous across the jump while p (and with it eta, eta*)
+/// follows the new load at once, which is what that first step resolves.
+///
+/// **Load floor.** A pair's load is clamped below at `MIN_LOAD_FRACTION`
+/// of `nominal_load` (see there); without profile relief the loads of the
+/// example never come near it (> 40% of W along the whole path).
+pub fn tooth_pass(
+    gear: &GearPair,
+    table: &MeshTable,
+    lubricant: &Lubricant,
+    omega1: f64,
+    nominal_load: f64,
+    options: &PassOptions,
+    snapshot_at: &[f64],
+) -> Result<ToothPass, DampingError> {
+    if !(omega1.is_finite() && omega1 > 0.0) {
+        return Err(DampingError::Parameter {
+            field: "nominalSpeed",
+            value: omega1,
+            reason:
+                "the EHL damping needs a positive pinion speed (the film is formed by entrainment)"
+                    .into(),
+        });
+    }
+    if !(options.courant_number.is_finite() && options.courant_number > 0.0) {
+        return Err(DampingError::Parameter {
+            field: "courantNumber",
+            value: options.courant_number,
+            reason: "must be positive".into(),
+        });
+    }
+    let floor = MIN_LOAD_FRACTION * nominal_load.abs().max(f64::MIN_POSITIVE);
+    let (sa, se) = (gear.sap, gear.pinion_tip);
+    let v_loa = gear.pinion.base_radius * omega1;
+    let ehl_err = |s: f64| {
+        move |e: EhlError| DampingError::Ehl {
+            position: s,
+            source: e,
+        }
+    };
+    // Reference for the grid: the largest Hertz half-width along the path.
+    let n_probe = 64;
+    let mut reference = conditions(
+        gear,
+        sa,
+        pair_load(gear, table, sa, Side::Right),
+        floor,
+        omega1,
+    );
+    for i in 0..=n_probe {
+        let s = sa + (se - sa) * i as f64 / n_probe as f64;
+        for side in [Side::Left, Side::Right] {
+            let c = conditions(gear, s, pair_load(gear, table, s, side), floor, omega1);
+            if c.hertz_half_width() > reference.hertz_half_width() {
+                reference = c;
+            }
+        }
+    }
+    let first = conditions(
+        gear,
+        sa,
+        pair_load(gear, table, sa, Side::Right),
+        floor,
+        omega1,
+    );
+    let mut solver = TransientSolver::new(lubricant, &reference, 0.0, &first, &options.ehl)
+        .map_err(ehl_err(sa))?;
+    let ds_target = options.courant_number * solver.courant_time_step() * v_loa;
+    let b = gear.face_width;
+    let mut knots = vec![(sa, PassValues::from_summary(&solver.summary(), b))];
+    let mut wanted: Vec<f64> = snapshot_at.to_vec();
+    wanted.sort_by(f64::total_cmp);
+    let mut wanted = wanted.into_iter().peekable();
+    let mut snapshots = Vec::new();
+    while wanted.peek().is_some_and(|&w| w <= sa) {
+        snapshots.push((sa, solver.solution()));
+        wanted.next();
+    }
+    let mut steps = 0usize;
+    let mut max_iterations = solver.summary().iterations;
+    let stops = pass_stops(gear, ds_target, snapshot_at);
+    let mut s_prev = sa;
+    let mut after_break = false;
+    for &(stop, is_break) in &stops {
+        let n = ((stop - s_prev) / ds_target).ceil().max(1.0) as usize;
+        for i in 1..=n {
+            let s = if i == n {
+                stop
+            } else {
+                s_prev + (stop - s_prev) * i as f64 / n as f64
+            };
+            // Landing on a load break: the left limit (the load before it).
+            let side = if i == n && is_break {
+                Side::Left
+            } else {
+                Side::Right
+            };
+            let c = conditions(gear, s, pair_load(gear, table, s, side), floor, omega1);
+            let summary = solver.step((s - sa) / v_loa, &c).map_err(ehl_err(s))?;
+            steps += 1;
+            max_iterations = max_iterations.max(summary.iterations);
+            let values = PassValues::from_summary(&summary, b);
+            while wanted.peek().is_some_and(|&w| w <= s) {
+                snapshots.push((s, solver.solution()));
+                wanted.next();
+            }
+            if after_break {
+                // Right limit of the previous break: the first step after it.
+                let s_break = knots[knots.len() - 1].0;
+                knots.push((s_break, values));
+                after_break = false;
+            }
+            knots.push((s, values));
+        }
+        after_break = is_break;
+        s_prev = stop;
+    }
+    Ok(ToothPass {
+        knots,
+        steps,
+        max_iterations,
+        snapshots,
+    })
+}
+
+/// Writes D_n, F_sn, F_rn and the film outputs of `pass` into every pair
+/// slot of `table` that is in contact (slot j at s = s_A + phase + j p_b),
+/// using the left limit on the first and the right limit on the second of
+/// two knots at one phase, and the left limit at phase p_b (the end of the
+/// period). The table's jump phases are exactly the images of the pass's
+/// load breaks (pair j leaves at s_E, enters at s_A), so each jump of the
+/// table takes both limits from the pass. Between knots the table is linear
+/// in phase; the pass's own knots are denser (about ds = 2 dx r_b1/u_r), and
+/// the cycle statistics of the filled table agree with the exact path
+/// integral of the pass to about 1e-4 (tests/damping_table.rs).
+pub fn fill_table(table: &mut MeshTable, gear: &GearPair, pass: &ToothPass) {
+    let phases: Vec<f64> = table.knots().map(|(s, _)| s).collect();
+    let n = phases.len();
+    let pb = gear.base_pitch;
+    for (i, point) in table.points_mut().iter_mut().enumerate() {
+        let side = if i + 1 < n && phases[i + 1] == phases[i] || i + 1 == n {
+            Side::Left
+        } else {
+            Side::Right
+        };
+        for (j, pair) in point.pairs.iter_mut().enumerate() {
+            if !pair.in_contact {
+                continue;
+            }
+            let s = gear.sap + phases[i] + j as f64 * pb;
+            let v = pass.eval(s, side);
+            pair.damping = v.damping;
+            pair.sliding_traction = v.sliding_traction;
+            pair.rolling_traction = v.rolling_traction;
+            pair.central_film = v.central_film;
+            pair.max_effective_viscosity = v.max_effective_viscosity;
+        }
+    }
+}
+
+/// Builds the complete mesh model (MODEL.md secs. 2-5): the load table of
+/// `gear::mesh_model_from_gear`, then, for the EHL damping models, one
+/// transient tooth pass at (nominalSpeed, start value of T1, the lubricant at
+/// oilTemperature) whose D_n, F_sn, F_rn fill the table. With the constant
+/// damping model the EHL is skipped and the damping fields stay zero.
+pub fn build_mesh_model(
+    params: &ModelParameters,
+) -> Result<(MeshModel, Option<ToothPass>), ModelError> {
+    let mut model = crate::gear::mesh_model_from_gear(params)?;
+    if params.damping_model == DampingModel::ConstantZeta {
+        return Ok((model, None));
+    }
+    if !(params.nominal_torque.abs() > 0.0) {
+        return Err(ModelError(format!(
+            "input T1 start value = {} N m: the EHL damping models (dampingModel 1, 2) build their \
+             tables at the start value of T1, which must be nonzero (or use dampingModel 0)",
+            params.nominal_torque
+        )));
+    }
+    let gear = GearPair::new(params)?;
+    let lubricant = Lubricant::from_params(params).map_err(|e| ModelError(e.to_string()))?;
+    let options = PassOptions {
+        ehl: EhlOptions {
+            nodes: params.ehl_nodes,
+            ..EhlOptions::default()
+        },
+        ..PassOptions::default()
+    };
+    let nominal_load = gear.normal_load(params.nominal_torque.abs());
+    let pass = tooth_pass(
+        &gear,
+        &model.table,
+        &lubricant,
+        params.nominal_speed,
+        nominal_load,
+        &options,
+        &[],
+    )
+    .map_err(|e| ModelError(e.to_string()))?;
+    fill_table(&mut model.table, &gear, &pass);
+    Ok((model, Some(pass)))
+}
+
+impl ModalData {
+    /// The modal data of a built mesh model with the inertias of `params`.
+    pub fn from_model(model: &MeshModel, params: &ModelParameters) -> Self {
+        ModalData {
+            base_radius1: model.base_radius1,
+            base_radius2: model.base_radius2,
+            j1: params.j1,
+            j2: params.j2,
+            pressure_angle: model.operating_pressure_angle,
+            mean_stiffness: model.mean_stiffness,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mesh_table::{MeshPoint, PairPoint};
+
+    fn example_modal() -> ModalData {
+        // Unity-ratio example pair (MODEL.md sec. 7): r_b = 70.4769 mm,
+        // phi = 20 deg, J from params::steel_disk_inertia.
+        let j = crate::params::ModelParameters::default().j1;
+        ModalData {
+            base_radius1: 0.0704769,
+            base_radius2: 0.0704769,
+            j1: j,
+            j2: j,
+            pressure_angle: 20.0_f64.to_radians(),
+            mean_stiffness: 4.0e8,
+        }
+    }
+
+    fn one_pair(s: f64, t1t2: f64, d: f64) -> MeshPoint {
+        let mut p = MeshPoint::default();
+        p.pairs[0] = PairPoint {
+            in_contact: true,
+            position: s,
+            radius1: s,
+            radius2: t1t2 - s,
+            damping: d,
+            ..Default::default()
+        };
+        p
+    }
+
+    /// Module doc (*): for a unity-ratio pair the full-radii mesh-mode
+    /// damping equals tan^2(phi) sum D_n at every contact position, because
+    /// R1n + R2n = T1T2 = 2 r_b tan(phi). Tolerance: round-off (1e-12 rel).
+    #[test]
+    fn full_and_pitch_agree_for_unity_ratio() {
+        let m = example_modal();
+        let t1t2 = 2.0 * m.base_radius1 * m.pressure_angle.tan();
+        for s in [0.0179, 0.0246, 0.0257, 0.0267, 0.0334] {
+            let p = one_pair(s, t1t2, 1234.0);
+            let a = m.loa_damping(DampingModel::EhlPitch, &p);
+            let b = m.loa_damping(DampingModel::EhlFull, &p);
+            assert!((a - b).abs() < 1e-12 * a, "s = {s}: {a} vs {b}");
+        }
+    }
+
+    /// (*) with pitch radii is eq. (12a) for any ratio and inertias: a 2:1
+    /// pair with unequal inertias, R_k = r_k tan(phi). Tolerance 1e-12 rel.
+    #[test]
+    fn full_reduces_to_pitch_with_pitch_radii() {
+        let m = ModalData {
+            base_radius1: 0.03,
+            base_radius2: 0.06,
+            j1: 0.002,
+            j2: 0.03,
+            pressure_angle: 0.36,
+            mean_stiffness: 3e8,
+        };
+        let t = m.pressure_angle.tan();
+        let mut p = MeshPoint::default();
+        p.pairs[0] = PairPoint {
+            in_contact: true,
+            radius1: m.base_radius1 * t,
+            radius2: m.base_radius2 * t,
+            damping: 500.0,
+            ..Default::default()
+        };
+        let a = m.loa_damping(DampingModel::EhlPitch, &p);
+        let b = m.loa_damping(DampingModel::EhlFull, &p);
+        assert!((a - b).abs() < 1e-12 * a);
+    }
+
+    /// A square wave of duty d between 0 and 1 has mean d and first-harmonic
+    /// amplitude (2/pi) |sin(pi d)| (Fourier series of a rectangular pulse).
+    /// Tolerance 1e-9: the table is exactly piecewise constant.
+    #[test]
+    fn harmonics_of_a_square_wave() {
+        let d = 0.3;
+        let pt = |k: f64| MeshPoint {
+            stiffness: k,
+            ..Default::default()
+        };
+        let t = MeshTable::new(
+            1.0,
+            vec![(0.0, pt(1.0)), (d, pt(1.0)), (d, pt(0.0)), (1.0, pt(0.0))],
+        )
+        .unwrap();
+        let st = cycle_stats(&t, |p| p.stiffness);
+        assert!((st.mean - d).abs() < 1e-9);
+        let pi = std::f64::consts::PI;
+        for k in 1..=3 {
+            let expect = 2.0 / (pi * k as f64) * (pi * k as f64 * d).sin().abs();
+            assert!((st.harmonics[k - 1] - expect).abs() < 1e-9, "k = {k}");
+        }
+        assert_eq!(st.max, 1.0);
+        assert_eq!(st.min, 0.0);
+    }
+}

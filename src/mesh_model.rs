@@ -34,3 +34,19 @@ pub struct MeshModel {
     /// m_e = J1 J2 / (J1 r2^2 + J2 r1^2) [kg] (LK2011 eq. 12a).
     pub equivalent_mass: f64,
 }
+
+/// Builds the mesh model of `params`: the load-distribution table of
+/// `gear::mesh_model_from_gear` (MODEL.md secs. 4-5) and, for the EHL
+/// damping models, the D_n / traction fields from one transient tooth pass
+/// (`damping::build_mesh_model`, MODEL.md secs. 2, 6).
+pub fn build(params: &ModelParameters) -> Result<MeshModel, ModelError> {
+    crate::damping::build_mesh_model(params).map(|(model, _pass)| model)
+}
+
+/// Phase average of a table quantity; see `MeshTable::period_mean`.
+pub fn mean_over_period(
+    table: &MeshTable,
+    f: impl Fn(&crate::mesh_table::MeshPoint) -> f64,
+) -> f64 {
+    table.period_mean(f)
+}

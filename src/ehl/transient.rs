@@ -1,0 +1,369 @@
+//! Transient line-contact EHL along the path of contact (MODEL.md sec. 6):
+//! one tooth pair followed from the SAP to the tip with R(t), u1(t), u2(t), w(t),
+//! including the squeeze term d(rho h)/dt.
+//!
+//! Time discretisation of d(rho h)/dt at t_{n+1} (q = rho h, step dt_n, omega = dt_n/dt_{n-1}):
+//! - implicit Euler: (q^{n+1} - q^n)/dt_n;
+//! - variable-step BDF2 (Hairer, Norsett and Wanner, Solving ODEs I, sec. III.5):
+//!   [ (1+2 omega)/(1+omega) q^{n+1} - (1+omega) q^n + omega^2/(1+omega) q^{n-1} ] / dt_n,
+//!   Euler on the first step.
+//!
+//! The grid is fixed for the whole pass: reference scales from the instant with
+//! the largest Hertz half-width a_max, domain [inlet, outlet] x a_max (default
+//! -2.5 .. 1.5, MODEL.md sec. 6). The pass starts from the steady solution at the
+//! first instant; each step is a Newton solve started from the previous state.
+
+use super::reynolds::{EhlSystem, NewtonStats, Scales, Squeeze};
+use super::steady::solve_system;
+use super::{ContactConditions, EhlError, EhlOptions, EhlSolution, TimeScheme};
+use crate::lubricant::Lubricant;
+
+/// Default Courant number u_r dt/dx of a transient pass. Over the example tooth pass
+/// (N = 257, BDF2; docs/ehl.md) C = 1 is within 0.5% of C = 0.5 in the squeeze film
+/// after the LPSTC jump (h_c) and the pressure-ripple peak, and within 0.02% in the
+/// mean damping; C = 2 is 3% off in the ripple, C = 4 10%.
+pub const DEFAULT_COURANT: f64 = 1.0;
+
+/// Scalar results of one instant of a transient pass (SI, per unit face width).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepSummary {
+    /// Time [s].
+    pub time: f64,
+    /// Load per unit length at this instant [N/m].
+    pub load_per_length: f64,
+    /// D per unit face width, sum dx eta*/h [N s/m per m] (LK2011 eq. 8).
+    pub damping_per_length: f64,
+    /// F_s per unit face width [N/m] (LK2011 eq. 9).
+    pub sliding_traction_per_length: f64,
+    /// F_r per unit face width [N/m] (LK2011 eq. 9).
+    pub rolling_traction_per_length: f64,
+    /// h at x = 0 [m].
+    pub central_film: f64,
+    /// Smallest h [m].
+    pub min_film: f64,
+    /// Largest p [Pa].
+    pub max_pressure: f64,
+    /// Largest eta* [Pa s].
+    pub max_effective_viscosity: f64,
+    /// Newton iterations of this step.
+    pub iterations: usize,
+    /// Final residual and load error of this step.
+    pub residual: f64,
+    pub load_error: f64,
+}
+
+/// A transient solver for one tooth pair: holds the grid, the state and the history.
+#[derive(Clone, Debug)]
+pub struct TransientSolver {
+    system: EhlSystem,
+    scheme: TimeScheme,
+    q_now: Vec<f64>,
+    q_prev: Vec<f64>,
+    p_prev: Vec<f64>,
+    p_saved: Vec<f64>,
+    h0_prev: f64,
+    /// Extrapolate P and H0 linearly in time for the first Newton iterate (3x fewer
+    /// Newton iterations over a tooth pass than starting from the last state).
+    predictor: bool,
+    dt_prev: Option<f64>,
+    time: f64,
+    conditions: ContactConditions,
+    stats: NewtonStats,
+}
+
+impl TransientSolver {
+    /// Builds the grid from `reference` (the instant with the largest Hertz half-width
+    /// along the path) and solves the steady problem at the first instant (`t0`, `first`).
+    pub fn new(
+        lubricant: &Lubricant,
+        reference: &ContactConditions,
+        t0: f64,
+        first: &ContactConditions,
+        options: &EhlOptions,
+    ) -> Result<Self, EhlError> {
+        reference.validate()?;
+        first.validate()?;
+        options.validate()?;
+        // Steady start on the pass's grid (nested iteration, see steady.rs).
+        let (system, stats) = solve_system(lubricant, first, options, Scales::hertz(reference))?;
+        let q_now = system.q.clone();
+        Ok(TransientSolver {
+            q_prev: q_now.clone(),
+            p_prev: system.p.clone(),
+            p_saved: system.p.clone(),
+            h0_prev: system.h0,
+            predictor: true,
+            q_now,
+            system,
+            scheme: options.time_scheme,
+            dt_prev: None,
+            time: t0,
+            conditions: *first,
+            stats,
+        })
+    }
+
+    /// Default time step [s]: Courant number [`DEFAULT_COURANT`] in the rolling frame,
+    /// dt = C dx/u_r (see docs/ehl.md for the time-step convergence behind it).
+    pub fn default_time_step(&self) -> f64 {
+        DEFAULT_COURANT * self.courant_time_step()
+    }
+
+    /// Courant-1 time step in the rolling frame, dt = dx/u_r [s] (shared/notes/ehl-solvers.md
+    /// sec. 8), with dx the grid spacing and u_r the reference entrainment speed.
+    pub fn courant_time_step(&self) -> f64 {
+        let s = self.system.scales;
+        self.system.grid.dx * s.a / s.u_ref
+    }
+
+    /// Grid spacing dx [m].
+    pub fn grid_spacing(&self) -> f64 {
+        self.system.grid.dx * self.system.scales.a
+    }
+
+    /// Current time [s].
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Advances to `t_next` with the conditions there (dt = t_next - time > 0).
+    pub fn step(
+        &mut self,
+        t_next: f64,
+        conditions: &ContactConditions,
+    ) -> Result<StepSummary, EhlError> {
+        conditions.validate()?;
+        let dt = t_next - self.time;
+        if !(dt > 0.0) || !dt.is_finite() {
+            return Err(EhlError::InvalidInput {
+                field: "time",
+                value: t_next,
+                allowed: format!("> current time {} s", self.time),
+            });
+        }
+        let s = self.system.scales;
+        let dt_bar = dt * s.u_ref / s.a;
+        let n = self.q_now.len();
+        let mut hist = match self.system.squeeze.take() {
+            Some(sq) => sq.hist,
+            None => vec![0.0; n],
+        };
+        let beta0 = match (self.scheme, self.dt_prev) {
+            (TimeScheme::Bdf2, Some(dtp)) => {
+                let w = dt / dtp;
+                for i in 0..n {
+                    hist[i] = (1.0 + w) * self.q_now[i] - w * w / (1.0 + w) * self.q_prev[i];
+                }
+                (1.0 + 2.0 * w) / (1.0 + w)
+            }
+            _ => {
+                hist.copy_from_slice(&self.q_now);
+                1.0
+            }
+        };
+        self.system.squeeze = Some(Squeeze {
+            dt: dt_bar,
+            beta0,
+            hist,
+        });
+        self.system.set_conditions(conditions);
+        // Predictor: linear extrapolation of P and H0 from the last two instants.
+        self.p_saved.copy_from_slice(&self.system.p);
+        let h0_saved = self.system.h0;
+        if let (Some(dtp), true) = (self.dt_prev, self.predictor) {
+            let w = dt / dtp;
+            for i in 0..n {
+                self.system.p[i] =
+                    (self.p_saved[i] + w * (self.p_saved[i] - self.p_prev[i])).max(0.0);
+            }
+            self.system.h0 = h0_saved + w * (h0_saved - self.h0_prev);
+        }
+        let result = match self.system.newton() {
+            Err(_) if self.predictor && self.dt_prev.is_some() => {
+                // Retry from the last converged state (no extrapolation).
+                self.system.p.copy_from_slice(&self.p_saved);
+                self.system.h0 = h0_saved;
+                self.system.newton()
+            }
+            other => other,
+        };
+        let stats = match result {
+            Ok(s) => s,
+            Err(e) => {
+                // Leave the solver at its last converged state, so that the caller
+                // (or `advance`) can retry with a smaller step.
+                self.system.p.copy_from_slice(&self.p_saved);
+                self.system.h0 = h0_saved;
+                self.system.set_conditions(&self.conditions);
+                return Err(e);
+            }
+        };
+        std::mem::swap(&mut self.p_prev, &mut self.p_saved);
+        self.h0_prev = h0_saved;
+        std::mem::swap(&mut self.q_prev, &mut self.q_now);
+        self.q_now.copy_from_slice(&self.system.q);
+        self.dt_prev = Some(dt);
+        self.time = t_next;
+        self.conditions = *conditions;
+        self.stats = stats;
+        Ok(self.summary())
+    }
+
+    /// Advances to `t_next` in equal sub-steps of Courant number at most `max_courant`
+    /// (u_r dt/dx with the reference u_r and dx), the conditions interpolated linearly in
+    /// time between the current instant and `conditions` (load, radius, speeds, E').
+    /// With instants sampled at or below `max_courant` this is one [`step`](Self::step).
+    /// A load jump between two samples becomes a ramp over that interval. A sub-step whose
+    /// Newton solve fails is split in two, up to [`MAX_STEP_HALVINGS`] times.
+    pub fn advance(
+        &mut self,
+        t_next: f64,
+        conditions: &ContactConditions,
+        max_courant: f64,
+    ) -> Result<StepSummary, EhlError> {
+        if !(max_courant > 0.0) {
+            return Err(EhlError::InvalidInput {
+                field: "max_courant",
+                value: max_courant,
+                allowed: "> 0".into(),
+            });
+        }
+        let dt = t_next - self.time;
+        let substeps = (dt / (max_courant * self.courant_time_step()))
+            .ceil()
+            .max(1.0);
+        if !substeps.is_finite() || substeps > MAX_SUBSTEPS as f64 {
+            return Err(EhlError::InvalidInput {
+                field: "time",
+                value: t_next,
+                allowed: format!(
+                    "a step of at most {MAX_SUBSTEPS} sub-steps after {} s",
+                    self.time
+                ),
+            });
+        }
+        let (t0, c0) = (self.time, self.conditions);
+        let k = substeps as usize;
+        let lerp = |a: f64, b: f64, f: f64| a + f * (b - a);
+        for j in 1..k {
+            let f = j as f64 / k as f64;
+            let c = ContactConditions {
+                load_per_length: lerp(c0.load_per_length, conditions.load_per_length, f),
+                reduced_radius: lerp(c0.reduced_radius, conditions.reduced_radius, f),
+                surface_speed1: lerp(c0.surface_speed1, conditions.surface_speed1, f),
+                surface_speed2: lerp(c0.surface_speed2, conditions.surface_speed2, f),
+                e_prime: lerp(c0.e_prime, conditions.e_prime, f),
+            };
+            self.step_halving(lerp(t0, t_next, f), &c, MAX_STEP_HALVINGS)?;
+        }
+        self.step_halving(t_next, conditions, MAX_STEP_HALVINGS)
+    }
+
+    /// One step to (t_next, conditions); if Newton fails, the interval is halved (the
+    /// conditions interpolated linearly) up to `halvings` times.
+    fn step_halving(
+        &mut self,
+        t_next: f64,
+        conditions: &ContactConditions,
+        halvings: usize,
+    ) -> Result<StepSummary, EhlError> {
+        match self.step(t_next, conditions) {
+            Ok(s) => Ok(s),
+            Err(EhlError::NotConverged { .. }) if halvings > 0 => {
+                let (t0, c0) = (self.time, self.conditions);
+                let mid = |a: f64, b: f64| (a + b) / 2.0;
+                let c_mid = ContactConditions {
+                    load_per_length: mid(c0.load_per_length, conditions.load_per_length),
+                    reduced_radius: mid(c0.reduced_radius, conditions.reduced_radius),
+                    surface_speed1: mid(c0.surface_speed1, conditions.surface_speed1),
+                    surface_speed2: mid(c0.surface_speed2, conditions.surface_speed2),
+                    e_prime: mid(c0.e_prime, conditions.e_prime),
+                };
+                self.step_halving(mid(t0, t_next), &c_mid, halvings - 1)?;
+                self.step_halving(t_next, conditions, halvings - 1)
+            }
+            Err(e) => Err(e),
+        }
+    }
+
+    /// Scalar results of the current state.
+    pub fn summary(&self) -> StepSummary {
+        let s = self.system.summary(&self.conditions);
+        StepSummary {
+            time: self.time,
+            load_per_length: self.conditions.load_per_length,
+            damping_per_length: s.damping_per_length,
+            sliding_traction_per_length: s.sliding_traction_per_length,
+            rolling_traction_per_length: s.rolling_traction_per_length,
+            central_film: s.central_film,
+            min_film: s.min_film,
+            max_pressure: s.max_pressure,
+            max_effective_viscosity: s.max_effective_viscosity,
+            iterations: self.stats.iterations,
+            residual: self.stats.residual,
+            load_error: self.stats.load_error,
+        }
+    }
+
+    /// Full profiles of the current state (allocates; for figures).
+    pub fn solution(&self) -> EhlSolution {
+        self.system.solution(&self.conditions, &self.stats)
+    }
+}
+
+/// Times a failed step is split in two by [`TransientSolver::advance`] (down to 1/16).
+pub const MAX_STEP_HALVINGS: usize = 4;
+
+/// Sub-steps allowed between two instants in [`TransientSolver::advance`].
+pub const MAX_SUBSTEPS: usize = 100_000;
+
+/// Follows one tooth pair through the instants `conditions` = [(t_k, conditions_k)]
+/// (t increasing): the steady solution at t_0, then [`TransientSolver::advance`] to each
+/// instant with Courant number at most [`DEFAULT_COURANT`] (sub-stepping when the instants
+/// are farther apart). The grid is built on the largest Hertz half-width among the instants.
+/// Returns one summary per instant (the first is the steady start).
+pub fn transient_pass(
+    lubricant: &Lubricant,
+    conditions: &[(f64, ContactConditions)],
+    options: &EhlOptions,
+) -> Result<Vec<StepSummary>, EhlError> {
+    transient_pass_with_profiles(lubricant, conditions, options, 0).map(|(summaries, _)| summaries)
+}
+
+/// As [`transient_pass`], and also the full profiles (p, h, eta*, tau1, tau2, ...) at every
+/// `profile_stride`-th instant (0: none), as (instant index, solution) pairs, for figures.
+pub fn transient_pass_with_profiles(
+    lubricant: &Lubricant,
+    conditions: &[(f64, ContactConditions)],
+    options: &EhlOptions,
+    profile_stride: usize,
+) -> Result<(Vec<StepSummary>, Vec<(usize, EhlSolution)>), EhlError> {
+    let Some(&(t0, first)) = conditions.first() else {
+        return Err(EhlError::InvalidInput {
+            field: "conditions",
+            value: 0.0,
+            allowed: "at least one instant".into(),
+        });
+    };
+    let mut reference = first;
+    for (_, c) in conditions {
+        c.validate()?;
+        if c.hertz_half_width() > reference.hertz_half_width() {
+            reference = *c;
+        }
+    }
+    let mut solver = TransientSolver::new(lubricant, &reference, t0, &first, options)?;
+    let mut out = Vec::with_capacity(conditions.len());
+    let mut profiles = Vec::new();
+    out.push(solver.summary());
+    if profile_stride > 0 {
+        profiles.push((0, solver.solution()));
+    }
+    for (k, (t, c)) in conditions.iter().enumerate().skip(1) {
+        out.push(solver.advance(*t, c, DEFAULT_COURANT)?);
+        if profile_stride > 0 && k % profile_stride == 0 {
+            profiles.push((k, solver.solution()));
+        }
+    }
+    Ok((out, profiles))
+}
