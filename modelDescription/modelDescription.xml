@@ -145,10 +145,10 @@
     <ScalarVariable name="alpha2" valueReference="24" description="Pressure-viscosity coefficient above pt (default: ATF table; start shows 50 degC); setting it overrides the table" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/Pa" displayUnit="1/GPa" start="2.4e-9"/>
     </ScalarVariable>
-    <ScalarVariable name="pa" valueReference="25" description="Density-pressure constant pa (default: ATF table; start shows 50 degC); setting it overrides the table" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pa" valueReference="25" description="Start pa of the cubic transition of the two-slope viscosity, LK2011 eq. 5 (default: ATF table; start shows 50 degC); setting it overrides the table" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="GPa" start="4.06e8"/>
     </ScalarVariable>
-    <ScalarVariable name="pb" valueReference="26" description="Density-pressure constant pb (default: ATF table; start shows 50 degC); setting it overrides the table" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pb" valueReference="26" description="End pb of the cubic transition of the two-slope viscosity, LK2011 eq. 5 (default: ATF table; start shows 50 degC); setting it overrides the table" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="GPa" start="8.12e8"/>
     </ScalarVariable>
     <ScalarVariable name="pt" valueReference="27" description="Transition pressure of the viscosity law (default: ATF table; start shows 50 degC); setting it overrides the table" causality="parameter" variability="fixed" initial="exact">

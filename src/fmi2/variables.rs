@@ -260,7 +260,16 @@ macro_rules! lubricant {
             min: None,
             max: None,
             access: Access::ParamReal {
-                get: |p| p.lubricant_overrides.$field.unwrap_or($default),
+                // The value in use: the override, else the ATF table at
+                // oilTemperature (else, outside the table, the start value;
+                // initialization then reports the temperature).
+                get: |p| {
+                    p.lubricant_overrides.$field.unwrap_or_else(|| {
+                        crate::lubricant::Lubricant::atf_row(p.oil_temperature)
+                            .map(|row| row.$field)
+                            .unwrap_or($default)
+                    })
+                },
                 set: |p, v| p.lubricant_overrides.$field = Some(v),
             },
         }
@@ -572,7 +581,7 @@ pub static VARIABLES: &[Variable] = &[
         atf_50c::PA,
         PA,
         GPA,
-        "Density-pressure constant pa (default: ATF table; start shows 50 degC); setting it overrides the table"
+        "Start pa of the cubic transition of the two-slope viscosity, LK2011 eq. 5 (default: ATF table; start shows 50 degC); setting it overrides the table"
     ),
     lubricant!(
         "pb",
@@ -580,7 +589,7 @@ pub static VARIABLES: &[Variable] = &[
         atf_50c::PB,
         PA,
         GPA,
-        "Density-pressure constant pb (default: ATF table; start shows 50 degC); setting it overrides the table"
+        "End pb of the cubic transition of the two-slope viscosity, LK2011 eq. 5 (default: ATF table; start shows 50 degC); setting it overrides the table"
     ),
     lubricant!(
         "pt",
@@ -1200,6 +1209,21 @@ mod tests {
         set(&mut p, 0.02);
         assert_eq!(p.lubricant_overrides.eta0, Some(0.02));
         assert_eq!(get(&p), 0.02);
+    }
+
+    /// Without an override a get reports the value in use: the ATF table at
+    /// oilTemperature (MODEL.md sec. 7: eta0 = 0.0479 Pa s at 25 degC).
+    #[test]
+    fn lubricant_get_follows_the_oil_temperature() {
+        let (_, v) = by_name("eta0").unwrap();
+        let Access::ParamReal { get, .. } = v.access else {
+            panic!()
+        };
+        let p = ModelParameters {
+            oil_temperature: 298.15,
+            ..Default::default()
+        };
+        assert!((get(&p) - 0.0479).abs() < 1e-12);
     }
 
     #[test]
