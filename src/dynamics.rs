@@ -86,11 +86,24 @@
 //!
 //! P_loss = -(w1 (tau1_d + tau1_f) + w2 (tau2_d + tau2_f)) [W]: minus the
 //! power that the non-elastic mesh forces (damper and tractions) deliver to
-//! the two bodies. For ConstantZeta/EhlPitch it is c v^2 >= 0; for EhlFull
-//! it is sum_n D_n g_n (R1n w1 - R2n w2) + friction power. Its time integral
-//! W_loss closes the energy balance exactly:
+//! the two bodies. For ConstantZeta it is c v^2 >= 0, for EhlPitch
+//! c v^2 + the traction power; for EhlFull sum_n D_n g_n (R1n w1 - R2n w2)
+//! + the traction power, where the damper part = sum D_n g_n^2 + sum D_n g_n
+//! (R1n Omega1 - R2n Omega2) can be locally negative (the cross term of the
+//! vibration with the nominal sliding, as eq. 7 splits the traction). The
+//! traction power is -(w1 tau1_f + w2 tau2_f) = sum_n [F_sn (R2n w2 - R1n w1)
+//! + F_rn (R1n w1 + R2n w2)] (sliding + rolling loss, eq. 10 signs). The
+//! time integral W_loss closes the energy balance exactly:
 //! W_in = Delta(J1 w1^2/2 + J2 w2^2/2) + Delta(k delta^2/2) + W_loss
-//! (for constant k and e; a varying k(s), e(s) adds the parametric work).
+//! (for constant k and e; a varying k(s), e(s) adds the parametric work), so
+//! the friction work over a mesh cycle is the cycle integral of P_loss minus
+//! the damper part (`tests/dynamics_energy.rs` checks the balance).
+//!
+//! # Mesh force (output)
+//!
+//! meshForce = k delta - tau1_d / r1: the LOA force that gives the pinion its
+//! spring + damper torque (= k delta + c v for ConstantZeta and EhlPitch;
+//! tractions are reported separately as frictionForce = sum F_sn).
 
 use crate::cosim::{Inputs, ModelError, Outputs};
 use crate::mesh_model::{MeshModel, mean_over_period};
@@ -260,6 +273,8 @@ impl Coefficients {
 #[derive(Clone, Debug, PartialEq)]
 struct CoefficientTable {
     phases: Vec<f64>,
+    /// 1/(phase[k+1] - phase[k]), 0 across a jump [1/m].
+    inverse_widths: Vec<f64>,
     values: Vec<[f64; N_COEF]>,
     /// For each of `buckets.len()` equal cells of the period: the last knot
     /// index at or before the cell start.
@@ -314,8 +329,19 @@ impl CoefficientTable {
             }
             buckets.push(k as u32);
         }
+        let inverse_widths = phases
+            .windows(2)
+            .map(|w| {
+                if w[1] > w[0] {
+                    1.0 / (w[1] - w[0])
+                } else {
+                    0.0
+                }
+            })
+            .collect();
         CoefficientTable {
             phases,
+            inverse_widths,
             values,
             buckets,
             bucket_density: n_buckets as f64 / period,
@@ -324,8 +350,15 @@ impl CoefficientTable {
 
     /// Linear interpolation at `phase` in [0, period) (no wrapping: the
     /// caller clamps into a segment). At a jump the right limit is taken.
-    #[inline]
+    #[inline(always)]
     fn eval(&self, phase: f64) -> Coefficients {
+        self.eval_at(self.interval(phase), phase)
+    }
+
+    /// Index k of the knot interval holding `phase`: phases[k] <= phase <
+    /// phases[k + 1] (the last interval also takes phase = period).
+    #[inline(always)]
+    fn interval(&self, phase: f64) -> usize {
         let nb = self.buckets.len();
         let b = ((phase * self.bucket_density) as usize).min(nb - 1);
         let mut k = self.buckets[b] as usize;
@@ -333,12 +366,20 @@ impl CoefficientTable {
         while k < last && self.phases[k + 1] <= phase {
             k += 1;
         }
-        let (s0, s1) = (self.phases[k], self.phases[k + 1]);
-        let f = if s1 > s0 {
-            ((phase - s0) / (s1 - s0)).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
+        k
+    }
+
+    /// Does interval k hold `phase` (strictly inside its half-open range)?
+    #[inline(always)]
+    fn holds(&self, k: usize, phase: f64) -> bool {
+        k < self.inverse_widths.len() && self.phases[k] <= phase && phase < self.phases[k + 1]
+    }
+
+    /// Interpolation in interval k (which must hold `phase`).
+    #[inline(always)]
+    fn eval_at(&self, k: usize, phase: f64) -> Coefficients {
+        // phases[k] <= phase < phases[k + 1] (or a zero-width jump): f in [0, 1).
+        let f = (phase - self.phases[k]) * self.inverse_widths[k];
         let (a, c) = (&self.values[k], &self.values[k + 1]);
         let mut out = [0.0; N_COEF];
         for i in 0..N_COEF {
@@ -369,10 +410,14 @@ pub struct Dynamics {
     zeta_constant: f64,
     /// c = 2 zeta sqrt(k_m m_e) for ConstantZeta [N s/m].
     constant_damping: f64,
-    /// Largest stiffness over the cycle [N/m].
-    max_stiffness: f64,
+    /// 2 pi sqrt(m_e / k_max) with the largest stiffness k_max of the cycle [s].
+    shortest_natural_period: f64,
     /// Segment boundaries in phase: 0 = b_0 < b_1 < ... < b_n = p_b.
     boundaries: Vec<f64>,
+    /// Per segment: (lower bound, next_down(upper bound)) [m].
+    clamp_bounds: Vec<(f64, f64)>,
+    /// Per segment: first and last knot-interval index inside it.
+    segment_intervals: Vec<(usize, usize)>,
     coefficients: CoefficientTable,
     /// 1/J1, 1/J2 [1/(kg m^2)], 1/r2 [1/m].
     inv_j1: f64,
@@ -463,7 +508,31 @@ impl Dynamics {
         let pitch_radii = (r1 * phi.tan(), r2 * phi.tan());
         let coefficients =
             CoefficientTable::new(&mesh, params.damping_model, tan2_phi, pitch_radii);
+        let shortest_natural_period =
+            2.0 * PI * (mesh.equivalent_mass / max_stiffness.max(f64::MIN_POSITIVE)).sqrt();
+        let clamp_bounds = boundaries
+            .windows(2)
+            .map(|w| (w[0], w[1].next_down()))
+            .collect();
+        let segment_intervals = boundaries
+            .windows(2)
+            .map(|w| {
+                let inside: Vec<usize> = (0..coefficients.phases.len() - 1)
+                    .filter(|&k| {
+                        let (a, b) = (coefficients.phases[k], coefficients.phases[k + 1]);
+                        b > a && a >= w[0] && b <= w[1]
+                    })
+                    .collect();
+                (
+                    inside.first().copied().unwrap_or(0),
+                    inside.last().copied().unwrap_or(0),
+                )
+            })
+            .collect();
         Ok(Dynamics {
+            clamp_bounds,
+            segment_intervals,
+            shortest_natural_period,
             coefficients,
             inv_j1: 1.0 / params.j1,
             inv_j2: 1.0 / params.j2,
@@ -480,7 +549,6 @@ impl Dynamics {
             critical_scale,
             zeta_constant: params.zeta_constant,
             constant_damping: 2.0 * params.zeta_constant * critical_scale,
-            max_stiffness,
             boundaries,
             mesh,
         })
@@ -515,7 +583,7 @@ impl Dynamics {
     /// Shortest undamped natural period 2 pi sqrt(m_e / k_max) [s] (eq. 12a
     /// with the largest stiffness of the cycle).
     pub fn shortest_natural_period(&self) -> f64 {
-        2.0 * PI * (self.mesh.equivalent_mass / self.max_stiffness.max(f64::MIN_POSITIVE)).sqrt()
+        self.shortest_natural_period
     }
 
     /// Segment boundaries (phases of the table jumps plus 0 and p_b) [m].
@@ -574,11 +642,10 @@ impl Dynamics {
 
     /// `phase` clamped into `segment`: [lower, next_down(upper)], so that a
     /// phase just beyond a jump still gets the segment's own side of it.
-    #[inline]
+    #[inline(always)]
     fn clamp_phase(&self, phase: f64, segment: usize) -> f64 {
-        let lo = self.boundaries[segment];
-        let hi = self.boundaries[segment + 1];
-        phase.max(lo).min(hi.next_down())
+        let (lo, hi) = self.clamp_bounds[segment];
+        phase.max(lo).min(hi)
     }
 
     /// The full table point at `phase` in `segment` (outputs only).
@@ -587,9 +654,38 @@ impl Dynamics {
     }
 
     /// The right-hand-side coefficients at `phase` in `segment`.
-    #[inline]
+    #[inline(always)]
     pub fn coefficients(&self, phase: f64, segment: usize) -> Coefficients {
         self.coefficients.eval(self.clamp_phase(phase, segment))
+    }
+
+    /// `coefficients` with a hint: the knot interval found for a nearby
+    /// phase (e.g. the first RK4 stage). If that interval or a neighbour
+    /// holds `phase` it is used directly (knot intervals never straddle a segment bound, so
+    /// no clamping is needed and the result is bit-identical to the full
+    /// look-up); otherwise the full clamped look-up runs. Returns the
+    /// interval used.
+    #[inline(always)]
+    pub fn coefficients_hinted(
+        &self,
+        phase: f64,
+        segment: usize,
+        hint: usize,
+    ) -> (Coefficients, usize) {
+        // Only intervals of this segment qualify (a stage may overshoot the
+        // segment; the full look-up then clamps).
+        let t = &self.coefficients;
+        let (first, last) = self.segment_intervals[segment];
+        if hint >= first && hint <= last {
+            for k in [hint, hint + 1, hint.wrapping_sub(1)] {
+                if k >= first && k <= last && t.holds(k, phase) {
+                    return (t.eval_at(k, phase), k);
+                }
+            }
+        }
+        let clamped = self.clamp_phase(phase, segment);
+        let k = t.interval(clamped);
+        (t.eval_at(k, clamped), k)
     }
 
     /// x = q - e(s) [m] in the given segment.
@@ -600,9 +696,14 @@ impl Dynamics {
 
     /// All mesh forces at state `y`, with the force law of `contact` (eq. 2,
     /// applied without re-checking |x| vs b) and the table segment `segment`.
-    #[inline]
+    #[inline(always)]
     pub fn forces(&self, y: &StateVector, contact: Contact, segment: usize) -> MeshForces {
-        let c = self.coefficients(y[PHASE], segment);
+        self.forces_with(y, contact, self.coefficients(y[PHASE], segment))
+    }
+
+    /// `forces` with the table coefficients already evaluated.
+    #[inline(always)]
+    fn forces_with(&self, y: &StateVector, contact: Contact, c: Coefficients) -> MeshForces {
         let b = self.half_backlash;
         let x = y[DTE] - c.ste;
         let deflection = match contact {
@@ -673,7 +774,8 @@ impl Dynamics {
         self.derivatives_and_force(y, contact, segment, inputs).0
     }
 
-    /// `derivatives` plus the mesh force along the LOA (`mesh_force`) [N].
+    /// `derivatives` plus the mesh force along the LOA (`mesh_force`) [N]
+    /// and the ste e(s) [m] used.
     #[inline]
     pub fn derivatives_and_force(
         &self,
@@ -681,8 +783,24 @@ impl Dynamics {
         contact: Contact,
         segment: usize,
         inputs: &Inputs,
-    ) -> (StateVector, f64) {
-        let f = self.forces(y, contact, segment);
+    ) -> (StateVector, f64, f64) {
+        let (dy, force, ste, _) = self.derivatives_hinted(y, contact, segment, usize::MAX, inputs);
+        (dy, force, ste)
+    }
+
+    /// `derivatives_and_force` with a knot-interval hint (see
+    /// `coefficients_hinted`); also returns the interval used.
+    #[inline(always)]
+    pub fn derivatives_hinted(
+        &self,
+        y: &StateVector,
+        contact: Contact,
+        segment: usize,
+        hint: usize,
+        inputs: &Inputs,
+    ) -> (StateVector, f64, f64, usize) {
+        let (c, k) = self.coefficients_hinted(y[PHASE], segment, hint);
+        let f = self.forces_with(y, contact, c);
         let w1 = y[OMEGA1];
         let w2 = f.omega2;
         let tau1 = f.damping_torque1 + f.traction_torque1;
@@ -697,7 +815,7 @@ impl Dynamics {
             inputs.t1 * w1 - inputs.t2 * w2,
             -(w1 * tau1 + w2 * tau2),
         ];
-        (dy, self.mesh_force(&f))
+        (dy, self.mesh_force(&f), f.coefficients.ste, k)
     }
 
     /// Mesh force along the LOA [N]: spring plus damper, the force that

@@ -40,7 +40,9 @@ pub mod steady;
 pub mod transient;
 
 pub use steady::solve_steady;
-pub use transient::{StepSummary, TransientSolver, transient_pass};
+pub use transient::{
+    DEFAULT_COURANT, StepSummary, TransientSolver, transient_pass, transient_pass_with_profiles,
+};
 
 use crate::lubricant::LubricantError;
 
@@ -152,6 +154,7 @@ pub struct EhlOptions {
     /// Number of grid nodes N (>= 17). 2^k + 1 puts a node at x = 0 on the default domain.
     pub nodes: usize,
     /// Domain inlet in units of the Hertz half-width (default -2.5, MODEL.md sec. 6).
+    /// Below Moes M ~ 5 the inlet meniscus is longer than that: widen it (docs/ehl.md).
     pub inlet: f64,
     /// Domain outlet in units of the Hertz half-width (default 1.5).
     pub outlet: f64,
@@ -197,6 +200,9 @@ impl Default for EhlOptions {
 
 /// Smallest grid the solver accepts (a few nodes across the contact).
 pub const MIN_NODES: usize = 17;
+/// Largest grid the solver accepts (2^16 + 1; about 60 MB of workspace, most of it the
+/// GMRES basis), so that a mistyped parameter cannot exhaust memory.
+pub const MAX_NODES: usize = 65537;
 
 impl EhlOptions {
     pub fn validate(&self) -> Result<(), EhlError> {
@@ -207,8 +213,8 @@ impl EhlOptions {
                 allowed: allowed.to_string(),
             })
         };
-        if self.nodes < MIN_NODES {
-            return bad("nodes", self.nodes as f64, ">= 17");
+        if !(MIN_NODES..=MAX_NODES).contains(&self.nodes) {
+            return bad("nodes", self.nodes as f64, "17 ..= 65537");
         }
         if !(self.inlet.is_finite() && self.inlet < 0.0) {
             return bad("inlet", self.inlet, "< 0 (units of the Hertz half-width)");

@@ -62,22 +62,27 @@ const COMPLEMENTARITY_WEIGHT: f64 = 1.0e-3;
 const GMRES_RESTART: usize = 40;
 /// GMRES inner iterations allowed per Newton step.
 const GMRES_MAX_ITERATIONS: usize = 200;
+/// Forcing term of the inexact Newton method: GMRES stops at a relative residual
+/// GMRES_FORCING x ||D Phi|| (D the row scaling), clamped to the two limits below
+/// (Eisenstat and Walker, SIAM J. Sci. Comput. 17:16 (1996), choice "eta = c ||F||").
+const GMRES_FORCING: f64 = 0.1;
 /// Loosest GMRES relative tolerance (early Newton steps; Eisenstat-Walker style forcing).
 const GMRES_TOL_MAX: f64 = 1.0e-2;
 /// Tightest GMRES relative tolerance (final Newton steps).
 const GMRES_TOL_MIN: f64 = 1.0e-10;
+/// A transient step keeps the factorised preconditioner of an earlier Newton
+/// iteration while GMRES needs at most this many iterations with it ...
+const PRECONDITIONER_REUSE_KRYLOV: usize = 12;
+/// ... and for at most this many Newton iterations.
+const PRECONDITIONER_MAX_AGE: usize = 20;
 /// Backtracking halvings tried per Newton step.
 const MAX_BACKTRACKS: usize = 12;
 /// Armijo sufficient-decrease constant of the backtracking line search.
 const ARMIJO: f64 = 1.0e-4;
-/// Memory of the nonmonotone line search (Grippo, Lampariello and Lucidi,
-/// SIAM J. Numer. Anal. 23:707 (1986)): a step must decrease the largest of
-/// the last NONMONOTONE_MEMORY merits.
-const NONMONOTONE_MEMORY: usize = 1;
 
 /// Reference scales of the dimensionless problem.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Scales {
+pub(crate) struct Scales {
     /// x scale a [m].
     pub a: f64,
     /// Pressure scale p_s [Pa].
@@ -117,7 +122,7 @@ struct Instant {
 
 /// The squeeze term of one time step: (dX/dT)(beta0 q - hist).
 #[derive(Clone, Debug, PartialEq)]
-pub struct Squeeze {
+pub(crate) struct Squeeze {
     /// Time step in units of a/u_ref.
     pub dt: f64,
     /// Coefficient of q^{n+1}.
@@ -128,7 +133,7 @@ pub struct Squeeze {
 
 /// Newton outcome.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct NewtonStats {
+pub(crate) struct NewtonStats {
     pub iterations: usize,
     pub residual: f64,
     pub load_error: f64,
@@ -137,7 +142,7 @@ pub struct NewtonStats {
 
 /// The discrete system, its state and all workspace (allocated once).
 #[derive(Clone, Debug)]
-pub struct EhlSystem {
+pub(crate) struct EhlSystem {
     lub: Lubricant,
     opts: EhlOptions,
     pub grid: Grid,
@@ -162,6 +167,7 @@ pub struct EhlSystem {
     active: Vec<bool>,
     fb_da: Vec<f64>,
     fb_db: Vec<f64>,
+    row_scale: Vec<f64>,
     l_stencil: Vec<[f64; 4]>,
     b_stencil: Vec<[f64; 4]>,
     s_scale: f64,
@@ -169,10 +175,13 @@ pub struct EhlSystem {
     pub squeeze: Option<Squeeze>,
     band: BandedLu,
     band_ok: bool,
+    preconditioner_age: usize,
+    last_krylov: usize,
     h0_column: Vec<f64>,
     h0_column_solved: Vec<f64>,
     load_row_dot_h0: f64,
-    gmres: Gmres,
+    /// GMRES workspace (an Option so that it can be taken out while `self` is the operator).
+    gmres: Option<Gmres>,
     dh: Vec<f64>,
     kv: Vec<f64>,
     rhs: Vec<f64>,
@@ -216,6 +225,7 @@ impl EhlSystem {
             active: vec![false; n],
             fb_da: vec![0.0; n],
             fb_db: vec![1.0; n],
+            row_scale: vec![1.0; n],
             l_stencil: vec![[0.0; 4]; n],
             b_stencil: vec![[0.0; 4]; n],
             s_scale: 1.0,
@@ -223,10 +233,12 @@ impl EhlSystem {
             squeeze: None,
             band: BandedLu::new(n, m, m),
             band_ok: false,
+            preconditioner_age: 0,
+            last_krylov: 0,
             h0_column: vec![0.0; n],
             h0_column_solved: vec![0.0; n],
             load_row_dot_h0: 0.0,
-            gmres: Gmres::new(n + 1, GMRES_RESTART),
+            gmres: Some(Gmres::new(n + 1, GMRES_RESTART)),
             dh: vec![0.0; n],
             kv: vec![0.0; n],
             rhs: vec![0.0; n + 1],
@@ -385,6 +397,10 @@ impl EhlSystem {
             };
             self.fb_da[i] = da;
             self.fb_db[i] = db;
+            // Row scaling of the linear system (not of Phi): makes the dominant
+            // coefficient of each row O(1), so that the GMRES tolerance measures
+            // the physical (s0-scaled) Reynolds imbalance on pressurised nodes.
+            self.row_scale[i] = 1.0 / (da + COMPLEMENTARITY_WEIGHT * db);
             self.active[i] = db == 0.0;
             // Stencils (offsets -2, -1, 0, +1) of dF_i/dP and dF_i/dH.
             let qp2 = if i >= 2 { self.dq_dp[i - 2] } else { 0.0 };
@@ -445,8 +461,9 @@ impl EhlSystem {
                 self.h0_column[i] = 0.0;
                 continue;
             }
-            self.band.add(i, i, self.fb_da[i]);
-            let ss = s_scale * self.fb_db[i];
+            let d = self.row_scale[i];
+            self.band.add(i, i, d * self.fb_da[i]);
+            let ss = d * s_scale * self.fb_db[i];
             let l = self.l_stencil[i];
             let b = self.b_stencil[i];
             let mut col = 0.0;
@@ -493,9 +510,7 @@ impl EhlSystem {
                 load_error: f64::INFINITY,
             });
         }
-        let mut history = [merit; NONMONOTONE_MEMORY];
         for it in 0..self.opts.max_iterations {
-            let reference = history.iter().cloned().fold(0.0, f64::max);
             let (res, lerr) = (self.residual(), self.load_error());
             if res <= self.opts.residual_tolerance && lerr <= self.opts.load_tolerance {
                 return Ok(NewtonStats {
@@ -505,18 +520,37 @@ impl EhlSystem {
                     krylov_iterations: krylov,
                 });
             }
-            self.build_preconditioner();
-            for k in 0..=n {
-                self.rhs[k] = -self.phi[k];
+            // Transient steps reuse the factorised preconditioner while GMRES stays fast.
+            let stale = self.squeeze.is_none()
+                || !self.band_ok
+                || self.last_krylov > PRECONDITIONER_REUSE_KRYLOV
+                || self.preconditioner_age >= PRECONDITIONER_MAX_AGE;
+            if stale {
+                self.build_preconditioner();
+                self.preconditioner_age = 0;
             }
-            let tol = (0.1 * merit).clamp(GMRES_TOL_MIN, GMRES_TOL_MAX);
+            self.preconditioner_age += 1;
+            for k in 0..=n {
+                self.rhs[k] = -self.phi[k]
+                    * if k > 0 && k < n - 1 {
+                        self.row_scale[k]
+                    } else {
+                        1.0
+                    };
+            }
+            let scaled_norm = self.rhs.iter().map(|v| v * v).sum::<f64>().sqrt();
+            let tol = (GMRES_FORCING * scaled_norm).clamp(GMRES_TOL_MIN, GMRES_TOL_MAX);
             let rhs = std::mem::take(&mut self.rhs);
             let mut step = std::mem::take(&mut self.step);
-            let mut gmres = std::mem::replace(&mut self.gmres, Gmres::new(0, 0));
+            let mut gmres = self
+                .gmres
+                .take()
+                .unwrap_or_else(|| Gmres::new(n + 1, GMRES_RESTART));
             let stats = gmres.solve(self, &rhs, &mut step, tol, GMRES_MAX_ITERATIONS);
-            self.gmres = gmres;
+            self.gmres = Some(gmres);
             self.rhs = rhs;
             krylov += stats.iterations;
+            self.last_krylov = stats.iterations;
             // Backtracking line search on ||Phi||, with projection on P >= 0.
             self.saved_p.copy_from_slice(&self.p);
             let saved_h0 = self.h0;
@@ -533,7 +567,7 @@ impl EhlSystem {
                 if trial < best.0 {
                     best = (trial, alpha);
                 }
-                if trial <= (1.0 - ARMIJO * alpha) * reference {
+                if trial <= (1.0 - ARMIJO * alpha) * merit {
                     accepted = true;
                     merit = trial;
                     break;
@@ -558,42 +592,6 @@ impl EhlSystem {
                 }
                 self.h0 = saved_h0 + a * step[n];
                 merit = self.evaluate();
-            }
-            history[it % NONMONOTONE_MEMORY] = merit;
-            history[it % NONMONOTONE_MEMORY] = merit;
-            if std::env::var("EHL_DEBUG").is_ok() && it < 3 {
-                let mut idx: Vec<usize> = (0..n).collect();
-                idx.sort_by(|&a, &b| step[b].abs().total_cmp(&step[a].abs()));
-                eprintln!("  dH0 {:.3e} H0 {:.3e}", step[n], self.h0);
-                for &k in idx.iter().take(4) {
-                    eprintln!(
-                        "   step node {k} X {:.3} dP {:.3e} P {:.3e} eps {:.2e} da {:.2} db {:.2}",
-                        self.grid.x[k],
-                        step[k],
-                        self.saved_p[k],
-                        self.eps[k],
-                        self.fb_da[k],
-                        self.fb_db[k]
-                    );
-                }
-                let mut idx: Vec<usize> = (0..n).collect();
-                idx.sort_by(|&a, &b| self.phi[b].abs().total_cmp(&self.phi[a].abs()));
-                for &k in idx.iter().take(6) {
-                    eprintln!(
-                        "   node {k} X {:.3} phi {:.3e} P {:.3e} H {:.3e} eps {:.2e} F {:.2e}",
-                        self.grid.x[k], self.phi[k], self.p[k], self.h[k], self.eps[k], self.f[k]
-                    );
-                }
-            }
-            if std::env::var("EHL_DEBUG").is_ok() {
-                eprintln!(
-                    "it {it} merit {merit:.3e} res {:.3e} alpha {} gmres {} rel {:.1e} nact {}",
-                    self.residual(),
-                    if accepted { alpha } else { -best.1 },
-                    stats.iterations,
-                    stats.relative_residual,
-                    self.active.iter().filter(|a| **a).count()
-                );
             }
             self.step = step;
         }
@@ -696,7 +694,7 @@ impl EhlSystem {
 
 /// Scalar outputs of one state (SI, per unit face width).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Summary {
+pub(crate) struct Summary {
     pub central_film: f64,
     pub min_film: f64,
     pub max_pressure: f64,
@@ -727,7 +725,8 @@ impl LinearOperator for EhlSystem {
                 y[i] = v[i];
                 continue;
             }
-            let (da, db) = (self.fb_da[i], self.fb_db[i]);
+            let d = self.row_scale[i];
+            let (da, db) = (d * self.fb_da[i], d * self.fb_db[i]);
             let l = &self.l_stencil[i];
             let b = &self.b_stencil[i];
             let mut acc = l[1] * v[i - 1] + l[2] * v[i] + l[3] * v[i + 1];
@@ -764,7 +763,7 @@ mod tests {
     use super::*;
     use crate::params::EyringForm;
 
-    /// The Jacobian-vector product equals central finite differences of Phi
+    /// The Jacobian-vector product equals central finite differences of Phi (row-scaled)
     /// (oracle: (Phi(x + d v) - Phi(x - d v))/(2 d), d = 1e-7; tolerance 1e-5
     /// relative to max |J v|, the truncation + round-off level of the difference).
     #[test]
@@ -825,6 +824,10 @@ mod tests {
                     fd[k] = (fd[k] - sys.phi[k]) / (2.0 * d);
                 }
             }
+        }
+        // apply() returns the row-scaled Jacobian D J_Phi (D = row_scale on interior rows).
+        for k in 1..n - 1 {
+            fd[k] *= sys.row_scale[k];
         }
         let scale = jv.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
         for k in 0..=n {
