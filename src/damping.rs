@@ -189,12 +189,16 @@ use crate::gear::GearPair;
 use crate::lubricant::Lubricant;
 
 /// Smallest load per unit face width handed to the EHL solver, as a fraction
-/// of the nominal single-pair load W/b. With tip or root relief a pair's load
+/// of the nominal total load W/b. With tip or root relief a pair's load
 /// goes to zero at the ends of the path, where the line-contact EHL problem
-/// (a loaded, elastic film) no longer applies; the film is then a wide
+/// (a loaded, elastic film) no longer applies: the film is then a wide
 /// hydrodynamic gap whose damping is negligible next to the loaded pairs.
 /// Clamping at 1% keeps the solver in its validated range (M >= ~0.3 at the
-/// example's slowest case) at a cost below 1% of the cycle's mean damping.
+/// example's slowest case). The pass's values at the floor are not used as
+/// such: `fill_table` scales D_n, F_sn and F_rn by load/floor for a pair
+/// below it (zero for an unloaded pair), since the floor film's D_n
+/// (~sqrt(0.01/0.4) = 16% of a loaded pair's, D ~ Hertz width in the Eyring
+/// regime) would otherwise be charged to a pair that carries nothing.
 pub const MIN_LOAD_FRACTION: f64 = 0.01;
 
 /// Default time step of the tooth pass in Courant steps dx/u_r. The
@@ -288,6 +292,8 @@ pub struct ToothPass {
     /// or takes the first step after it when it is within half a step of a
     /// load break; `pass_stops`), for figures; empty unless asked for.
     pub snapshots: Vec<(f64, EhlSolution)>,
+    /// The load floor of the pass [N] (`MIN_LOAD_FRACTION` of the nominal load).
+    pub load_floor: f64,
 }
 
 impl ToothPass {
@@ -523,8 +529,9 @@ fn conditions(gear: &GearPair, s: f64, load: f64, floor: f64, omega1: f64) -> Co
 /// follows the new load at once, which is what that first step resolves.
 ///
 /// **Load floor.** A pair's load is clamped below at `MIN_LOAD_FRACTION`
-/// of `nominal_load` (see there); without profile relief the loads of the
-/// example never come near it (> 40% of W along the whole path).
+/// of `nominal_load` (see there; `fill_table` scales the forces of a pair
+/// below it); without profile relief the loads of the example never come
+/// near it (> 40% of W along the whole path).
 pub fn tooth_pass(
     gear: &GearPair,
     table: &MeshTable,
@@ -656,6 +663,7 @@ pub fn tooth_pass(
         steps,
         max_iterations,
         snapshots,
+        load_floor: floor,
     })
 }
 
@@ -688,9 +696,16 @@ pub fn fill_table(table: &mut MeshTable, gear: &GearPair, pass: &ToothPass) {
             }
             let s = gear.sap + phases[i] + j as f64 * pb;
             let v = pass.eval(s, side);
-            pair.damping = v.damping;
-            pair.sliding_traction = v.sliding_traction;
-            pair.rolling_traction = v.rolling_traction;
+            // Below the load floor the film carries (nearly) nothing: scale
+            // the floor film's forces down to zero (MIN_LOAD_FRACTION).
+            let share = if pass.load_floor > 0.0 {
+                (pair.load.abs() / pass.load_floor).min(1.0)
+            } else {
+                1.0
+            };
+            pair.damping = share * v.damping;
+            pair.sliding_traction = share * v.sliding_traction;
+            pair.rolling_traction = share * v.rolling_traction;
             pair.central_film = v.central_film;
             pair.max_effective_viscosity = v.max_effective_viscosity;
         }

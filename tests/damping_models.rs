@@ -347,3 +347,47 @@ fn table_statistics_match_the_exact_pass_integrals() {
         pass.eval(g.pinion_tip, Side::Left).damping
     );
 }
+
+/// Load floor (`damping::MIN_LOAD_FRACTION`, a documented choice): with tip
+/// relief (30 um from a roll angle of 0.42 rad on both gears, more than the
+/// ~13 um mesh deflection at 300 N m, MODEL.md sec. 5) pairs near the tips
+/// carry no load. Such a pair gets D_n = F_sn = F_rn = 0 in the table (exact),
+/// and a pair below the floor at most load/floor of the floor film's values.
+#[test]
+fn unloaded_pairs_carry_no_film_forces() {
+    use gearpair::params::{Relief, ReliefShape};
+    let relief = Relief {
+        amount: 30.0e-6,
+        start_roll_angle: 0.42,
+        shape: ReliefShape::Linear,
+    };
+    let params = ModelParameters {
+        tip_relief1: relief,
+        tip_relief2: relief,
+        damping_model: DampingModel::EhlPitch,
+        ..ModelParameters::default()
+    };
+    let (model, pass) = damping::build_mesh_model(&params).expect("model with relief");
+    let pass = pass.unwrap();
+    let floor = pass.load_floor;
+    let (mut unloaded, mut below) = (0, 0);
+    for (_, p) in model.table.knots() {
+        for q in p.pairs.iter().filter(|q| q.in_contact) {
+            if q.load == 0.0 {
+                unloaded += 1;
+                assert_eq!(q.damping, 0.0);
+                assert_eq!(q.sliding_traction, 0.0);
+                assert_eq!(q.rolling_traction, 0.0);
+            } else if q.load < floor {
+                below += 1;
+                let v = pass.eval(q.position, Side::Right);
+                assert!(q.damping <= (q.load / floor) * v.damping * (1.0 + 1e-9));
+            }
+        }
+    }
+    println!("knots with an unloaded pair in contact: {unloaded}; below the floor: {below}");
+    assert!(
+        unloaded > 0,
+        "the relief must unload some pair for this test"
+    );
+}
