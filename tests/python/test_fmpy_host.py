@@ -5,6 +5,7 @@ balance T2 = T1 z2/z1 of the start values (no net acceleration, so omega1
 stays at nominalSpeed on average).
 """
 
+import json
 import math
 import pathlib
 import subprocess
@@ -20,27 +21,6 @@ from fmpy.fmi1 import FMICallException
 from gearpair_host import STEP, Recorder, all_finite, initialize, run, slave
 
 OUTPUTS = ["omega1", "omega2", "dte", "meshForce", "meshStiffness", "zeta", "meshDeflection"]
-
-
-def placeholder_slave(model_description, unzipdir, vrs):
-    """True while src/cosim.rs is the skeleton's placeholder: it has no
-    state serialization, so a serialized mid-run state cannot be restored."""
-    s = slave(model_description, unzipdir, "probe")
-    try:
-        initialize(s, vrs=vrs, damping_model=0)
-        state = s.getFMUstate()
-        data = s.serializeFMUstate(state)
-        s.freeFMUstate(state)
-        t = slave(model_description, unzipdir, "probe2")
-        try:
-            t.deSerializeFMUstate(data)
-            return False
-        except FMICallException:
-            return True
-        finally:
-            t.freeInstance()
-    finally:
-        s.freeInstance()
 
 
 def test_fmpy_validate_reports_no_problem(fmu_path):
@@ -90,9 +70,7 @@ def test_fmu_state_get_set_continues_identically(model_description, unzipdir, vr
 
 def test_serialized_state_continues_identically_in_a_fresh_instance(model_description, unzipdir, vrs):
     """Checklist sec. 7: bytes saved mid-run restore in a new instance and
-    continue bit-identically. Needs the real Slave::to_bytes."""
-    if placeholder_slave(model_description, unzipdir, vrs):
-        pytest.skip("placeholder Slave: to_bytes/from_bytes not implemented yet (src/cosim.rs)")
+    continue bit-identically."""
     a = slave(model_description, unzipdir, "a")
     initialize(a, vrs=vrs, damping_model=0)
     run(a, vrs, OUTPUTS, 20)
@@ -107,6 +85,48 @@ def test_serialized_state_continues_identically_in_a_fresh_instance(model_descri
     assert run(a, vrs, OUTPUTS, 20, t0=t1) == run(b, vrs, OUTPUTS, 20, t0=t1)
     a.freeInstance()
     b.freeInstance()
+
+
+@pytest.mark.parametrize("damping_model", [2, 1])
+def test_serialized_state_continues_identically_in_another_process(
+        model_description, unzipdir, vrs, tmp_path, damping_model):
+    """Issue 2: "a versioned byte layout that a different instance, in
+    another process, restores to continue bit-identically". With the EHL
+    tables (dampingModel 2, the default: per-pair D_n and tractions; and 1,
+    pitch-point radii) instance A runs to t1 and its serialized state goes
+    to a file; a separate Python process (restore_state_child.py) restores
+    it in a fresh instance and continues to t2 while A continues to t2 here.
+    Oracle: determinism of the restored state; the outputs must be equal
+    bit for bit (==, floats passed through json's round-trip repr)."""
+    steps1, steps2 = 20, 30
+    a = slave(model_description, unzipdir, f"a-{damping_model}")
+    initialize(a, vrs=vrs, damping_model=damping_model)
+    run(a, vrs, OUTPUTS, steps1)
+    t1 = steps1 * STEP
+    state = a.getFMUstate()
+    state_file = tmp_path / "state.bin"
+    state_file.write_bytes(a.serializeFMUstate(state))
+    a.freeFMUstate(state)
+    out_json = tmp_path / "child.json"
+    child = pathlib.Path(__file__).with_name("restore_state_child.py")
+    r = subprocess.run(
+        [sys.executable, str(child), unzipdir, str(state_file), repr(t1), str(steps2), str(out_json)],
+        capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stdout + r.stderr
+    here = run(a, vrs, OUTPUTS, steps2, t0=t1)
+    a.terminate()
+    a.freeInstance()
+    there = json.loads(out_json.read_text())
+    assert len(there) == steps2
+    assert [list(row) for row in here] == there
+    # The EHL mesh damping acts in the restored run: zeta (LK2011 eq. 14,
+    # from the table's D_n) > 0 wherever the teeth are in contact (mesh
+    # force > 0; the small EHL damping lets the start transient separate
+    # the teeth now and then, with zeta = 0 there).
+    zeta, force = OUTPUTS.index("zeta"), OUTPUTS.index("meshForce")
+    in_contact = [row for row in there if row[force] > 0.0]
+    assert in_contact
+    assert all(row[zeta] > 0.0 for row in in_contact)
 
 
 def test_reset_loop_repeats_the_first_run(model_description, unzipdir, vrs):
