@@ -38,9 +38,10 @@ fn baseline(model: DampingModel) -> (ModelParameters, Inputs) {
     (p, inputs)
 }
 
-/// The interim mesh model resampled to 400 knots (as `mesh_samples`
-/// default) with a 5 % stiffness ripple and D_n, tractions filled: the cost
-/// of a table like the real one (load distribution + EHL damping).
+/// The mesh model's table (gear load distribution + EHL damping) resampled
+/// to 400 knots per segment scale (the `mesh_samples` default) with an extra
+/// 5 % stiffness ripple and synthetic D_n, tractions: a table of the real
+/// one's size whose cost does not depend on the EHL solution.
 fn dense_table(p: &ModelParameters, mesh: &MeshModel) -> Dynamics {
     const KNOTS: usize = 400;
     const RIPPLE: f64 = 0.05;
@@ -88,7 +89,9 @@ fn dense_table(p: &ModelParameters, mesh: &MeshModel) -> Dynamics {
 }
 
 fn main() {
-    println!("gearpair dynamics benchmarks (interim mesh model: ISO 6336 piecewise-constant k)");
+    println!(
+        "gearpair dynamics benchmarks (mesh model: gear load-distribution table + EHL damping table)"
+    );
     // --- Slave::new ---
     let (p, inputs) = baseline(DampingModel::ConstantZeta);
     let n_new = 200;
@@ -97,7 +100,7 @@ fn main() {
         black_box(Slave::new(p.clone(), inputs, 0.0).unwrap());
     }
     println!(
-        "Slave::new (interim mesh model): {:.1} us",
+        "Slave::new (dampingModel 0: load-distribution table): {:.1} us",
         t.elapsed().as_secs_f64() / n_new as f64 * 1e6
     );
 
@@ -132,7 +135,7 @@ fn main() {
         black_box(acc);
         println!("{model}: right-hand side: {ns:.1} ns per evaluation");
 
-        // --- do_step over 1e-4 s (the Slave, interim table) ---
+        // --- do_step over 1e-4 s (the Slave, its own mesh table) ---
         if !dense {
             let mut s = slave.clone();
             let h = 1.0e-4;

@@ -314,16 +314,6 @@ fn variability_rules_and_bad_values() {
 /// naming it; the instance can be reset, corrected, initialized and freed.
 #[test]
 fn bad_parameter_fails_initialization_and_instance_recovers() {
-    if placeholder_slave() {
-        eprintln!(
-            "NOTE: placeholder Slave (no parameter validation): checking only recovery after a failed set"
-        );
-        let i = Instance::fast(api(), "bad");
-        assert_eq!(i.set_real("faceWidth", f64::NAN), ERROR);
-        i.init(None);
-        assert_eq!(i.step(0.0, H), OK);
-        return;
-    }
     let i = Instance::fast(api(), "bad");
     assert_eq!(
         i.set_real("faceWidth", -0.02),
@@ -439,8 +429,7 @@ fn serialized_state_before_initialization_round_trips() {
 }
 
 /// Checklist sec. 7: bytes serialized mid-run, restored in a fresh
-/// instance, continue bit-identically. Needs the real Slave::to_bytes; with
-/// the placeholder the restore must fail cleanly with fmi2Error.
+/// instance, continue bit-identically.
 #[test]
 fn serialized_state_continues_identically_in_a_fresh_instance() {
     let a = api();
@@ -453,19 +442,6 @@ fn serialized_state_continues_identically_in_a_fresh_instance() {
     let mut s = i.get_state();
     let bytes = i.serialize(s).unwrap();
     let j = Instance::new(a, "ser-b");
-    if placeholder_slave() {
-        eprintln!(
-            "NOTE: placeholder Slave::to_bytes: checking only that the restore fails cleanly"
-        );
-        assert_eq!(j.deserialize(&bytes), Err(ERROR));
-        assert!(
-            j.env.last().contains("cannot be restored"),
-            "{}",
-            j.env.last()
-        );
-        assert_eq!(i.free_state(&mut s), OK);
-        return;
-    }
     let mut t = j.deserialize(&bytes).unwrap();
     assert_eq!(j.set_state(t), OK);
     for n in 5..10 {
@@ -689,14 +665,9 @@ fn instances_on_threads_match_sequential_runs() {
 /// fmi2GetRealStatus(fmi2LastSuccessfulTime) says where it stopped, the
 /// state there is readable and can be saved; the instance can be reset.
 /// A torque of 1e300 N m (finite, so accepted as an input) overflows the
-/// state in the first substep. Needs the real Slave (the placeholder never
-/// fails a step).
+/// state in the first substep.
 #[test]
 fn discarded_step_reports_the_last_successful_time() {
-    if placeholder_slave() {
-        eprintln!("NOTE: placeholder Slave never discards a step: test skipped");
-        return;
-    }
     let i = Instance::fast(api(), "discard");
     i.init(None);
     for n in 0..3 {
@@ -752,13 +723,9 @@ fn start_time_of_setup_experiment_is_the_first_communication_point() {
 /// the step returns fmi2Warning and logs a logStatusWarning line. 5000 N m
 /// on the 70.5 mm base radius is a mesh force of about 71 kN, far above
 /// the few 10 kN the teeth of the LK2011 pair carry (pitch Hertz pressure
-/// of several GPa). Needs the real Slave (the placeholder never warns).
+/// of several GPa).
 #[test]
 fn overload_is_stepped_with_a_warning() {
-    if placeholder_slave() {
-        eprintln!("NOTE: placeholder Slave never warns: test skipped");
-        return;
-    }
     let i = Instance::fast(api(), "overload");
     i.init(None);
     assert_eq!(i.set_real("T1", 5000.0), OK);
@@ -818,14 +785,9 @@ fn bad_parameter_cases(
     failures
 }
 
-/// Geometry, inertias and material. Needs the real Slave (the placeholder
-/// validates nothing but finiteness).
+/// Geometry, inertias and material.
 #[test]
 fn bad_parameter_matrix() {
-    if placeholder_slave() {
-        eprintln!("NOTE: placeholder Slave validates no ranges: test skipped");
-        return;
-    }
     let reals: &[(&str, f64)] = &[
         ("faceWidth", 0.0),         // zero dimension
         ("faceWidth", -0.02),       // negative dimension
@@ -853,10 +815,6 @@ fn bad_parameter_matrix() {
 /// EHL damping uses the lubricant; with dampingModel = 0 it is unused).
 #[test]
 fn bad_lubricant_parameter_matrix() {
-    if placeholder_slave() {
-        eprintln!("NOTE: placeholder Slave validates no ranges: test skipped");
-        return;
-    }
     let reals: &[(&str, f64)] = &[
         ("eta0", -0.01),           // negative viscosity
         ("eta0", 0.0),             // zero viscosity

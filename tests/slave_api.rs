@@ -7,7 +7,9 @@ use gearpair::cosim::{Inputs, Slave};
 use gearpair::params::{DampingModel, ModelParameters};
 
 fn baseline_params() -> ModelParameters {
-    // dampingModel 0: the EHL tables are not in the interim mesh model yet.
+    // dampingModel 0 (constant zeta): the fast baseline of these API tests;
+    // the EHL tables (dampingModel 1, 2) are round-tripped in
+    // tests/slave_serialization.rs.
     ModelParameters {
         damping_model: DampingModel::ConstantZeta,
         ..Default::default()

@@ -374,29 +374,3 @@ pub fn real_outputs() -> Vec<&'static str> {
         .map(|v| v.name)
         .collect()
 }
-
-/// True while src/cosim.rs is the skeleton's placeholder (no state
-/// serialization, no validation): tests that need the real slave say so
-/// and check only what the placeholder can do.
-pub fn placeholder_slave() -> bool {
-    use gearpair::cosim::{Inputs, Slave};
-    use gearpair::params::{DampingModel, ModelParameters};
-    static PLACEHOLDER: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-    *PLACEHOLDER.get_or_init(|| {
-        let p = ModelParameters {
-            damping_model: DampingModel::ConstantZeta,
-            ..Default::default()
-        };
-        match Slave::new(
-            p,
-            Inputs {
-                t1: 300.0,
-                t2: 300.0,
-            },
-            0.0,
-        ) {
-            Ok(s) => s.to_bytes().is_empty(),
-            Err(_) => false,
-        }
-    })
-}
