@@ -218,6 +218,13 @@ pub struct ModelParameters {
     /// deviation), pinion and gear [m]; 0 = none.
     pub pitch_error1: f64,
     pub pitch_error2: f64,
+    /// Profile slope deviation f_H,alpha of pinion and gear (ISO 1328-1),
+    /// the same on every tooth: the flank deviates from the involute
+    /// linearly in its roll angle over the active profile, by +f/2 at the
+    /// tip and -f/2 at the lowest active point (+ = more material at the
+    /// tip; gear::modifications M5) [m]; 0 = none.
+    pub profile_slope_error1: f64,
+    pub profile_slope_error2: f64,
     // --- lubricant (MODEL.md sec. 2, 7) ---
     /// Oil temperature [K]; selects / interpolates the ATF table.
     pub oil_temperature: f64,
@@ -290,6 +297,8 @@ impl Default for ModelParameters {
             root_relief2: Relief::NONE,
             pitch_error1: 0.0,
             pitch_error2: 0.0,
+            profile_slope_error1: 0.0,
+            profile_slope_error2: 0.0,
             oil_temperature: DEFAULT_OIL_TEMPERATURE,
             lubricant_overrides: LubricantOverrides::default(),
             tau0: DEFAULT_EYRING_STRESS,
@@ -329,7 +338,7 @@ impl ModelParameters {
     /// Rejects NaN and infinite reals (every real field), naming the first one.
     pub fn check_finite(&self) -> Result<(), ParamError> {
         let o = &self.lubricant_overrides;
-        let reals: [(&'static str, f64); 37] = [
+        let reals: [(&'static str, f64); 39] = [
             ("module", self.module),
             ("pressureAngle", self.pressure_angle),
             ("faceWidth", self.face_width),
@@ -356,6 +365,8 @@ impl ModelParameters {
             ("rootReliefStart2", self.root_relief2.start_roll_angle),
             ("pitchError1", self.pitch_error1),
             ("pitchError2", self.pitch_error2),
+            ("profileSlopeError1", self.profile_slope_error1),
+            ("profileSlopeError2", self.profile_slope_error2),
             ("oilTemperature", self.oil_temperature),
             ("eta0", o.eta0.unwrap_or(1.0)),
             ("rho0", o.rho0.unwrap_or(1.0)),

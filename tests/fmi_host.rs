@@ -737,6 +737,33 @@ fn overload_is_stepped_with_a_warning() {
     assert!(i.real("meshForce").is_finite());
 }
 
+/// Issue 3 "per-tooth pitch and profile errors": the FMU takes
+/// profileSlopeError1/2 (M5 of gear::modifications). With f_H = 10 um on the
+/// pinion the unloaded STE output at the start (phase 0: a pair enters at
+/// the SAP, another is at s_A + p_b) differs from the error-free instance's
+/// 0 (oracle: e = min_n -f_H (s_n - s_mid)/(s_E - s_A) != 0); a value beyond
+/// the bound 0.05 module fails initialization by name (in
+/// bad_parameter_matrix).
+#[test]
+fn profile_slope_error_parameter_is_accepted() {
+    let a = api();
+    let plain = Instance::fast(a, "slope-plain");
+    plain.init(None);
+    let i = Instance::fast(a, "slope");
+    assert_eq!(i.set_real("profileSlopeError1", 10.0e-6), OK);
+    assert_eq!(i.set_real("profileSlopeError2", -2.0e-6), OK);
+    i.init(None);
+    assert_eq!(i.real("profileSlopeError1"), 10.0e-6);
+    assert_eq!(i.real("profileSlopeError2"), -2.0e-6);
+    assert_eq!(plain.real("ste"), 0.0, "no modification: e = 0");
+    let e = i.real("ste");
+    assert!(e.is_finite() && e != 0.0, "ste = {e}");
+    // |e| is at most the larger pair separation, f_H/2 + |f_2|/2 (the ramps' ends).
+    assert!(e.abs() <= 0.5 * (10.0e-6 + 2.0e-6), "ste = {e}");
+    assert_eq!(i.step(0.0, H), OK, "{}", i.env.last());
+    assert!(i.real("dte").is_finite());
+}
+
 /// Issue 6 "Bad parameters": each bad value gives fmi2Error from
 /// fmi2ExitInitializationMode (the call that can detect it, the ranges
 /// being checked by the core at construction) with a message naming the
@@ -789,15 +816,17 @@ fn bad_parameter_cases(
 #[test]
 fn bad_parameter_matrix() {
     let reals: &[(&str, f64)] = &[
-        ("faceWidth", 0.0),         // zero dimension
-        ("faceWidth", -0.02),       // negative dimension
-        ("module", -3.0e-3),        // negative dimension
-        ("centerDistance", 0.10),   // impossible geometry: below r_b1 + r_b2
-        ("outsideDiameter1", 0.14), // impossible geometry: tip inside the root
-        ("J1", 0.0),                // zero inertia
-        ("J2", -1.0),               // negative inertia
-        ("youngsModulus", 0.0),     // zero modulus
-        ("poissonRatio", 0.6),      // beyond the thermodynamic limit 0.5
+        ("faceWidth", 0.0),              // zero dimension
+        ("faceWidth", -0.02),            // negative dimension
+        ("module", -3.0e-3),             // negative dimension
+        ("centerDistance", 0.10),        // impossible geometry: below r_b1 + r_b2
+        ("outsideDiameter1", 0.14),      // impossible geometry: tip inside the root
+        ("J1", 0.0),                     // zero inertia
+        ("J2", -1.0),                    // negative inertia
+        ("youngsModulus", 0.0),          // zero modulus
+        ("poissonRatio", 0.6),           // beyond the thermodynamic limit 0.5
+        ("profileSlopeError1", 1.0e-3),  // beyond 0.05 module = 150 um
+        ("profileSlopeError2", -1.0e-3), // beyond 0.05 module = 150 um
     ];
     let integers: &[(&str, i32)] = &[("z1", 0), ("z2", -5), ("z1", 3)];
     // A tip circle inside the root circle is the pair (outside, root) diameter.

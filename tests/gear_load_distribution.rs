@@ -208,6 +208,74 @@ fn load_shares_sum_to_total_load() {
     );
 }
 
+/// Profile slope error (M5) on the pinion, f_H = 10 um (+ = more material
+/// at the tip). Oracle: the definition, with the pinion roll angle
+/// theta_1 = s / r_b1 linear in s, so the pair separation is
+/// e_n = -f_H (s_n - s_mid) / (s_E - s_A), s_mid = (s_A + s_E)/2, and
+/// e = min_n e_n (L2). In the single-pair zone (phase/p_b in (eps - 1, 1))
+/// the only pair is slot 0 at s = s_A + phase: e follows that linear ramp,
+/// and the pair carries W alone, so k = k_pair(s) equals the error-free
+/// table's k there. Tolerances: 1e-18 m on e (rounding of 10 um times
+/// ~1e-16); 1e-12 relative on k (same stiffness, rounding only).
+#[test]
+fn profile_slope_error_ramps_the_ste_linearly() {
+    let (p, g) = setup();
+    let f = 10.0 * UM;
+    let q = ModelParameters {
+        profile_slope_error1: f,
+        ..p.clone()
+    };
+    let t = build_mesh_table(&g, &q, q.nominal_torque, SAMPLES).unwrap();
+    let plain = build_mesh_table(&g, &p, p.nominal_torque, SAMPLES).unwrap();
+    let s_mid = 0.5 * (g.sap + g.pinion_tip);
+    let ramp = |s: f64| -f * (s - s_mid) / (g.pinion_tip - g.sap);
+    let pb = g.base_pitch;
+    let mut single = 0;
+    for (x, m) in t.knots() {
+        let e_min = m
+            .pairs
+            .iter()
+            .filter(|n| n.in_contact)
+            .map(|n| ramp(n.position))
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            (m.ste - e_min).abs() < 1e-18,
+            "phase {x}: e {} vs {e_min}",
+            m.ste
+        );
+        let u = x / pb;
+        if u > g.contact_ratio - 1.0 + 1e-6 && u < 1.0 - 1e-6 {
+            single += 1;
+            assert_eq!(m.pair_count(), 1, "phase {x}");
+            let expected = ramp(g.sap + x);
+            assert!(
+                (m.ste - expected).abs() < 1e-18,
+                "phase {x}: e {} vs ramp {expected}",
+                m.ste
+            );
+            let k0 = plain.eval(x).stiffness;
+            assert!((m.stiffness / k0 - 1.0).abs() < 1e-12, "phase {x}");
+        }
+    }
+    assert!(single > 10, "{single} knots in the single-pair zone");
+    // The ramp spans f_H over the path: +f/2 at the SAP, -f/2 at the tip.
+    assert!((ramp(g.sap) - 0.5 * f).abs() < 1e-18);
+    // Loads sum to W and k > 0 with slope errors on both gears (L1, L3).
+    let both = ModelParameters {
+        profile_slope_error1: f,
+        profile_slope_error2: -0.4 * f,
+        ..p.clone()
+    };
+    let t2 = build_mesh_table(&g, &both, p.nominal_torque, SAMPLES).unwrap();
+    check_sum(&t2, g.normal_load(p.nominal_torque));
+    check_sum(&t, g.normal_load(p.nominal_torque));
+    assert!(
+        t2.knots()
+            .all(|(_, m)| m.stiffness > 0.0 && m.stiffness.is_finite())
+    );
+    assert_ne!(t2, plain);
+}
+
 /// Periodicity with p_b: the table, evaluated at its knots over two mesh
 /// cycles (phase x and x + p_b), equals an independent evaluation that
 /// places the teeth physically (every pair at s = s_A + x - i p_b inside

@@ -770,6 +770,20 @@ pub static VARIABLES: &[Variable] = &[
         NONE,
         "Largest internal integrator step as a fraction of the mesh period"
     ),
+    param_real!(
+        "profileSlopeError1",
+        profile_slope_error1,
+        M,
+        UM,
+        "Profile slope deviation f_Halpha of every pinion tooth (ISO 1328-1): linear in the roll angle over the active profile, + = more material at the tip (0 = none; |value| <= 0.05 module)"
+    ),
+    param_real!(
+        "profileSlopeError2",
+        profile_slope_error2,
+        M,
+        UM,
+        "Profile slope deviation f_Halpha of every gear tooth (ISO 1328-1): linear in the roll angle over the active profile, + = more material at the tip (0 = none; |value| <= 0.05 module)"
+    ),
     // ------------------------------------------------- calculated parameters
     calculated!(
         "contactRatio",

@@ -1,5 +1,5 @@
-//! Profile modifications and pitch errors: the unloaded separation of a tooth
-//! pair along the line of action (MODEL.md sec. 5).
+//! Profile modifications, pitch and profile slope errors: the unloaded
+//! separation of a tooth pair along the line of action (MODEL.md sec. 5).
 //!
 //! Roll angles are each gear's own: theta1 = s / r_b1 for the pinion and
 //! theta2 = (T1T2 - s) / r_b2 for the gear (s from T1). A separation is the
@@ -21,8 +21,25 @@
 //!   2 f_i sin(pi / z_i). The pair made of pinion tooth k1 and gear tooth k2
 //!   has the extra separation epsilon_1(k1) + epsilon_2(k2).
 //! - (M4) pair separation = sum of the reliefs of both flanks at the contact
-//!   point (M1, M2) + (M3); the unloaded STE e(t) is the smallest separation
-//!   of the pairs in the path of contact.
+//!   point (M1, M2) + (M3) + (M5); the unloaded STE e(t) is the smallest
+//!   separation of the pairs in the path of contact.
+//! - (M5) profile slope deviation f_H,alpha (ISO 1328-1:2013, the slope part
+//!   of the total profile deviation), the same on every tooth of gear i: the
+//!   flank lies off the involute, along the LOA (the flank normal), by
+//!   d_i(theta) = f_i (theta - theta_mid,i) / (theta_tip,i - theta_low,i),
+//!   theta_mid,i = (theta_low,i + theta_tip,i)/2, over gear i's active
+//!   profile from its lowest contact point theta_low,i to its tip theta_tip,i
+//!   (the whole active profile as the evaluation range: a choice, ISO takes
+//!   L_alpha slightly shorter than the active length). f_i > 0 = more
+//!   material at the tip: d = +f_i/2 at the tip, -f_i/2 at the lowest
+//!   contact point, zero mean over the profile. Material added closes the
+//!   gap, so the pair separation gets -d_1(theta_1) - d_2(theta_2); both roll
+//!   angles are linear in s, so this part of e_n is linear along the path.
+//!   Bound (choice): |f_i| <= PROFILE_SLOPE_ERROR_MAX_MODULE_FRACTION m_n,
+//!   i.e. 150 um for m_n = 3 mm, 3.5 x the coarsest ISO 1328-1:2013 class
+//!   (A = 11) tolerance f_H,alpha,T = (0.4 m_n + 0.001 d + 4) sqrt(2)^(A-5) um
+//!   = 43 um for this pair; it rejects unit slips (um entered as mm), not
+//!   coarse gears.
 //!
 //! The mesh table covers ONE mesh period, so it can hold only one tooth
 //! combination: it uses the cycle in which pinion tooth 0 meets gear tooth 0
@@ -73,7 +90,60 @@ impl CheckedRelief {
     }
 }
 
-/// All profile modifications and pitch errors of the pair.
+/// Largest |f_H,alpha| accepted, as a fraction of the module (M5; module docs).
+pub const PROFILE_SLOPE_ERROR_MAX_MODULE_FRACTION: f64 = 0.05;
+
+/// A checked profile slope deviation on one gear (M5).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SlopeError {
+    /// f_H,alpha [m] (+ = more material at the tip).
+    pub amount: f64,
+    /// Roll angle of the gear's lowest contact point theta_low [rad].
+    pub low: f64,
+    /// Roll angle of the gear's tip theta_tip [rad].
+    pub tip: f64,
+}
+
+impl SlopeError {
+    const NONE: SlopeError = SlopeError {
+        amount: 0.0,
+        low: 0.0,
+        tip: 1.0,
+    };
+
+    /// Deviation from the involute d(theta) = f (theta - theta_mid) /
+    /// (theta_tip - theta_low) (M5) [m], + = material added.
+    pub fn at(&self, theta: f64) -> f64 {
+        if self.amount == 0.0 {
+            return 0.0;
+        }
+        let mid = 0.5 * (self.low + self.tip);
+        self.amount * (theta - mid) / (self.tip - self.low)
+    }
+}
+
+fn check_slope_error(
+    amount: f64,
+    module: f64,
+    low: f64,
+    tip: f64,
+    name: &'static str,
+) -> Result<SlopeError, GeometryError> {
+    let bound = PROFILE_SLOPE_ERROR_MAX_MODULE_FRACTION * module;
+    if !(amount.is_finite() && amount.abs() <= bound) {
+        return Err(GeometryError {
+            field: name,
+            value: amount,
+            reason: format!(
+                "a profile slope deviation must be finite with |f_Halpha| <= \
+                 {PROFILE_SLOPE_ERROR_MAX_MODULE_FRACTION} module = {bound} m"
+            ),
+        });
+    }
+    Ok(SlopeError { amount, low, tip })
+}
+
+/// All profile modifications, pitch and profile slope errors of the pair.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ProfileModifications {
     pub tip_relief1: CheckedRelief,
@@ -83,6 +153,9 @@ pub struct ProfileModifications {
     /// Pitch error amplitudes f_1, f_2 (M3) [m].
     pub pitch_error1: f64,
     pub pitch_error2: f64,
+    /// Profile slope deviations f_H,alpha of pinion and gear (M5).
+    pub slope_error1: SlopeError,
+    pub slope_error2: SlopeError,
 }
 
 fn check_relief(
@@ -126,8 +199,8 @@ fn check_relief(
 }
 
 impl ProfileModifications {
-    /// Checks the reliefs against the active profile of each gear and the
-    /// pitch errors (finite).
+    /// Checks the reliefs against the active profile of each gear, the
+    /// pitch errors (finite) and the profile slope errors (finite, bounded).
     pub fn new(g: &GearPair, p: &ModelParameters) -> Result<Self, GeometryError> {
         // Active profile of each gear in its own roll angles.
         let low1 = g.pinion_roll_angle(g.sap);
@@ -181,6 +254,20 @@ impl ProfileModifications {
             )?,
             pitch_error1: p.pitch_error1,
             pitch_error2: p.pitch_error2,
+            slope_error1: check_slope_error(
+                p.profile_slope_error1,
+                p.module,
+                low1,
+                tip1,
+                "profileSlopeError1",
+            )?,
+            slope_error2: check_slope_error(
+                p.profile_slope_error2,
+                p.module,
+                low2,
+                tip2,
+                "profileSlopeError2",
+            )?,
         })
     }
 
@@ -199,6 +286,8 @@ impl ProfileModifications {
             root_relief2: zero,
             pitch_error1: 0.0,
             pitch_error2: 0.0,
+            slope_error1: SlopeError::NONE,
+            slope_error2: SlopeError::NONE,
         }
     }
 
@@ -224,9 +313,17 @@ impl ProfileModifications {
         tooth(self.pitch_error1, k1, g.pinion.teeth) + tooth(self.pitch_error2, k2, g.gear.teeth)
     }
 
+    /// Profile-slope separation -d_1(theta_1) - d_2(theta_2) at contact
+    /// position s (M5) [m]; the same for every tooth pair.
+    pub fn slope_separation(&self, g: &GearPair, s: f64) -> f64 {
+        -self.slope_error1.at(g.pinion_roll_angle(s)) - self.slope_error2.at(g.gear_roll_angle(s))
+    }
+
     /// Unloaded separation of the pair (k1, k2) at s (M4) [m].
     pub fn separation(&self, g: &GearPair, s: f64, k1: i64, k2: i64) -> f64 {
-        self.relief_separation(g, s) + self.pitch_separation(g, k1, k2)
+        self.relief_separation(g, s)
+            + self.pitch_separation(g, k1, k2)
+            + self.slope_separation(g, s)
     }
 
     /// Positions along the LOA [m] where a relief starts (kinks of the separation).
@@ -303,6 +400,49 @@ mod tests {
         assert!((m.relief_separation(&g, g.pinion_tip) - c).abs() < 1e-15);
         assert_eq!(m.relief_separation(&g, g.pitch_point), 0.0);
         assert_eq!(m.relief_starts(&g), vec![g.hpstc]);
+    }
+
+    /// (M5) profile slope: the pinion's deviation is +f/2 at its tip and
+    /// -f/2 at its SAP (definition), so the separation is -f/2 and +f/2
+    /// there and 0 at mid roll angle; the gear's enters with its own roll
+    /// angle (tip at the SAP side). Exact up to round-off (1e-20 m).
+    #[test]
+    fn profile_slope_separation_is_linear_in_roll_angle() {
+        let (p, g) = example();
+        let f = 8.0e-6;
+        let q = ModelParameters {
+            profile_slope_error1: f,
+            ..p.clone()
+        };
+        let m = ProfileModifications::new(&g, &q).unwrap();
+        assert!((m.slope_separation(&g, g.pinion_tip) + 0.5 * f).abs() < 1e-20);
+        assert!((m.slope_separation(&g, g.sap) - 0.5 * f).abs() < 1e-20);
+        let mid = 0.5 * (g.sap + g.pinion_tip);
+        assert!(m.slope_separation(&g, mid).abs() < 1e-20);
+        assert_eq!(m.separation(&g, mid, 3, 3), m.slope_separation(&g, mid));
+        let q2 = ModelParameters {
+            profile_slope_error2: f,
+            ..p
+        };
+        let m2 = ProfileModifications::new(&g, &q2).unwrap();
+        assert!((m2.slope_separation(&g, g.sap) + 0.5 * f).abs() < 1e-20);
+        assert!((m2.slope_separation(&g, g.pinion_tip) - 0.5 * f).abs() < 1e-20);
+    }
+
+    /// (M5) bound: 0.05 m_n accepted, beyond it and non-finite rejected by name.
+    #[test]
+    fn profile_slope_error_is_bounded() {
+        let (p, g) = example();
+        let bound = PROFILE_SLOPE_ERROR_MAX_MODULE_FRACTION * p.module;
+        let with = |f: f64| ModelParameters {
+            profile_slope_error2: f,
+            ..p.clone()
+        };
+        assert!(ProfileModifications::new(&g, &with(-bound)).is_ok());
+        for bad in [1.5 * bound, -1.5 * bound, f64::NAN, f64::INFINITY] {
+            let e = ProfileModifications::new(&g, &with(bad)).unwrap_err();
+            assert_eq!(e.field, "profileSlopeError2");
+        }
     }
 
     /// (M3) pitch separation: zero for tooth 0, f sin(2 pi k / z) otherwise.
