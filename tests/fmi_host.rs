@@ -310,31 +310,111 @@ fn variability_rules_and_bad_values() {
     assert!(i.real("contactRatio").is_finite());
 }
 
-/// Issue 6: a bad parameter gives fmi2Error at initialization with a message
-/// naming it; the instance can be reset, corrected, initialized and freed.
+/// Issue 6: a bad combination of parameters (a pinion tip circle of 140 mm,
+/// not above its 140 mm root circle) gives fmi2Error at initialization, the
+/// call that can detect it, with a message naming a parameter of the
+/// combination; the instance can be reset, corrected, initialized and freed.
 #[test]
 fn bad_parameter_fails_initialization_and_instance_recovers() {
     let i = Instance::fast(api(), "bad");
     assert_eq!(
-        i.set_real("faceWidth", -0.02),
+        i.set_real("outsideDiameter1", 0.14),
         OK,
-        "the range is checked at initialization"
+        "> 0 on its own: the combination is checked at initialization"
     );
     assert_eq!(i.setup(0.0, None), OK);
     assert_eq!(i.enter(), OK);
     assert_eq!(i.exit(), ERROR);
+    let msg = i.env.last();
     assert!(
-        i.env.last().contains("faceWidth"),
-        "message names the parameter: {}",
-        i.env.last()
+        msg.contains("outsideDiameter1") || msg.contains("rootDiameter1"),
+        "message names the parameter: {msg}"
     );
     assert_eq!(i.step(0.0, H), ERROR, "no step in state Error");
-    assert_eq!(i.real("faceWidth"), -0.02, "values stay readable");
+    assert_eq!(i.real("outsideDiameter1"), 0.14, "values stay readable");
     assert_eq!(i.reset(), OK);
     assert_eq!(i.set_integer("dampingModel", 0), OK);
-    assert_eq!(i.set_real("faceWidth", 0.02), OK);
+    assert_eq!(
+        i.real("outsideDiameter1"),
+        0.156,
+        "reset restores the start"
+    );
     i.init(None);
     assert_eq!(i.step(0.0, H), OK);
+}
+
+/// Issue 6: "Each bad value gives fmi2Error from the call that can detect
+/// it". A value outside a parameter's own range (> 0 for dimensions,
+/// inertias, moduli, lubricant constants and the absolute oil temperature;
+/// Poisson's ratio in [0, 0.5)) is rejected by fmi2SetReal itself, with a
+/// logStatusError message naming the variable, the value and the allowed
+/// range; the parameter keeps its value, and the instance initializes and
+/// steps normally afterwards.
+#[test]
+fn out_of_range_parameter_is_rejected_by_set_real() {
+    let a = api();
+    let cases: &[(&str, f64, &str)] = &[
+        ("module", 0.0, "> 0"),
+        ("module", -3.0e-3, "> 0"),
+        ("faceWidth", 0.0, "> 0"),
+        ("faceWidth", -0.02, "> 0"),
+        ("centerDistance", -0.15, "> 0"),
+        ("outsideDiameter1", 0.0, "> 0"),
+        ("outsideDiameter2", -0.156, "> 0"),
+        ("rootDiameter1", 0.0, "> 0"),
+        ("rootDiameter2", -0.14, "> 0"),
+        ("toothThickness1", 0.0, "> 0"),
+        ("toothThickness2", -4.64e-3, "> 0"),
+        ("youngsModulus", 0.0, "> 0"),
+        ("J1", 0.0, "> 0"),
+        ("J2", -1.0, "> 0"),
+        ("eta0", 0.0, "> 0"),
+        ("eta0", -0.01, "> 0"),
+        ("rho0", 0.0, "> 0"),
+        ("tau0", -5.0e6, "> 0"),
+        ("alpha1", 0.0, "> 0"),
+        ("alpha2", -2.4e-9, "> 0"),
+        ("pa", 0.0, "> 0"),
+        ("pb", -0.8e9, "> 0"),
+        ("pt", 0.0, "> 0"),
+        ("oilTemperature", 0.0, "> 0"),
+        ("oilTemperature", -20.0, "> 0"), // a degC value given as K
+        ("poissonRatio", 0.5, "[0, 0.5)"),
+        ("poissonRatio", 0.6, "[0, 0.5)"),
+        ("poissonRatio", -0.1, "[0, 0.5)"),
+    ];
+    let mut failures = Vec::new();
+    for &(name, x, allowed) in cases {
+        let i = Instance::fast(a, &format!("range-{name}"));
+        let before = i.real(name);
+        let status = i.set_real(name, x);
+        let line = i.env.messages().last().cloned();
+        let ok_message = line.as_ref().is_some_and(|l| {
+            l.category == "logStatusError"
+                && l.message.contains(name)
+                && l.message.contains(&x.to_string())
+                && l.message.contains(allowed)
+        });
+        if status != ERROR || !ok_message {
+            failures.push(format!("{name} = {x}: status {status}, log: {line:?}"));
+            continue;
+        }
+        assert_eq!(i.real(name).to_bits(), before.to_bits(), "{name} unchanged");
+        // Not a sticky error: the instance goes on with the start value.
+        i.init(None);
+        assert_eq!(i.step(0.0, H), OK, "after the rejected {name}");
+    }
+    assert!(
+        failures.is_empty(),
+        "out-of-range values not rejected by fmi2SetReal:\n{}",
+        failures.join("\n")
+    );
+    // The bounds themselves: nu = 0 is allowed; any positive size is (its
+    // combination with the others is checked at initialization).
+    let i = Instance::fast(a, "range-edges");
+    assert_eq!(i.set_real("poissonRatio", 0.0), OK);
+    assert_eq!(i.set_real("faceWidth", 1.0e-3), OK);
+    assert_eq!(i.set_real("oilTemperature", 1.0), OK);
 }
 
 /// FMI 2.0.4 sec. 2.1.6: fmi2Reset restores every start value and the
@@ -764,11 +844,13 @@ fn profile_slope_error_parameter_is_accepted() {
     assert!(i.real("dte").is_finite());
 }
 
-/// Issue 6 "Bad parameters": each bad value gives fmi2Error from
-/// fmi2ExitInitializationMode (the call that can detect it, the ranges
-/// being checked by the core at construction) with a message naming the
-/// variable; the instance is reset, and a correct run follows. Returns the
-/// cases that were not rejected by name.
+/// Issue 6 "Bad parameters": each bad combination (a value that is in its
+/// own range but impossible with the others) gives fmi2Error from
+/// fmi2ExitInitializationMode (the call that can detect it, the core
+/// checking at construction) with a message naming the variable; the
+/// instance is reset, and a correct run follows. Returns the cases that
+/// were not rejected by name. Values outside their own range are rejected
+/// earlier, by fmi2SetReal (`out_of_range_parameter_is_rejected_by_set_real`).
 /// A message naming a variable of `also` counts too (an inconsistency of
 /// two parameters may be reported under either name).
 fn bad_parameter_cases(
@@ -785,7 +867,7 @@ fn bad_parameter_cases(
         assert_eq!(
             set(&i),
             OK,
-            "{name} = {value} is accepted by the set (ranges are checked at initialization)"
+            "{name} = {value} is accepted by the set (combinations are checked at initialization)"
         );
         assert_eq!(i.setup(0.0, None), OK);
         assert_eq!(i.enter(), OK);
@@ -812,25 +894,26 @@ fn bad_parameter_cases(
     failures
 }
 
-/// Geometry, inertias and material.
+/// Geometry combinations and the profile slope bound (0.05 module).
 #[test]
 fn bad_parameter_matrix() {
     let reals: &[(&str, f64)] = &[
-        ("faceWidth", 0.0),              // zero dimension
-        ("faceWidth", -0.02),            // negative dimension
-        ("module", -3.0e-3),             // negative dimension
         ("centerDistance", 0.10),        // impossible geometry: below r_b1 + r_b2
         ("outsideDiameter1", 0.14),      // impossible geometry: tip inside the root
-        ("J1", 0.0),                     // zero inertia
-        ("J2", -1.0),                    // negative inertia
-        ("youngsModulus", 0.0),          // zero modulus
-        ("poissonRatio", 0.6),           // beyond the thermodynamic limit 0.5
+        ("rootDiameter2", 0.16),         // impossible geometry: root above the tip
+        ("module", 1.0e-3),              // tip and root no longer fit the module
         ("profileSlopeError1", 1.0e-3),  // beyond 0.05 module = 150 um
         ("profileSlopeError2", -1.0e-3), // beyond 0.05 module = 150 um
     ];
     let integers: &[(&str, i32)] = &[("z1", 0), ("z2", -5), ("z1", 3)];
-    // A tip circle inside the root circle is the pair (outside, root) diameter.
-    let also = [("outsideDiameter1", "rootDiameter1")];
+    // A tip circle inside the root circle is the pair (outside, root)
+    // diameter; a module too small for the teeth is reported under the
+    // tooth thickness that no longer fits the circular pitch pi m.
+    let also = [
+        ("outsideDiameter1", "rootDiameter1"),
+        ("rootDiameter2", "outsideDiameter2"),
+        ("module", "toothThickness1"),
+    ];
     let failures = bad_parameter_cases(reals, integers, &also, 0);
     assert!(
         failures.is_empty(),
@@ -839,14 +922,12 @@ fn bad_parameter_matrix() {
     );
 }
 
-/// Lubricant: viscosity and an oil temperature outside the ATF data
+/// Lubricant: an oil temperature outside the ATF data
 /// (25..75 degC, MODEL.md sec. 7), with the default dampingModel = 2 (the
 /// EHL damping uses the lubricant; with dampingModel = 0 it is unused).
 #[test]
 fn bad_lubricant_parameter_matrix() {
     let reals: &[(&str, f64)] = &[
-        ("eta0", -0.01),           // negative viscosity
-        ("eta0", 0.0),             // zero viscosity
         ("oilTemperature", 200.0), // -73 degC, outside the ATF data
         ("oilTemperature", 500.0), // 227 degC, outside the ATF data
     ];

@@ -291,8 +291,16 @@ impl Instance {
                 ));
             }
             match lookup(vr).map(|v| v.access) {
-                Some(Access::ParamReal { set, .. }) => {
-                    set(&mut params, x);
+                Some(Access::ParamReal { get, set }) => {
+                    // A value outside the parameter's own range is an error of
+                    // this call (issue 6); nothing is stored (all or none).
+                    set(&mut params, x).map_err(|allowed| {
+                        format!(
+                            "{F}: {} = {x} is out of range: allowed is {allowed}; the parameter keeps its value {} (value reference {vr})",
+                            name_of(vr),
+                            get(&self.s.params)
+                        )
+                    })?;
                     params_changed = true;
                 }
                 Some(Access::InputReal { set, .. }) => set(&mut inputs, x),
@@ -442,6 +450,37 @@ mod tests {
             .unwrap_err();
         assert!(err.contains("faceWidth"), "{err}");
         assert_eq!(i.s.params.module, 3e-3, "nothing stored on error");
+    }
+
+    /// Issue 6: a value outside a parameter's own range is rejected by
+    /// fmi2SetReal, naming the variable, the value and the range; the
+    /// parameter keeps its value. Bounds: > 0 for dimensions, nu in [0, 0.5).
+    #[test]
+    fn set_real_rejects_values_outside_the_own_range() {
+        let mut i = instance();
+        for (name, bad, allowed) in [
+            ("faceWidth", 0.0, "> 0"),
+            ("J2", -1.0, "> 0"),
+            ("eta0", -0.01, "> 0"),
+            ("oilTemperature", -10.0, "> 0"),
+            ("poissonRatio", 0.5, "[0, 0.5)"),
+            ("poissonRatio", -0.1, "[0, 0.5)"),
+        ] {
+            let read = |i: &mut Instance| {
+                let mut out = [0.0];
+                i.get_real(&[vr(name)], &mut out).unwrap();
+                out[0]
+            };
+            let before = read(&mut i);
+            let err = i.set_real(&[vr(name)], &[bad]).unwrap_err();
+            assert!(
+                err.contains(name) && err.contains(&bad.to_string()) && err.contains(allowed),
+                "{err}"
+            );
+            assert_eq!(read(&mut i), before, "{name} unchanged");
+        }
+        assert!(i.set_real(&[vr("poissonRatio")], &[0.0]).is_ok());
+        assert!(i.set_real(&[vr("faceWidth")], &[1e-9]).is_ok());
     }
 
     #[test]

@@ -108,9 +108,13 @@ impl Initial {
 /// How a row reads and writes the core's structs.
 #[derive(Clone, Copy)]
 pub enum Access {
+    /// Real parameters: `set` rejects a value outside the parameter's own
+    /// range (one that holds whatever the other parameters are, [`RealRange`])
+    /// with the message "<allowed range>" and stores nothing; ranges that
+    /// involve several parameters are checked at initialization.
     ParamReal {
         get: fn(&ModelParameters) -> f64,
-        set: fn(&mut ModelParameters, f64),
+        set: fn(&mut ModelParameters, f64) -> Result<(), &'static str>,
     },
     /// Integer parameters: `set` rejects codes outside the allowed set with
     /// the message "<allowed values>".
@@ -233,6 +237,33 @@ pub fn by_name(name: &str) -> Option<(u32, &'static Variable)> {
         .map(|(i, v)| (value_reference(i), v))
 }
 
+/// The range of a Real parameter on its own (independent of the other
+/// parameters), checked by fmi2SetReal. The XML carries no min/max for
+/// them: the bounds are exclusive (> 0, < 0.5), which FMI 2.0 min/max
+/// (inclusive) cannot express; the code is the check.
+#[derive(Clone, Copy)]
+pub struct RealRange {
+    /// Human-readable range for the error message.
+    pub allowed: &'static str,
+    pub contains: fn(f64) -> bool,
+}
+
+/// Dimensions, inertias, moduli, lubricant constants, the absolute oil
+/// temperature: strictly positive by definition.
+pub const POSITIVE: RealRange = RealRange {
+    allowed: "> 0",
+    contains: |x| x > 0.0,
+};
+
+/// Poisson's ratio of an isotropic material whose Young's modulus is > 0:
+/// nu in (-1, 0.5) by thermodynamic stability (bulk and shear moduli > 0);
+/// the model takes [0, 0.5), as gear steels (0.3) and every common
+/// engineering metal have nu > 0.
+pub const POISSON: RealRange = RealRange {
+    allowed: "[0, 0.5)",
+    contains: |x| (0.0..0.5).contains(&x),
+};
+
 macro_rules! param_real {
     ($name:literal, $($field:ident).+, $unit:expr, $display:expr, $desc:literal) => {
         Variable {
@@ -244,7 +275,31 @@ macro_rules! param_real {
             max: None,
             access: Access::ParamReal {
                 get: |p| p.$($field).+,
-                set: |p, v| p.$($field).+ = v,
+                set: |p, v| {
+                    p.$($field).+ = v;
+                    Ok(())
+                },
+            },
+        }
+    };
+    ($name:literal, $($field:ident).+, $unit:expr, $display:expr, $desc:literal, $range:expr) => {
+        Variable {
+            name: $name,
+            description: $desc,
+            unit: $unit,
+            display_unit: $display,
+            min: None,
+            max: None,
+            access: Access::ParamReal {
+                get: |p| p.$($field).+,
+                set: |p, v| {
+                    if ($range.contains)(v) {
+                        p.$($field).+ = v;
+                        Ok(())
+                    } else {
+                        Err($range.allowed)
+                    }
+                },
             },
         }
     };
@@ -270,7 +325,16 @@ macro_rules! lubricant {
                             .unwrap_or($default)
                     })
                 },
-                set: |p, v| p.lubricant_overrides.$field = Some(v),
+                // Every lubricant constant is > 0 (viscosity, density,
+                // pressure-viscosity coefficients, pressures).
+                set: |p, v| {
+                    if (POSITIVE.contains)(v) {
+                        p.lubricant_overrides.$field = Some(v);
+                        Ok(())
+                    } else {
+                        Err(POSITIVE.allowed)
+                    }
+                },
             },
         }
     };
@@ -436,7 +500,7 @@ pub static VARIABLES: &[Variable] = &[
             },
         },
     },
-    param_real!("module", module, M, MM, "Normal module"),
+    param_real!("module", module, M, MM, "Normal module", POSITIVE),
     param_real!(
         "pressureAngle",
         pressure_angle,
@@ -444,55 +508,62 @@ pub static VARIABLES: &[Variable] = &[
         DEG,
         "Standard (generating) pressure angle"
     ),
-    param_real!("faceWidth", face_width, M, MM, "Face width"),
+    param_real!("faceWidth", face_width, M, MM, "Face width", POSITIVE),
     param_real!(
         "centerDistance",
         center_distance,
         M,
         MM,
-        "Operating centre distance"
+        "Operating centre distance",
+        POSITIVE
     ),
     param_real!(
         "outsideDiameter1",
         outside_diameter1,
         M,
         MM,
-        "Outside (tip) diameter of the pinion"
+        "Outside (tip) diameter of the pinion",
+        POSITIVE
     ),
     param_real!(
         "outsideDiameter2",
         outside_diameter2,
         M,
         MM,
-        "Outside (tip) diameter of the gear"
+        "Outside (tip) diameter of the gear",
+        POSITIVE
     ),
     param_real!(
         "rootDiameter1",
         root_diameter1,
         M,
         MM,
-        "Root diameter of the pinion"
+        "Root diameter of the pinion",
+        POSITIVE
     ),
     param_real!(
         "rootDiameter2",
         root_diameter2,
         M,
         MM,
-        "Root diameter of the gear"
+        "Root diameter of the gear",
+        POSITIVE
     ),
     param_real!(
         "toothThickness1",
         tooth_thickness1,
         M,
         MM,
-        "Circular tooth thickness of the pinion at the standard pitch circle"
+        "Circular tooth thickness of the pinion at the standard pitch circle",
+        POSITIVE
     ),
     param_real!(
         "toothThickness2",
         tooth_thickness2,
         M,
         MM,
-        "Circular tooth thickness of the gear at the standard pitch circle"
+        "Circular tooth thickness of the gear at the standard pitch circle",
+        POSITIVE
     ),
     param_real!(
         "boreDiameter1",
@@ -513,35 +584,40 @@ pub static VARIABLES: &[Variable] = &[
         youngs_modulus,
         PA,
         GPA,
-        "Young's modulus of the gear material"
+        "Young's modulus of the gear material",
+        POSITIVE
     ),
     param_real!(
         "poissonRatio",
         poisson_ratio,
         NONE,
         NONE,
-        "Poisson's ratio of the gear material"
+        "Poisson's ratio of the gear material",
+        POISSON
     ),
     param_real!(
         "J1",
         j1,
         Some("kg.m2"),
         NONE,
-        "Polar moment of inertia of the pinion (default: steel disk from the bore to the pitch circle)"
+        "Polar moment of inertia of the pinion (default: steel disk from the bore to the pitch circle)",
+        POSITIVE
     ),
     param_real!(
         "J2",
         j2,
         Some("kg.m2"),
         NONE,
-        "Polar moment of inertia of the gear (default: steel disk from the bore to the pitch circle)"
+        "Polar moment of inertia of the gear (default: steel disk from the bore to the pitch circle)",
+        POSITIVE
     ),
     param_real!(
         "oilTemperature",
         oil_temperature,
         Some("K"),
         Some("degC"),
-        "Oil temperature; selects and interpolates the ATF data"
+        "Oil temperature; selects and interpolates the ATF data",
+        POSITIVE
     ),
     lubricant!(
         "eta0",
@@ -604,7 +680,8 @@ pub static VARIABLES: &[Variable] = &[
         tau0,
         PA,
         MPA,
-        "Eyring reference stress of the lubricant"
+        "Eyring reference stress of the lubricant",
+        POSITIVE
     ),
     param_real!(
         "nominalSpeed",
@@ -1220,9 +1297,12 @@ mod tests {
             panic!()
         };
         let mut p = ModelParameters::default();
-        set(&mut p, 0.02);
+        set(&mut p, 0.02).unwrap();
         assert_eq!(p.lubricant_overrides.eta0, Some(0.02));
         assert_eq!(get(&p), 0.02);
+        // Outside the range (> 0): rejected, the override stays.
+        assert_eq!(set(&mut p, 0.0), Err("> 0"));
+        assert_eq!(p.lubricant_overrides.eta0, Some(0.02));
     }
 
     /// Without an override a get reports the value in use: the ATF table at
