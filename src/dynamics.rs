@@ -106,7 +106,8 @@
 //! tractions are reported separately as frictionForce = sum F_sn).
 
 use crate::cosim::{Inputs, ModelError, Outputs};
-use crate::mesh_model::{MeshModel, mean_over_period};
+use crate::damping::ModalData;
+use crate::mesh_model::MeshModel;
 use crate::mesh_table::MeshPoint;
 use crate::params::{DampingModel, ModelParameters};
 use std::f64::consts::PI;
@@ -394,6 +395,10 @@ impl CoefficientTable {
 pub struct Dynamics {
     mesh: MeshModel,
     model: DampingModel,
+    /// Modal data for zeta(t): eq. (14) for EhlPitch, the mesh-mode
+    /// projection of eq. (10c) for EhlFull (`damping` module doc), so that
+    /// the FMU's zeta and `gearpair study` are one computation.
+    modal: ModalData,
     r1: f64,
     r2: f64,
     j1: f64,
@@ -538,6 +543,7 @@ impl Dynamics {
             inv_j2: 1.0 / params.j2,
             inv_r2: 1.0 / r2,
             model: params.damping_model,
+            modal: ModalData::from_model(&mesh, params),
             r1,
             r2,
             j1: params.j1,
@@ -870,11 +876,6 @@ impl Dynamics {
         state.cycles as f64 * self.mesh.base_pitch + state.y[PHASE]
     }
 
-    /// eq. (14) for a damping sum [-].
-    fn zeta_of(&self, sum_damping: f64) -> f64 {
-        self.tan2_phi * sum_damping / (2.0 * self.critical_scale)
-    }
-
     /// The FMU outputs at time `time` (FMU.md "Outputs").
     ///
     /// - theta1 = phi1 - phi1(t_0) - Omega1 (t - t_0), theta2 = (r1 theta1 - dte)/r2;
@@ -895,9 +896,16 @@ impl Dynamics {
             DampingModel::ConstantZeta => {
                 (self.constant_damping / self.tan2_phi, self.zeta_constant)
             }
-            _ => (f.acting_damping, self.zeta_of(f.acting_damping)),
+            _ => (f.acting_damping, 0.0),
         };
         let point = self.mesh_point(y[PHASE], state.segment);
+        // zeta of the damping that acts (0 while separated): eq. (14), or
+        // for EhlFull the mesh-mode projection (`damping::ModalData::zeta`).
+        let zeta = if self.model == DampingModel::ConstantZeta || f.acting_damping == 0.0 {
+            zeta
+        } else {
+            self.modal.zeta(self.model, &point)
+        };
         let pairs = point.pairs.iter().filter(|p| p.in_contact);
         let most_loaded = pairs
             .clone()
@@ -939,21 +947,8 @@ impl Dynamics {
             let z = self.zeta_constant;
             return (z, z, z);
         }
-        let sum = |p: &MeshPoint| {
-            p.pairs
-                .iter()
-                .filter(|q| q.in_contact)
-                .map(|q| q.damping)
-                .sum::<f64>()
-        };
-        let mean = self.zeta_of(mean_over_period(&self.mesh.table, sum));
-        let (mut max, mut min) = (f64::NEG_INFINITY, f64::INFINITY);
-        for (_, p) in self.mesh.table.knots() {
-            let z = self.zeta_of(sum(p));
-            max = max.max(z);
-            min = min.min(z);
-        }
-        (mean, max, min)
+        let st = crate::damping::cycle_stats(&self.mesh.table, |p| self.modal.zeta(self.model, p));
+        (st.mean, st.max, st.min)
     }
 
     /// Kinetic energy J1 w1^2/2 + J2 w2^2/2 [J].
