@@ -159,7 +159,12 @@ fn c_harness_compiles_against_the_official_headers_and_runs() {
         headers.display(),
         String::from_utf8_lossy(&out.stderr)
     );
+    // cargo puts target/<profile> (which may hold a stale copy of
+    // libgearpair.so from an earlier `cargo build`) on LD_LIBRARY_PATH, and
+    // LD_LIBRARY_PATH outranks the harness's RUNPATH: point it at the fresh
+    // library of this test run only.
     let run = Command::new(&exe)
+        .env("LD_LIBRARY_PATH", &lib)
         .arg(gearpair::fmi2::guid::guid())
         .output()
         .unwrap();
