@@ -53,7 +53,7 @@
 use crate::dynamics::{Contact, DynState, Dynamics, STATE_LEN};
 use crate::integrator::{Settings, Statistics, advance};
 use crate::mesh_model::MeshModel;
-use crate::mesh_table::{MAX_PAIRS, MeshPoint, MeshTable, PairPoint};
+use crate::mesh_table::{MAX_PAIRS, MeshPoint, MeshTable, PAIR_REALS, PairPoint};
 use crate::params::ModelParameters;
 use serde::{Deserialize, Serialize};
 
@@ -397,17 +397,7 @@ impl Slave {
             w.f64(p.loaded_ste);
             for q in &p.pairs {
                 w.u8(q.in_contact as u8);
-                for v in [
-                    q.position,
-                    q.load,
-                    q.radius1,
-                    q.radius2,
-                    q.damping,
-                    q.sliding_traction,
-                    q.rolling_traction,
-                    q.central_film,
-                    q.max_effective_viscosity,
-                ] {
+                for v in q.reals() {
                     w.f64(v);
                 }
             }
@@ -504,18 +494,11 @@ impl Slave {
                 if flag > 1 {
                     return Err(bad("pair contact flag is not 0/1"));
                 }
-                *q = PairPoint {
-                    in_contact: flag == 1,
-                    position: r.f64()?,
-                    load: r.f64()?,
-                    radius1: r.f64()?,
-                    radius2: r.f64()?,
-                    damping: r.f64()?,
-                    sliding_traction: r.f64()?,
-                    rolling_traction: r.f64()?,
-                    central_film: r.f64()?,
-                    max_effective_viscosity: r.f64()?,
-                };
+                let mut v = [0.0; PAIR_REALS];
+                for x in v.iter_mut() {
+                    *x = r.f64()?;
+                }
+                *q = PairPoint::from_reals(flag == 1, v);
             }
             knots.push((phase, p));
         }

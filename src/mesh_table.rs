@@ -52,6 +52,55 @@ pub struct PairPoint {
     pub max_effective_viscosity: f64,
 }
 
+/// Number of real fields of a `PairPoint` (see `PairPoint::reals`).
+pub const PAIR_REALS: usize = 9;
+
+impl PairPoint {
+    /// The real fields in a fixed order: position, load, radius1, radius2,
+    /// damping, sliding_traction, rolling_traction, central_film,
+    /// max_effective_viscosity (for checks and the FMU-state layout).
+    pub fn reals(&self) -> [f64; PAIR_REALS] {
+        [
+            self.position,
+            self.load,
+            self.radius1,
+            self.radius2,
+            self.damping,
+            self.sliding_traction,
+            self.rolling_traction,
+            self.central_film,
+            self.max_effective_viscosity,
+        ]
+    }
+
+    /// The inverse of `reals`.
+    pub fn from_reals(in_contact: bool, v: [f64; PAIR_REALS]) -> PairPoint {
+        let [
+            position,
+            load,
+            radius1,
+            radius2,
+            damping,
+            sliding_traction,
+            rolling_traction,
+            central_film,
+            max_effective_viscosity,
+        ] = v;
+        PairPoint {
+            in_contact,
+            position,
+            load,
+            radius1,
+            radius2,
+            damping,
+            sliding_traction,
+            rolling_traction,
+            central_film,
+            max_effective_viscosity,
+        }
+    }
+}
+
 /// The mesh state at one phase.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct MeshPoint {
@@ -157,21 +206,9 @@ impl MeshTable {
             let finite = [p.stiffness, p.ste, p.loaded_ste]
                 .iter()
                 .all(|v| v.is_finite())
-                && p.pairs.iter().all(|q| {
-                    [
-                        q.position,
-                        q.load,
-                        q.radius1,
-                        q.radius2,
-                        q.damping,
-                        q.sliding_traction,
-                        q.rolling_traction,
-                        q.central_film,
-                        q.max_effective_viscosity,
-                    ]
+                && p.pairs
                     .iter()
-                    .all(|v| v.is_finite())
-                });
+                    .all(|q| q.reals().iter().all(|v| v.is_finite()));
             if !finite {
                 return Err(TableError(format!("non-finite value at phase {s}")));
             }
