@@ -7,7 +7,12 @@
 //!
 //! GEARPAIR_RANDOM_CALLS (default 3000) and GEARPAIR_RANDOM_SEED set the
 //! length and the seed; run it under valgrind with
-//!     valgrind --error-exitcode=1 target/debug/deps/fmi_random_calls-* --test-threads=1
+//!     cargo test --release --test fmi_random_calls --no-run
+//!     valgrind --error-exitcode=1 --leak-check=full \
+//!         --suppressions=tests/valgrind-libtest.supp \
+//!         target/release/deps/fmi_random_calls-<hash> --test-threads=1
+//! (the suppression covers one block of the test harness, not gearpair;
+//! the recorded runs and their summaries are in docs/robustness.md).
 
 mod fmi_common;
 
