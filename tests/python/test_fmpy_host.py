@@ -109,13 +109,15 @@ def test_serialized_state_continues_identically_in_another_process(
     a.freeFMUstate(state)
     out_json = tmp_path / "child.json"
     child = pathlib.Path(__file__).with_name("restore_state_child.py")
-    r = subprocess.run(
+    # The child runs while A continues here (.venv's python: sys.executable).
+    proc = subprocess.Popen(
         [sys.executable, str(child), unzipdir, str(state_file), repr(t1), str(steps2), str(out_json)],
-        capture_output=True, text=True, timeout=600)
-    assert r.returncode == 0, r.stdout + r.stderr
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     here = run(a, vrs, OUTPUTS, steps2, t0=t1)
     a.terminate()
     a.freeInstance()
+    out, err = proc.communicate(timeout=600)
+    assert proc.returncode == 0, out + err
     there = json.loads(out_json.read_text())
     assert len(there) == steps2
     assert [list(row) for row in here] == there
