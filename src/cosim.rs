@@ -139,8 +139,9 @@ pub struct StepReport {
 /// a static overload beyond which flank damage is expected).
 pub const HERTZ_PRESSURE_LIMIT: f64 = 2.5e9;
 
-/// Version of the `to_bytes` layout.
-pub const STATE_VERSION: u32 = 1;
+/// Version of the `to_bytes` layout (2: parameters gained the profile
+/// slope errors).
+pub const STATE_VERSION: u32 = 2;
 
 const STATE_MAGIC: &[u8; 8] = b"GEARPAIR";
 
