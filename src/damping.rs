@@ -113,18 +113,8 @@ pub struct CycleStats {
     pub harmonics: [f64; 3],
 }
 
-/// Nodes and weights of 8-point Gauss-Legendre quadrature on [-1, 1]
-/// (Abramowitz & Stegun 25.4, table 25.4).
-const GAUSS8: [(f64, f64); 8] = [
-    (-0.960_289_856_497_536_2, 0.101_228_536_290_376_26),
-    (-0.796_666_477_413_626_7, 0.222_381_034_453_374_47),
-    (-0.525_532_409_916_329_0, 0.313_706_645_877_887_3),
-    (-0.183_434_642_495_649_8, 0.362_683_783_378_362_0),
-    (0.183_434_642_495_649_8, 0.362_683_783_378_362_0),
-    (0.525_532_409_916_329_0, 0.313_706_645_877_887_3),
-    (0.796_666_477_413_626_7, 0.222_381_034_453_374_47),
-    (0.960_289_856_497_536_2, 0.101_228_536_290_376_26),
-];
+/// Gauss-Legendre points per knot interval in `cycle_stats`.
+const QUADRATURE_POINTS: usize = 8;
 
 /// Mean, extremes and the first three harmonic amplitudes of `f(point)`
 /// over one period of `table`.
@@ -146,6 +136,7 @@ pub fn cycle_stats(table: &MeshTable, f: impl Fn(&MeshPoint) -> f64) -> CycleSta
         max = max.max(v);
         min = min.min(v);
     }
+    let (nodes, weights) = crate::gear::stiffness::gauss_legendre(QUADRATURE_POINTS);
     for w in knots.windows(2) {
         let (s0, s1) = (w[0].0, w[1].0);
         if s1 <= s0 {
@@ -153,7 +144,7 @@ pub fn cycle_stats(table: &MeshTable, f: impl Fn(&MeshPoint) -> f64) -> CycleSta
         }
         let half = 0.5 * (s1 - s0);
         let mid = 0.5 * (s1 + s0);
-        for (xi, wt) in GAUSS8 {
+        for (&xi, &wt) in nodes.iter().zip(weights.iter()) {
             let s = mid + half * xi;
             // Evaluate through the table so the blend matches run time.
             let v = f(&table.eval(s.min(s1 - 1e-15 * period)));
