@@ -248,6 +248,24 @@ pub struct RealRange {
     pub contains: fn(f64) -> bool,
 }
 
+impl RealRange {
+    /// `Ok(v)` inside the range, else the range's text for the message.
+    pub fn check(self, v: f64) -> Result<f64, &'static str> {
+        if (self.contains)(v) {
+            Ok(v)
+        } else {
+            Err(self.allowed)
+        }
+    }
+}
+
+/// No range of its own (NaN and infinities are rejected for every Real
+/// before a setter is called; combinations are checked at initialization).
+pub const ANY: RealRange = RealRange {
+    allowed: "any finite number",
+    contains: |_| true,
+};
+
 /// Dimensions, inertias, moduli, lubricant constants, the absolute oil
 /// temperature: strictly positive by definition.
 pub const POSITIVE: RealRange = RealRange {
@@ -266,21 +284,7 @@ pub const POISSON: RealRange = RealRange {
 
 macro_rules! param_real {
     ($name:literal, $($field:ident).+, $unit:expr, $display:expr, $desc:literal) => {
-        Variable {
-            name: $name,
-            description: $desc,
-            unit: $unit,
-            display_unit: $display,
-            min: None,
-            max: None,
-            access: Access::ParamReal {
-                get: |p| p.$($field).+,
-                set: |p, v| {
-                    p.$($field).+ = v;
-                    Ok(())
-                },
-            },
-        }
+        param_real!($name, $($field).+, $unit, $display, $desc, ANY)
     };
     ($name:literal, $($field:ident).+, $unit:expr, $display:expr, $desc:literal, $range:expr) => {
         Variable {
@@ -293,12 +297,8 @@ macro_rules! param_real {
             access: Access::ParamReal {
                 get: |p| p.$($field).+,
                 set: |p, v| {
-                    if ($range.contains)(v) {
-                        p.$($field).+ = v;
-                        Ok(())
-                    } else {
-                        Err($range.allowed)
-                    }
+                    p.$($field).+ = $range.check(v)?;
+                    Ok(())
                 },
             },
         }
@@ -328,12 +328,8 @@ macro_rules! lubricant {
                 // Every lubricant constant is > 0 (viscosity, density,
                 // pressure-viscosity coefficients, pressures).
                 set: |p, v| {
-                    if (POSITIVE.contains)(v) {
-                        p.lubricant_overrides.$field = Some(v);
-                        Ok(())
-                    } else {
-                        Err(POSITIVE.allowed)
-                    }
+                    p.lubricant_overrides.$field = Some(POSITIVE.check(v)?);
+                    Ok(())
                 },
             },
         }
