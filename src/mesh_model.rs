@@ -42,11 +42,3 @@ pub struct MeshModel {
 pub fn build(params: &ModelParameters) -> Result<MeshModel, ModelError> {
     crate::damping::build_mesh_model(params).map(|(model, _pass)| model)
 }
-
-/// Phase average of a table quantity; see `MeshTable::period_mean`.
-pub fn mean_over_period(
-    table: &MeshTable,
-    f: impl Fn(&crate::mesh_table::MeshPoint) -> f64,
-) -> f64 {
-    table.period_mean(f)
-}

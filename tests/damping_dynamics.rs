@@ -22,7 +22,7 @@ use gearpair::cosim::Inputs;
 use gearpair::damping;
 use gearpair::dynamics::{Contact, DTE, DTE_RATE, Dynamics, OMEGA1, WORK_LOSS};
 use gearpair::integrator::{self, Settings, Statistics};
-use gearpair::mesh_model::{MeshModel, mean_over_period};
+use gearpair::mesh_model::MeshModel;
 use gearpair::mesh_table::MeshPoint;
 use gearpair::params::{DampingModel, ModelParameters};
 
@@ -94,7 +94,7 @@ fn mesh_power_loss_matches_the_pass_friction_power() {
         );
     }
     // 2. time-integrated
-    let mean_power = mean_over_period(&mesh.table, |p| pass_power(p, w1, w2));
+    let mean_power = mesh.table.period_mean(|p| pass_power(p, w1, w2));
     let inputs = Inputs {
         t1: params.nominal_torque,
         // T1 w1 - T2 w2 = P: no mean rigid-body acceleration.

@@ -5,7 +5,7 @@
 use gearpair::cosim::Inputs;
 use gearpair::dynamics::{Contact, DTE, DynState, Dynamics, OMEGA1, STATE_LEN};
 use gearpair::integrator::{Settings, Statistics, advance};
-use gearpair::mesh_model::{MeshModel, mean_over_period};
+use gearpair::mesh_model::MeshModel;
 use gearpair::mesh_table::{MeshPoint, MeshTable, PairPoint};
 use gearpair::params::{DampingModel, ModelParameters};
 
@@ -55,7 +55,7 @@ pub fn mesh_model(
     let r = BASE_RADIUS;
     let phi = PRESSURE_ANGLE_DEG.to_radians();
     MeshModel {
-        mean_stiffness: mean_over_period(&table, |p| p.stiffness),
+        mean_stiffness: table.period_mean(|p| p.stiffness),
         table,
         base_radius1: r,
         base_radius2: r,
