@@ -60,8 +60,7 @@ pub struct ModalData {
 impl ModalData {
     /// m_e = J1 J2 / (J1 r2^2 + J2 r1^2) [kg], LK2011 eq. (12a).
     pub fn equivalent_mass(&self) -> f64 {
-        let (r1, r2) = (self.base_radius1, self.base_radius2);
-        self.j1 * self.j2 / (self.j1 * r2 * r2 + self.j2 * r1 * r1)
+        crate::gear::equivalent_mass(self.j1, self.j2, self.base_radius1, self.base_radius2)
     }
 
     /// Critical damping of the mesh mode, 2 sqrt(k_m m_e) [N s/m] (eq. 14).

@@ -27,7 +27,9 @@
 //! as in eq. (12a); `EhlFull` the radii of each pair from the table).
 //!
 //! m_e = J1 J2 / (J1 r2^2 + J2 r1^2) (eq. 12a); zeta(t) = tan^2(phi) sum D_n /
-//! (2 sqrt(k_m m_e)) (eq. 14).
+//! (2 sqrt(k_m m_e)) (eq. 14) for `EhlPitch`; for `EhlFull` the mesh-mode
+//! projection of eq. (10c) (`damping::ModalData`, equal to eq. 14 for a
+//! unity-ratio pair).
 //!
 //! # Formulation (state vector)
 //!
