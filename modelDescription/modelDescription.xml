@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="gearpair" guid="{9a8cfd61-a548-e398-d80c-a3738c0318c8}" description="Spur gear pair, two torsional degrees of freedom, with mesh damping from a transient EHL solution of each tooth contact (Li and Kahraman 2011)" version="0.1.0" generationTool="gearpair 0.1.0 (Rust, src/fmi2/xml.rs)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="gearpair" guid="{415553df-4643-5a1e-4bfb-e36248832c75}" description="Spur gear pair, two torsional degrees of freedom, with mesh damping from a transient EHL solution of each tooth contact (Li and Kahraman 2011)" version="0.1.0" generationTool="gearpair 0.1.0 (Rust, src/fmi2/xml.rs)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="gearpair" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N.m">
@@ -77,6 +77,7 @@
     <Category name="logStatusWarning" description="Warnings"/>
     <Category name="logStatusDiscard" description="A step that could not be completed"/>
     <Category name="logOverload" description="Information (status fmi2OK): the first mesh force beyond the tooth strength of a run, and a summary at fmi2Terminate"/>
+    <Category name="logOperatingMap" description="Information (status fmi2OK): the operating point left the EHL map&apos;s range (once per excursion; the nearest edge is used)"/>
     <Category name="logStatusError" description="Errors: bad arguments, bad parameters, illegal call sequence"/>
     <Category name="logStatusFatal" description="Fatal errors: an internal failure (panic) of the FMU"/>
     <Category name="logAll" description="All of the above"/>
@@ -98,62 +99,62 @@
     <ScalarVariable name="flangeSpeed" valueReference="4" description="Speed of the flange at the far end of the gear&apos;s shaft (loadMode 1), e.g. the next stage&apos;s omega1" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" start="209.43951023931953"/>
     </ScalarVariable>
-    <ScalarVariable name="z1" valueReference="5" description="Number of teeth of the pinion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="oilTemperature" valueReference="5" description="Oil temperature, &gt; 0 K. Its value at initialization selects the lubricant data (ATF table, LK2011 Table 2) the tables are built with; during the run the EHL damping follows it through the operating map (oilTemperatureMin..oilTemperatureMax)" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" start="323.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="z1" valueReference="6" description="Number of teeth of the pinion" causality="parameter" variability="fixed" initial="exact">
       <Integer start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="z2" valueReference="6" description="Number of teeth of the gear" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="z2" valueReference="7" description="Number of teeth of the gear" causality="parameter" variability="fixed" initial="exact">
       <Integer start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="module" valueReference="7" description="Normal module" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="module" valueReference="8" description="Normal module" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.003"/>
     </ScalarVariable>
-    <ScalarVariable name="pressureAngle" valueReference="8" description="Standard (generating) pressure angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pressureAngle" valueReference="9" description="Standard (generating) pressure angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="faceWidth" valueReference="9" description="Face width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="faceWidth" valueReference="10" description="Face width" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="centerDistance" valueReference="10" description="Operating centre distance" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="centerDistance" valueReference="11" description="Operating centre distance" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.15"/>
     </ScalarVariable>
-    <ScalarVariable name="outsideDiameter1" valueReference="11" description="Outside (tip) diameter of the pinion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="outsideDiameter1" valueReference="12" description="Outside (tip) diameter of the pinion" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.156"/>
     </ScalarVariable>
-    <ScalarVariable name="outsideDiameter2" valueReference="12" description="Outside (tip) diameter of the gear" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="outsideDiameter2" valueReference="13" description="Outside (tip) diameter of the gear" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.156"/>
     </ScalarVariable>
-    <ScalarVariable name="rootDiameter1" valueReference="13" description="Root diameter of the pinion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rootDiameter1" valueReference="14" description="Root diameter of the pinion" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.14"/>
     </ScalarVariable>
-    <ScalarVariable name="rootDiameter2" valueReference="14" description="Root diameter of the gear" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rootDiameter2" valueReference="15" description="Root diameter of the gear" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.14"/>
     </ScalarVariable>
-    <ScalarVariable name="toothThickness1" valueReference="15" description="Circular tooth thickness of the pinion at the standard pitch circle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="toothThickness1" valueReference="16" description="Circular tooth thickness of the pinion at the standard pitch circle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.00464"/>
     </ScalarVariable>
-    <ScalarVariable name="toothThickness2" valueReference="16" description="Circular tooth thickness of the gear at the standard pitch circle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="toothThickness2" valueReference="17" description="Circular tooth thickness of the gear at the standard pitch circle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.00464"/>
     </ScalarVariable>
-    <ScalarVariable name="boreDiameter1" valueReference="17" description="Bore diameter of the pinion body (fillet foundation)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="boreDiameter1" valueReference="18" description="Bore diameter of the pinion body (fillet foundation)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="boreDiameter2" valueReference="18" description="Bore diameter of the gear body (fillet foundation)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="boreDiameter2" valueReference="19" description="Bore diameter of the gear body (fillet foundation)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="youngsModulus" valueReference="19" description="Young&apos;s modulus of the gear material" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="youngsModulus" valueReference="20" description="Young&apos;s modulus of the gear material" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="GPa" start="2.07e11"/>
     </ScalarVariable>
-    <ScalarVariable name="poissonRatio" valueReference="20" description="Poisson&apos;s ratio of the gear material" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="poissonRatio" valueReference="21" description="Poisson&apos;s ratio of the gear material" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="J1" valueReference="21" description="Polar moment of inertia of the pinion; 0 (the start value) = derived from the geometry: the steel disk (7850 kg/m3) from the bore to the standard pitch circle m z over the face width; the value in use is the calculated parameter inertia1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J1" valueReference="22" description="Polar moment of inertia of the pinion; 0 (the start value) = derived from the geometry: the steel disk (7850 kg/m3) from the bore to the standard pitch circle m z over the face width; the value in use is the calculated parameter inertia1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="J2" valueReference="22" description="Polar moment of inertia of the gear; 0 (the start value) = derived from the geometry: the steel disk (7850 kg/m3) from the bore to the standard pitch circle m z over the face width; the value in use is the calculated parameter inertia2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J2" valueReference="23" description="Polar moment of inertia of the gear; 0 (the start value) = derived from the geometry: the steel disk (7850 kg/m3) from the bore to the standard pitch circle m z over the face width; the value in use is the calculated parameter inertia2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="oilTemperature" valueReference="23" description="Oil temperature; selects and interpolates the ATF data" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="K" displayUnit="degC" start="323.15"/>
     </ScalarVariable>
     <ScalarVariable name="eta0" valueReference="24" description="Ambient viscosity (default: ATF table at oilTemperature; start shows 50 degC); setting it overrides the table" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa.s" start="0.0178"/>
@@ -299,149 +300,165 @@
     <ScalarVariable name="roelandsReferenceViscosity" valueReference="71" description="Ambient viscosity of the Roelands fluid at roelandsReferenceTemperature (viscosityModel = 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa.s" start="0.0178"/>
     </ScalarVariable>
-    <ScalarVariable name="contactRatio" valueReference="72" description="Transverse contact ratio" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="speedMin" valueReference="72" description="Lowest pinion speed of the EHL operating map (widened to include nominalSpeed; below it the map&apos;s edge is used)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" start="52.35987755982988"/>
+    </ScalarVariable>
+    <ScalarVariable name="speedMax" valueReference="73" description="Highest pinion speed of the EHL operating map (widened to include nominalSpeed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" start="418.87902047863906"/>
+    </ScalarVariable>
+    <ScalarVariable name="torqueMin" valueReference="74" description="Lowest pinion torque abs(T1) of the EHL operating map (widened to include the start value of T1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="50.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="torqueMax" valueReference="75" description="Highest pinion torque abs(T1) of the EHL operating map (widened to include the start value of T1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="450.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="oilTemperatureMin" valueReference="76" description="Lowest oil temperature of the EHL operating map (widened to include the start value of oilTemperature)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" displayUnit="degC" start="298.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="oilTemperatureMax" valueReference="77" description="Highest oil temperature of the EHL operating map (widened to include the start value of oilTemperature)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" displayUnit="degC" start="348.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="dampingLoad" valueReference="78" description="Pair loads of the EHL damping look-up: 0 the quasi-static pair loads at the current torque T1 (LK2011), 1 each pair&apos;s share of the instantaneous dynamic mesh force" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zetaAdditional" valueReference="79" description="Damping ratio on the line of action added to the mesh damping for bearings and structure (c = 2 zeta sqrt(k_m m_e) at the start values); 0 = the model&apos;s damping alone" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="contactRatio" valueReference="80" description="Transverse contact ratio" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="basePitch" valueReference="73" description="Base pitch" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="basePitch" valueReference="81" description="Base pitch" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="backlash" valueReference="74" description="Backlash 2b along the line of action" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="backlash" valueReference="82" description="Backlash 2b along the line of action" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <ScalarVariable name="pitchHertzPressure" valueReference="75" description="Hertzian pressure at the pitch point at the nominal torque, single-pair zone" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pitchHertzPressure" valueReference="83" description="Hertzian pressure at the pitch point at the nominal torque, single-pair zone" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
-    <ScalarVariable name="meanMeshStiffness" valueReference="76" description="Mean mesh stiffness k_m over one mesh cycle" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="meanMeshStiffness" valueReference="84" description="Mean mesh stiffness k_m over one mesh cycle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m" displayUnit="N/um"/>
     </ScalarVariable>
-    <ScalarVariable name="equivalentMass" valueReference="77" description="Equivalent mass m_e of the pair along the line of action" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="equivalentMass" valueReference="85" description="Equivalent mass m_e of the pair along the line of action" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="naturalFrequency" valueReference="78" description="Natural frequency sqrt(k_m/m_e)/(2 pi)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="naturalFrequency" valueReference="86" description="Natural frequency sqrt(k_m/m_e)/(2 pi)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="zetaMean" valueReference="79" description="Mean damping ratio over one mesh cycle at the nominal operating point" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="zetaMean" valueReference="87" description="Mean damping ratio over one mesh cycle at the nominal operating point" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="zetaMax" valueReference="80" description="Largest damping ratio over one mesh cycle at the nominal operating point" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="zetaMax" valueReference="88" description="Largest damping ratio over one mesh cycle at the nominal operating point" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="zetaMin" valueReference="81" description="Smallest damping ratio over one mesh cycle at the nominal operating point" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="zetaMin" valueReference="89" description="Smallest damping ratio over one mesh cycle at the nominal operating point" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inertia1" valueReference="82" description="Polar inertia of the pinion in use: J1 if set (&gt; 0), else calculated from the geometry (steel disk from the bore to the standard pitch circle m z1, face width)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="inertia1" valueReference="90" description="Polar inertia of the pinion in use: J1 if set (&gt; 0), else calculated from the geometry (steel disk from the bore to the standard pitch circle m z1, face width)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="inertia2" valueReference="83" description="Polar inertia of the gear in use: J2 if set (&gt; 0), else calculated from the geometry (steel disk from the bore to the standard pitch circle m z2, face width)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="inertia2" valueReference="91" description="Polar inertia of the gear in use: J2 if set (&gt; 0), else calculated from the geometry (steel disk from the bore to the standard pitch circle m z2, face width)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="driveStiffness" valueReference="84" description="Spring k_d of the speed-held drive, J_eff (2 pi driveFrequency)^2" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="driveStiffness" valueReference="92" description="Spring k_d of the speed-held drive, J_eff (2 pi driveFrequency)^2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N.m/rad"/>
     </ScalarVariable>
-    <ScalarVariable name="driveDamping" valueReference="85" description="Damper c_d of the speed-held drive, 2 driveDampingRatio J_eff 2 pi driveFrequency" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="driveDamping" valueReference="93" description="Damper c_d of the speed-held drive, 2 driveDampingRatio J_eff 2 pi driveFrequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N.m.s/rad"/>
     </ScalarVariable>
-    <ScalarVariable name="omega1" valueReference="86" description="Absolute speed of the pinion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="omega1" valueReference="94" description="Absolute speed of the pinion" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="omega2" valueReference="87" description="Absolute speed of the gear" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="omega2" valueReference="95" description="Absolute speed of the gear" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="theta1" valueReference="88" description="Alternating rotation of the pinion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta1" valueReference="96" description="Alternating rotation of the pinion" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="theta2" valueReference="89" description="Alternating rotation of the gear" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta2" valueReference="97" description="Alternating rotation of the gear" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="dte" valueReference="90" description="Dynamic transmission error r1 theta1 - r2 theta2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dte" valueReference="98" description="Dynamic transmission error r1 theta1 - r2 theta2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <ScalarVariable name="meshDeflection" valueReference="91" description="Mesh deflection delta of LK2011 eq. (2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="meshDeflection" valueReference="99" description="Mesh deflection delta of LK2011 eq. (2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <ScalarVariable name="meshForce" valueReference="92" description="Dynamic mesh force along the line of action (spring + damper)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="meshForce" valueReference="100" description="Dynamic mesh force along the line of action (spring + damper)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="meshStiffness" valueReference="93" description="Mesh stiffness k(t)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="meshStiffness" valueReference="101" description="Mesh stiffness k(t)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" displayUnit="N/um"/>
     </ScalarVariable>
-    <ScalarVariable name="ste" valueReference="94" description="Static transmission error e(t)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ste" valueReference="102" description="Static transmission error e(t)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <ScalarVariable name="meshDamping" valueReference="95" description="Mesh damping, the sum of D_n(t) over the pairs in contact" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="meshDamping" valueReference="103" description="Mesh damping, the sum of D_n(t) over the pairs in contact" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s/m"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta" valueReference="96" description="Damping ratio of LK2011 eq. (14)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="zeta" valueReference="104" description="Damping ratio of LK2011 eq. (14)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="rollAngle" valueReference="97" description="Pinion roll angle of the current mesh position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rollAngle" valueReference="105" description="Pinion roll angle of the current mesh position" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="toothPairs" valueReference="98" description="Number of tooth pairs in contact" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="toothPairs" valueReference="106" description="Number of tooth pairs in contact" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="contactState" valueReference="99" description="Contact state: 1 drive side, 0 separated, -1 back side" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="contactState" valueReference="107" description="Contact state: 1 drive side, 0 separated, -1 back side" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="frictionForce" valueReference="100" description="Sum of the friction forces of the pairs in contact" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="frictionForce" valueReference="108" description="Sum of the friction forces of the pairs in contact" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="meshPowerLoss" valueReference="101" description="Power dissipated in the mesh" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="meshPowerLoss" valueReference="109" description="Power dissipated in the mesh" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="centralFilm" valueReference="102" description="Central film thickness of the most loaded pair" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="centralFilm" valueReference="110" description="Central film thickness of the most loaded pair" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <ScalarVariable name="maxEffectiveViscosity" valueReference="103" description="Largest effective viscosity over the pairs in contact" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="maxEffectiveViscosity" valueReference="111" description="Largest effective viscosity over the pairs in contact" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <ScalarVariable name="phi1" valueReference="104" description="Absolute rotation angle of the pinion since the start (0 at the start)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi1" valueReference="112" description="Absolute rotation angle of the pinion since the start (0 at the start)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="phi2" valueReference="105" description="Absolute rotation angle of the gear since the start (0 at the start)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi2" valueReference="113" description="Absolute rotation angle of the gear since the start (0 at the start)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="angularAcceleration1" valueReference="106" description="Angular acceleration of the pinion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="angularAcceleration1" valueReference="114" description="Angular acceleration of the pinion" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="angularAcceleration2" valueReference="107" description="Angular acceleration of the gear" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="angularAcceleration2" valueReference="115" description="Angular acceleration of the gear" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="driveTorque" valueReference="108" description="Torque applied to the pinion: T1 (driveMode 0), or T1 plus the speed-held drive&apos;s spring-damper torque (driveMode 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="driveTorque" valueReference="116" description="Torque applied to the pinion: T1 (driveMode 0), or T1 plus the speed-held drive&apos;s spring-damper torque (driveMode 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="loadTorque" valueReference="109" description="Load torque on the gear: T2 (loadMode 0), or the shaft torque (loadMode 1), the next stage&apos;s T1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="loadTorque" valueReference="117" description="Load torque on the gear: T2 (loadMode 0), or the shaft torque (loadMode 1), the next stage&apos;s T1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="peakMeshForce" valueReference="110" description="Largest |meshForce| since the start, over every internal step (compare with the tooth-strength limit of the overload log)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="peakMeshForce" valueReference="118" description="Largest |meshForce| since the start, over every internal step (compare with the tooth-strength limit of the overload log)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="overload" valueReference="111" description="1 while the last step was overloaded (mesh force or input torque beyond the tooth strength: pitch Hertz pressure 2.5 GPa), else 0; information, not an error" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="overload" valueReference="119" description="1 while the last step was overloaded (mesh force or input torque beyond the tooth strength: pitch Hertz pressure 2.5 GPa), else 0; information, not an error" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="overloadCount" valueReference="112" description="Number of overload episodes (runs of overloaded steps) since the start" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="overloadCount" valueReference="120" description="Number of overload episodes (runs of overloaded steps) since the start" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="driveWork" valueReference="113" description="Work of driveTorque on the pinion since the start (its change over a window / the window = the exact mean input power)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="driveWork" valueReference="121" description="Work of driveTorque on the pinion since the start (its change over a window / the window = the exact mean input power)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="loadWork" valueReference="114" description="Work of loadTorque on the gear since the start (the exact mean output power over a window, as driveWork)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="loadWork" valueReference="122" description="Work of loadTorque on the gear since the start (the exact mean output power over a window, as driveWork)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="meshLossEnergy" valueReference="115" description="Energy dissipated in the mesh since the start, the integral of meshPowerLoss" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="meshLossEnergy" valueReference="123" description="Energy dissipated in the mesh since the start, the integral of meshPowerLoss" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
       <Unknown index="95" dependencies=""/>
       <Unknown index="96" dependencies=""/>
       <Unknown index="97" dependencies=""/>
@@ -464,30 +481,30 @@
       <Unknown index="114" dependencies=""/>
       <Unknown index="115" dependencies=""/>
       <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="73" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="74" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="75" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="76" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="77" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="78" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="79" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="80" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="81" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="82" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="83" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="84" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="85" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="86" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="87" dependencies="1 2" dependenciesKind="dependent dependent"/>
-      <Unknown index="88" dependencies="1 2" dependenciesKind="dependent dependent"/>
-      <Unknown index="89" dependencies="1 2" dependenciesKind="dependent dependent"/>
-      <Unknown index="90" dependencies="1 2" dependenciesKind="dependent dependent"/>
-      <Unknown index="91" dependencies="1 2" dependenciesKind="dependent dependent"/>
-      <Unknown index="92" dependencies="1 2" dependenciesKind="dependent dependent"/>
-      <Unknown index="93" dependencies="1 2" dependenciesKind="dependent dependent"/>
-      <Unknown index="94" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="87" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="88" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="89" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="90" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="91" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="92" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="93" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="94" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="95" dependencies="1 2" dependenciesKind="dependent dependent"/>
       <Unknown index="96" dependencies="1 2" dependenciesKind="dependent dependent"/>
       <Unknown index="97" dependencies="1 2" dependenciesKind="dependent dependent"/>
@@ -510,6 +527,14 @@
       <Unknown index="114" dependencies="1 2" dependenciesKind="dependent dependent"/>
       <Unknown index="115" dependencies="1 2" dependenciesKind="dependent dependent"/>
       <Unknown index="116" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="117" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="118" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="119" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="120" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="121" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="122" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="123" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="124" dependencies="1 2" dependenciesKind="dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

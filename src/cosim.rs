@@ -71,7 +71,8 @@
 //! only for steps that are not a whole number of nanoseconds.
 
 use crate::dynamics::integrator::{Settings, Statistics, advance};
-use crate::dynamics::{DynState, Dynamics};
+use crate::dynamics::{DynState, Dynamics, OMEGA1};
+use crate::mesh::operating_map::{MapTracker, OperatingPoint};
 use crate::mesh::pipeline;
 use crate::model::envelope::{self, Kind};
 use crate::model::error::ModelError;
@@ -96,6 +97,9 @@ pub struct StepReport {
     /// The first overload of the run (module docs), described once; later
     /// episodes are only counted (`Overloads`).
     pub first_overload: Option<String>,
+    /// The operating point left the EHL map's range in this step (module
+    /// docs, "Operating map"): the first excursion that started in it.
+    pub map_excursion: Option<String>,
 }
 
 /// The overload record of a run (module docs): information about the
@@ -131,6 +135,13 @@ impl Default for Overloads {
 
 /// The physics time grid (module docs, "Time grid") \[s\].
 pub const TIME_QUANTUM: f64 = 1.0e-9;
+
+/// How often the EHL table follows the operating point within a step, in
+/// `TIME_QUANTUM` ticks from the start (module docs, "Operating map"):
+/// every 0.1 ms of physics time, and at every communication point. A
+/// 500 -> 4000 rpm run-up in 1 s moves the speed by 0.2% in 0.1 ms at its
+/// fastest (d ln w1/dt = 3500/(500 x 1 s) = 7/s), below the tracker's 0.5%.
+pub const MAP_UPDATE_TICKS: i64 = 100_000;
 
 /// Largest tick count the grid allows (2^62 ticks = 146 years at 1 ns;
 /// far from the i64 limit so that differences never overflow).
@@ -185,6 +196,8 @@ pub struct Slave {
     /// Physics time in `TIME_QUANTUM` ticks since the state's origin time.
     ticks: i64,
     overloads: Overloads,
+    /// The operating point of the EHL table (`None` without a map).
+    tracker: Option<MapTracker>,
 }
 
 fn calculated_parameters(dynamics: &Dynamics) -> CalculatedParameters {
@@ -236,10 +249,19 @@ fn check_inputs(inputs: &Inputs) -> Result<(), ModelError> {
         ("input referenceSpeed", inputs.reference_speed),
         ("input flangeAngle", inputs.flange_angle),
         ("input flangeSpeed", inputs.flange_speed),
+        ("input oilTemperature", inputs.oil_temperature),
     ] {
         if !value.is_finite() {
             return Err(ModelError::NonFinite { name, value });
         }
+    }
+    if !(inputs.oil_temperature > 0.0) {
+        return Err(crate::model::error::ParamError {
+            field: "oilTemperature",
+            value: inputs.oil_temperature,
+            allowed: "> 0 K".into(),
+        }
+        .into());
     }
     Ok(())
 }
@@ -258,10 +280,52 @@ impl Slave {
                 value: start_time,
             });
         }
-        let mesh = pipeline::initialize(&params)?.mesh;
-        let dynamics = Arc::new(Dynamics::new(&params, mesh)?);
+        let (mesh, map) = pipeline::initialize_mapped(&params)?;
+        let mut dynamics = Dynamics::new(&params, mesh)?;
+        let tracker = map.map(|map| {
+            let map = Arc::new(map);
+            // The table of `initialize_mapped` is the map's at the start point.
+            let (tracker, _) = MapTracker::new(&map, &pipeline::start_point(&params));
+            dynamics.attach_map(map, &tracker.operating_point());
+            tracker
+        });
+        let dynamics = Arc::new(dynamics);
         let state = dynamics.initial_state(&inputs, start_time);
-        Ok(Self::assemble(params, inputs, start_time, dynamics, state))
+        let mut slave = Self::assemble(params, inputs, start_time, dynamics, state);
+        slave.tracker = tracker;
+        Ok(slave)
+    }
+
+    /// The operating point the EHL table follows (module docs, "Operating
+    /// map"): the pinion speed w1 of the state, the input T1 and the input
+    /// oilTemperature.
+    pub fn operating_point(&self) -> OperatingPoint {
+        OperatingPoint {
+            speed: self.state.y[OMEGA1],
+            torque: self.inputs.t1,
+            oil_temperature: self.inputs.oil_temperature,
+        }
+    }
+
+    /// The operating point the current EHL table was interpolated at (the
+    /// clamped one; `None` without a map).
+    pub fn table_point(&self) -> Option<OperatingPoint> {
+        self.tracker.map(|t| t.operating_point())
+    }
+
+    /// Moves the EHL table to the current operating point (module docs):
+    /// re-interpolates in place when it moved by more than the tracker's
+    /// tolerance (copying the tables first only if an FMU state shares
+    /// them), and returns the message of an excursion that starts.
+    fn follow_operating_point(&mut self) -> Option<String> {
+        let op = self.operating_point();
+        let tracker = self.tracker.as_mut()?;
+        let map = Arc::clone(self.dynamics.map()?);
+        let update = tracker.update(&map, &op);
+        if let Some(lookup) = update.refresh {
+            Arc::make_mut(&mut self.dynamics).refill(&lookup, &tracker.operating_point());
+        }
+        update.excursion
     }
 
     fn assemble(
@@ -282,6 +346,7 @@ impl Slave {
             state,
             ticks: 0,
             overloads: Overloads::default(),
+            tracker: None,
         }
     }
 
@@ -356,32 +421,51 @@ impl Slave {
         let (r1, r2) = self.dynamics.base_radii();
         let input_force = (self.inputs.t1 / r1).abs().max((self.inputs.t2 / r2).abs());
         let mut stats = Statistics::default();
+        let mut excursion = None;
         self.dynamics.rebase_shaft(&mut self.state, &self.inputs);
-        if duration > 0.0 {
+        // Whole chunks of ticks; with a map they end at the multiples of
+        // MAP_UPDATE_TICKS too, and the table follows the operating point
+        // at the start of each (module docs, "Operating map").
+        let start_ticks = self.ticks;
+        let mut tick = self.ticks;
+        while tick < target {
+            let end = if self.tracker.is_some() {
+                ((tick / MAP_UPDATE_TICKS + 1) * MAP_UPDATE_TICKS).min(target)
+            } else {
+                target
+            };
+            if let Some(m) = self.follow_operating_point() {
+                excursion.get_or_insert(m);
+            }
             let result = advance(
                 &self.dynamics,
                 &mut self.state,
                 &self.inputs,
-                duration,
+                (end - tick) as f64 * TIME_QUANTUM,
                 &self.settings,
                 &mut stats,
             );
             if let Err(failure) = result {
-                self.time = current_time + failure.elapsed;
-                self.ticks += (failure.elapsed / TIME_QUANTUM).round() as i64;
+                let before = (tick - start_ticks) as f64 * TIME_QUANTUM;
+                self.time = current_time + before + failure.elapsed;
+                self.ticks = tick + (failure.elapsed / TIME_QUANTUM).round() as i64;
                 return Err(StepError {
                     last_successful_time: self.time,
                     message: failure.message,
                 });
             }
+            tick = end;
         }
+        let _ = duration;
         self.time = current_time + h;
         self.ticks = target;
         let end = self
             .dynamics
             .outputs(self.physics_time(), &self.state, &self.inputs);
         let peak = stats.max_abs_mesh_force.max(end.mesh_force.abs());
-        Ok(self.record_overload(input_force, peak, h))
+        let mut report = self.record_overload(input_force, peak, h);
+        report.map_excursion = excursion;
+        Ok(report)
     }
 
     /// Updates the overload record after a step of length `h` whose input
@@ -470,25 +554,56 @@ impl Slave {
             ticks: self.ticks,
             state: self.state,
             overloads: self.overloads,
+            tracker: self.tracker,
+            calculated: self.calculated,
         }
     }
 
     /// Rebuilds a slave from its parameters, inputs and record: the derived
     /// tables are rebuilt from the stored mesh model (`Dynamics::new`,
-    /// deterministic, so identical to the original's); everything is
-    /// validated, nothing panics.
+    /// deterministic, so identical to the original's); the operating map is
+    /// shared with `reuse` when that slave has the same parameters (its map
+    /// is then the same), else rebuilt (`pipeline::build_map`, bit-identical
+    /// for any thread count); everything is validated, nothing panics.
     pub fn restore(
         params: ModelParameters,
         inputs: Inputs,
         record: SlaveRecord<'_>,
+        reuse: Option<&Slave>,
     ) -> Result<Slave, ModelError> {
         let bad = |what: &str| ModelError::state(what);
         params
             .check_finite()
             .map_err(|e| ModelError::state_because("parameters", e))?;
         check_inputs(&inputs).map_err(|e| ModelError::state_because("the inputs", e))?;
-        let dynamics = Dynamics::new(&params, record.mesh.into_owned())
+        let mut dynamics = Dynamics::new(&params, record.mesh.into_owned())
             .map_err(|e| ModelError::state_because("the mesh model", e))?;
+        let mapped = params.damping_model != crate::model::params::DampingModel::ConstantZeta;
+        match (&record.tracker, mapped) {
+            (Some(tracker), true) => {
+                let at = tracker.operating_point();
+                if !(at.speed.is_finite() && at.torque.is_finite() && at.oil_temperature.is_finite())
+                {
+                    return Err(bad("non-finite operating point of the map"));
+                }
+                let shared = reuse
+                    .filter(|s| s.params == params)
+                    .and_then(|s| s.dynamics.map().cloned());
+                let map = match shared {
+                    Some(map) => map,
+                    None => Arc::new(
+                        pipeline::build_map(&params)
+                            .map_err(|e| ModelError::state_because("the operating map", e))?,
+                    ),
+                };
+                if map.template().knots().count() != dynamics.mesh().table.knots().count() {
+                    return Err(bad("the mesh table does not match the operating map"));
+                }
+                dynamics.attach_map(map, &at);
+            }
+            (None, false) => {}
+            _ => return Err(bad("the operating-map record does not match the damping model")),
+        }
         let state = record.state;
         if state.segment >= dynamics.segment_count() {
             return Err(bad(&format!("segment {} out of range", state.segment)));
@@ -511,6 +626,8 @@ impl Slave {
         let mut slave = Self::assemble(params, inputs, record.time, Arc::new(dynamics), state);
         slave.ticks = record.ticks;
         slave.overloads = record.overloads;
+        slave.tracker = record.tracker;
+        slave.calculated = record.calculated;
         Ok(slave)
     }
 
@@ -531,7 +648,7 @@ impl Slave {
     /// foreign buffers with an error (never panics).
     pub fn from_bytes(bytes: &[u8]) -> Result<Slave, ModelError> {
         let body: SlaveBytes = envelope::open(Kind::Slave, 0, bytes)?;
-        Slave::restore(body.params.into_owned(), body.inputs, body.record)
+        Slave::restore(body.params.into_owned(), body.inputs, body.record, None)
     }
 }
 
@@ -549,6 +666,12 @@ pub struct SlaveRecord<'a> {
     pub state: DynState,
     /// The overload record of the run.
     pub overloads: Overloads,
+    /// The operating point of the EHL table (the map itself is rebuilt or
+    /// shared on restore, `Slave::restore`).
+    pub tracker: Option<MapTracker>,
+    /// The calculated parameters of the initialization (zetaMean.. at the
+    /// start values, whatever table the state holds now).
+    pub calculated: CalculatedParameters,
 }
 
 /// The body of `Slave::to_bytes`.

@@ -318,21 +318,24 @@ fn tracker_refreshes_reports_excursions_once_and_holds_at_standstill() {
         torque: 250.0,
         oil_temperature: 320.0,
     };
-    let mut tr = MapTracker::new(&map, &inside);
+    let (mut tr, lookup) = MapTracker::new(&map, &inside);
+    let mut table = map.template().clone();
+    map.fill_at(&lookup, &mut table);
     // A change below the tolerance keeps the table; above it refreshes.
     let tiny = OperatingPoint {
         speed: inside.speed * (1.0 + 0.5 * TRACK_LOG_TOLERANCE),
         ..inside
     };
     let u = tr.update(&map, &tiny);
-    assert!(!u.refreshed && u.excursion.is_none());
+    assert!(u.refresh.is_none() && u.excursion.is_none());
     let moved = OperatingPoint {
         speed: inside.speed * 1.1,
         ..inside
     };
     let u = tr.update(&map, &moved);
-    assert!(u.refreshed && u.excursion.is_none());
-    assert_eq!(tr.table(), &map.table_at(&moved).0);
+    assert!(u.excursion.is_none());
+    map.fill_at(&u.refresh.expect("moved by 10%: a refresh"), &mut table);
+    assert_eq!(table, map.table_at(&moved).0);
     // Standstill: an excursion in speed, reported once, with the value.
     let still = OperatingPoint {
         speed: 0.0,
@@ -344,24 +347,27 @@ fn tracker_refreshes_reports_excursions_once_and_holds_at_standstill() {
         msg.contains("pinion speed") && msg.contains("speedMin"),
         "{msg}"
     );
+    map.fill_at(&u.refresh.expect("to the edge: a refresh"), &mut table);
     let edge = OperatingPoint {
         speed: map.range.speed.0,
         ..inside
     };
-    assert_eq!(tr.table(), &map.table_at(&edge).0);
-    for (_, p) in tr.table().knots() {
+    assert_eq!(table, map.table_at(&edge).0);
+    assert_eq!(tr.operating_point(), edge);
+    for (_, p) in table.knots() {
         assert!(
             p.pairs
                 .iter()
                 .all(|q| q.reals().iter().all(|v| v.is_finite()))
         );
     }
-    // Still outside (reverse rotation): no second report.
+    // Still outside (reverse rotation): no second report, the edge held.
     let reverse = OperatingPoint {
         speed: -10.0,
         ..inside
     };
-    assert!(tr.update(&map, &reverse).excursion.is_none());
+    let u = tr.update(&map, &reverse);
+    assert!(u.excursion.is_none() && u.refresh.is_none());
     // Back inside, then out again in temperature: a new excursion.
     assert!(tr.update(&map, &inside).excursion.is_none());
     let hot = OperatingPoint {
@@ -370,6 +376,9 @@ fn tracker_refreshes_reports_excursions_once_and_holds_at_standstill() {
     };
     let msg = tr.update(&map, &hot).excursion.expect("new excursion");
     assert!(msg.contains("oil temperature 340.000 K"), "{msg}");
+    // A tracker created outside the range reports at its first update.
+    let (mut out, _) = MapTracker::new(&map, &still);
+    assert!(out.update(&map, &still).excursion.is_some());
 }
 
 /// `eval_point` (one phase, no table) is the same arithmetic as

@@ -891,6 +891,7 @@ fn point_model(
             // loadMode 0 (torque): the flange inputs are unused.
             flange_angle: 0.0,
             flange_speed: rpm * RPM * r1 / r2,
+            oil_temperature: p.oil_temperature,
         },
         settings: Settings::new(p.max_step_mesh_fraction),
         static_force: c.torque_nm / r1,

@@ -117,16 +117,18 @@ pub mod flange;
 pub mod integrator;
 
 use crate::mesh::damping::ModalData;
+use crate::mesh::operating_map::{Lookup, OperatingMap, OperatingPoint};
 use crate::model::error::{ModelError, ParamError, TableError};
 use crate::model::io::{Inputs, Outputs};
 use crate::model::mesh_model::MeshModel;
 use crate::model::mesh_table::MeshPoint;
-use crate::model::params::{DampingModel, LoadMode, ModelParameters};
+use crate::model::params::{DampingLoad, DampingModel, LoadMode, ModelParameters};
 use crate::numerics::periodic::{KnotError, PeriodicTable};
 use drive::Drive;
 use flange::Flange;
 use nalgebra::{Matrix2, Vector2};
 use std::f64::consts::PI;
+use std::sync::Arc;
 
 /// Number of reals in the state vector (see the module docs).
 pub const STATE_LEN: usize = 9;
@@ -321,6 +323,36 @@ impl Coefficients {
 /// the `MeshTable` they come from.
 type CoefficientTable = PeriodicTable<[f64; N_COEF]>;
 
+/// The right-hand-side coefficients of one mesh-table point for `model`
+/// (sums over the pairs in contact).
+fn point_coefficients(
+    p: &MeshPoint,
+    model: DampingModel,
+    tan2_phi: f64,
+    pitch_radii: (f64, f64),
+) -> Coefficients {
+    let mut c = Coefficients {
+        stiffness: p.stiffness,
+        ste: p.ste,
+        ..Default::default()
+    };
+    for q in p.pairs.iter().filter(|q| q.in_contact) {
+        c.damping_sum += q.damping;
+        c.sliding_traction_sum += q.sliding_traction;
+        c.c11 += q.damping * q.radius1 * q.radius1;
+        c.c12 += q.damping * q.radius1 * q.radius2;
+        c.c22 += q.damping * q.radius2 * q.radius2;
+        let (ra, rb) = match model {
+            DampingModel::EhlPitch => pitch_radii,
+            _ => (q.radius1, q.radius2),
+        };
+        c.traction_torque1 += ra * (q.sliding_traction - q.rolling_traction);
+        c.traction_torque2 -= rb * (q.sliding_traction + q.rolling_traction);
+    }
+    c.pitch_damping = tan2_phi * c.damping_sum;
+    c
+}
+
 /// The coefficient table of `mesh` for `model` (one knot per table knot).
 fn coefficient_table(
     mesh: &MeshModel,
@@ -332,26 +364,10 @@ fn coefficient_table(
         .table
         .knots()
         .map(|(phase, p)| {
-            let mut c = Coefficients {
-                stiffness: p.stiffness,
-                ste: p.ste,
-                ..Default::default()
-            };
-            for q in p.pairs.iter().filter(|q| q.in_contact) {
-                c.damping_sum += q.damping;
-                c.sliding_traction_sum += q.sliding_traction;
-                c.c11 += q.damping * q.radius1 * q.radius1;
-                c.c12 += q.damping * q.radius1 * q.radius2;
-                c.c22 += q.damping * q.radius2 * q.radius2;
-                let (ra, rb) = match model {
-                    DampingModel::EhlPitch => pitch_radii,
-                    _ => (q.radius1, q.radius2),
-                };
-                c.traction_torque1 += ra * (q.sliding_traction - q.rolling_traction);
-                c.traction_torque2 -= rb * (q.sliding_traction + q.rolling_traction);
-            }
-            c.pitch_damping = tan2_phi * c.damping_sum;
-            (phase, c.to_array())
+            (
+                phase,
+                point_coefficients(p, model, tan2_phi, pitch_radii).to_array(),
+            )
         })
         .collect();
     PeriodicTable::new(mesh.table.period(), knots)
@@ -399,6 +415,26 @@ pub struct Dynamics {
     inv_j1: f64,
     inv_j2: f64,
     inv_r2: f64,
+    /// The mesh-mode shape (th1', th2') per unit LOA velocity v, measured
+    /// from the pair's rigid-body rotation W (module docs, "Full EHL
+    /// damping") \[rad/m\].
+    mode_shape: (f64, f64),
+    /// Pitch-point radii r1 tan(phi), r2 tan(phi) \[m\].
+    pitch_radii: (f64, f64),
+    /// c_add = 2 zetaAdditional sqrt(k_m m_e) \[N s/m\] (module docs).
+    additional_damping: f64,
+    zeta_additional: f64,
+    /// The operating map the table follows (module docs, "Operating map");
+    /// `None`: the single-point table of initialization.
+    map: Option<Arc<OperatingMap>>,
+    /// speedMin of the map: the tractions scale with w1/speedMin below it
+    /// \[rad/s\] (0 without a map).
+    traction_speed: f64,
+    damping_load: DampingLoad,
+    /// Speed and oil temperature of the current table (for the dynamic-load
+    /// look-up) \[rad/s\], \[K\].
+    table_speed: f64,
+    table_temperature: f64,
 }
 
 fn range_error(field: &'static str, value: f64, allowed: &str) -> ModelError {
@@ -479,6 +515,9 @@ impl Dynamics {
         }
         boundaries.push(mesh.table.period());
         let (r1, r2) = (mesh.base_radius1, mesh.base_radius2);
+        let ratio = r1 / r2;
+        let j_eff = j1 + j2 * ratio * ratio;
+        let mode_shape = (j2 * ratio / (r2 * j_eff), -j1 / (r2 * j_eff));
         let critical_scale = (mesh.mean_stiffness * mesh.equivalent_mass).sqrt();
         let tan2_phi = phi.tan().powi(2);
         let pitch_radii = (r1 * phi.tan(), r2 * phi.tan());
@@ -517,6 +556,15 @@ impl Dynamics {
             inv_j1: 1.0 / j1,
             inv_j2: 1.0 / j2,
             inv_r2: 1.0 / r2,
+            mode_shape,
+            pitch_radii,
+            additional_damping: 2.0 * params.zeta_additional * critical_scale,
+            zeta_additional: params.zeta_additional,
+            map: None,
+            traction_speed: 0.0,
+            damping_load: params.damping_load,
+            table_speed: params.nominal_speed,
+            table_temperature: params.oil_temperature,
             model: params.damping_model,
             modal: ModalData::from_model(&mesh, params),
             r1,
@@ -537,6 +585,56 @@ impl Dynamics {
 
     pub fn mesh(&self) -> &MeshModel {
         &self.mesh
+    }
+
+    /// Attaches the operating map (module docs, "Operating map") to
+    /// dynamics whose table is the map's table at `at` (built by
+    /// `pipeline::initialize_mapped`, or restored from an FMU state), and
+    /// derives the table's modal data. Nothing is re-interpolated, so a
+    /// restored table continues bit-identically.
+    pub fn attach_map(&mut self, map: Arc<OperatingMap>, at: &OperatingPoint) {
+        self.traction_speed = map.range.speed.0;
+        self.map = Some(map);
+        self.table_speed = at.speed;
+        self.table_temperature = at.oil_temperature;
+        self.derive_from_table();
+    }
+
+    /// The operating map, if the table follows one.
+    pub fn map(&self) -> Option<&Arc<OperatingMap>> {
+        self.map.as_ref()
+    }
+
+    /// Re-interpolates the table at `lookup` (the clamped point `at`) in
+    /// place, with its coefficients and modal data. No allocation.
+    pub fn refill(&mut self, lookup: &Lookup, at: &OperatingPoint) {
+        let Some(map) = self.map.clone() else {
+            return;
+        };
+        map.fill_at(lookup, &mut self.mesh.table);
+        self.table_speed = at.speed;
+        self.table_temperature = at.oil_temperature;
+        self.derive_from_table();
+    }
+
+    /// The coefficient table, the modal k_m and the shortest natural period
+    /// from the current mesh table (the same function of the table at
+    /// initialization, after a refill and after a restore).
+    fn derive_from_table(&mut self) {
+        let (model, tan2, radii) = (self.model, self.tan2_phi, self.pitch_radii);
+        let mut max_stiffness: f64 = 0.0;
+        for (c, (_, p)) in self
+            .coefficients
+            .points_mut()
+            .iter_mut()
+            .zip(self.mesh.table.knots())
+        {
+            *c = point_coefficients(p, model, tan2, radii).to_array();
+            max_stiffness = max_stiffness.max(p.stiffness);
+        }
+        self.modal.mean_stiffness = crate::gear::mean_mesh_stiffness(&self.mesh.table);
+        self.shortest_natural_period =
+            2.0 * PI * (self.mesh.equivalent_mass / max_stiffness.max(f64::MIN_POSITIVE)).sqrt();
     }
 
     pub fn damping_model(&self) -> DampingModel {
@@ -710,12 +808,58 @@ impl Dynamics {
     /// applied without re-checking |x| vs b) and the table segment `segment`.
     #[inline(always)]
     pub fn forces(&self, y: &StateVector, contact: Contact, segment: usize) -> MeshForces {
-        self.forces_with(y, contact, self.coefficients(y[PHASE], segment, None).0)
+        self.forces_with(
+            y,
+            contact,
+            segment,
+            self.coefficients(y[PHASE], segment, None).0,
+        )
+    }
+
+    /// The mesh-table point whose film acts at state `y`: the table's at
+    /// the phase, or with `DampingLoad::Dynamic` the map's at the dynamic
+    /// load of `spring_force` (module docs, "Dynamic load").
+    pub fn acting_point(&self, y: &StateVector, segment: usize, spring_force: f64) -> MeshPoint {
+        let phase = self.clamp_phase(y[PHASE], segment);
+        match (&self.map, self.damping_load) {
+            (Some(map), DampingLoad::Dynamic) => {
+                map.eval_point(&self.dynamic_lookup(map, spring_force), phase)
+            }
+            _ => self.mesh.table.eval(phase),
+        }
+    }
+
+    /// The map look-up at the current table's speed and oil temperature and
+    /// the torque T_eq = r1 abs(k delta) of the dynamic load.
+    #[inline]
+    fn dynamic_lookup(&self, map: &OperatingMap, spring_force: f64) -> Lookup {
+        map.lookup(&OperatingPoint {
+            speed: self.table_speed,
+            torque: self.r1 * spring_force.abs(),
+            oil_temperature: self.table_temperature,
+        })
+    }
+
+    /// The traction factor of the map below speedMin: w1 / speedMin in
+    /// [-1, 1] (module docs, "Near standstill"); 1 without a map.
+    #[inline(always)]
+    fn traction_factor(&self, w1: f64) -> f64 {
+        if self.traction_speed > 0.0 {
+            (w1 / self.traction_speed).clamp(-1.0, 1.0)
+        } else {
+            1.0
+        }
     }
 
     /// `forces` with the table coefficients already evaluated.
     #[inline(always)]
-    fn forces_with(&self, y: &StateVector, contact: Contact, c: Coefficients) -> MeshForces {
+    fn forces_with(
+        &self,
+        y: &StateVector,
+        contact: Contact,
+        segment: usize,
+        mut c: Coefficients,
+    ) -> MeshForces {
         let b = self.half_backlash;
         let x = y[DTE] - c.ste;
         let deflection = match contact {
@@ -725,6 +869,21 @@ impl Dynamics {
         };
         let spring_force = c.stiffness * deflection;
         let w1 = y[OMEGA1];
+        if self.damping_load == DampingLoad::Dynamic
+            && contact != Contact::Separated
+            && let Some(map) = &self.map
+        {
+            // The film's fields at the dynamic load; k and e stay the
+            // quasi-static table's (module docs, "Dynamic load").
+            let phase = self.clamp_phase(y[PHASE], segment);
+            let point = map.eval_point(&self.dynamic_lookup(map, spring_force), phase);
+            let d = point_coefficients(&point, self.model, self.tan2_phi, self.pitch_radii);
+            c = Coefficients {
+                stiffness: c.stiffness,
+                ste: c.ste,
+                ..d
+            };
+        }
         let v = y[DTE_RATE];
         let omega2 = (self.r1 * w1 - v) * self.inv_r2;
         let in_contact = contact != Contact::Separated;
@@ -745,8 +904,10 @@ impl Dynamics {
                 acting_damping = c.damping_sum;
             }
             DampingModel::EhlFull if in_contact => {
-                let th1_rate = w1 - self.omega1_nominal;
-                let th2_rate = omega2 - self.omega2_nominal;
+                // th1', th2' of the mesh mode, from the rigid-body rotation
+                // (module docs, "Full EHL damping").
+                let th1_rate = self.mode_shape.0 * v;
+                let th2_rate = self.mode_shape.1 * v;
                 // tau_d = -C_mesh (th1', th2') (eq. 10a,b with 10c).
                 let tau = -(c.c_mesh() * Vector2::new(th1_rate, th2_rate));
                 damping_torque1 = tau.x;
@@ -755,10 +916,17 @@ impl Dynamics {
             }
             _ => {}
         }
+        if self.additional_damping > 0.0 {
+            // zetaAdditional: a dashpot on the LOA, always active (module docs).
+            let f = self.additional_damping * v;
+            damping_torque1 -= self.r1 * f;
+            damping_torque2 += self.r2 * f;
+        }
         if drive && self.model != DampingModel::ConstantZeta {
-            traction_torque1 = c.traction_torque1;
-            traction_torque2 = c.traction_torque2;
-            friction_force = c.sliding_traction_sum;
+            let s = self.traction_factor(w1);
+            traction_torque1 = s * c.traction_torque1;
+            traction_torque2 = s * c.traction_torque2;
+            friction_force = s * c.sliding_traction_sum;
         }
         MeshForces {
             coefficients: c,
@@ -791,7 +959,7 @@ impl Dynamics {
         hint: Option<usize>,
     ) -> Rhs {
         let (c, k) = self.coefficients(y[PHASE], segment, hint);
-        let f = self.forces_with(y, contact, c);
+        let f = self.forces_with(y, contact, segment, c);
         let w1 = y[OMEGA1];
         let w2 = f.omega2;
         let tau1 = f.damping_torque1 + f.traction_torque1;
@@ -926,14 +1094,16 @@ impl Dynamics {
             }
             _ => (f.acting_damping, 0.0),
         };
-        let point = self.mesh_point(y[PHASE], state.segment);
+        let point = self.acting_point(y, state.segment, f.spring_force);
         // zeta of the damping that acts (0 while separated): eq. (14), or
-        // for EhlFull the mesh-mode projection (`damping::ModalData::zeta`).
+        // for EhlFull the mesh-mode projection (`damping::ModalData::zeta`),
+        // plus zetaAdditional (always active).
         let zeta = if self.model == DampingModel::ConstantZeta || f.acting_damping == 0.0 {
             zeta
         } else {
             self.modal.zeta(self.model, &point)
-        };
+        } + self.zeta_additional;
+        let mesh_damping = mesh_damping + self.additional_damping / self.tan2_phi;
         let pairs = point.pairs.iter().filter(|p| p.in_contact);
         let most_loaded = pairs
             .clone()
@@ -986,13 +1156,14 @@ impl Dynamics {
     /// (mean, max, min) of zeta(t) of eq. (14) over one mesh cycle of the
     /// table (all pairs of the table in contact); ConstantZeta: zetaConstant.
     pub fn zeta_statistics(&self) -> (f64, f64, f64) {
+        let za = self.zeta_additional;
         if self.model == DampingModel::ConstantZeta {
-            let z = self.zeta_constant;
+            let z = self.zeta_constant + za;
             return (z, z, z);
         }
         let st =
             crate::mesh::damping::cycle_stats(&self.mesh.table, |p| self.modal.zeta(self.model, p));
-        (st.mean, st.max, st.min)
+        (st.mean + za, st.max + za, st.min + za)
     }
 
     /// Kinetic energy J1 w1^2/2 + J2 w2^2/2 \[J\].

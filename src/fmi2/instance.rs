@@ -310,8 +310,14 @@ impl Instance {
                     })?;
                     params_changed = true;
                 }
-                Some(Access::InputReal { set, .. }) => {
-                    set(&mut inputs, x);
+                Some(Access::InputReal { get, set }) => {
+                    set(&mut inputs, x).map_err(|allowed| {
+                        format!(
+                            "{F}: {} = {x} is out of range: allowed is {allowed}; the input keeps its value {} (value reference {vr})",
+                            name_of(vr),
+                            get(&self.s.inputs)
+                        )
+                    })?;
                     reference_set |= lookup(vr).is_some_and(|v| v.name == "referenceSpeed");
                 }
                 _ => return Err(unknown(F, vr, "Real")),
@@ -411,6 +417,11 @@ impl Instance {
         }
         self.s.params = params;
         self.s.inputs = inputs;
+        if self.s.slave.is_none() {
+            // Before the model exists the start value of oilTemperature is
+            // the parameter set's (the lubricant getters follow it).
+            self.s.params.oil_temperature = inputs.oil_temperature;
+        }
         Ok(fmi2Status::fmi2OK)
     }
 
@@ -452,6 +463,14 @@ impl Instance {
                 if let Some(text) = &report.first_overload {
                     self.logger
                         .log(Category::Overload, &format!("{F} at t = {now} s: {text}"));
+                }
+                // Leaving the EHL map's range is information too: fmi2OK,
+                // one line per excursion (cosim module docs).
+                if let Some(text) = &report.map_excursion {
+                    self.logger.log(
+                        Category::OperatingMap,
+                        &format!("{F} in the step from t = {now} s: {text}"),
+                    );
                 }
                 Ok(fmi2Status::fmi2OK)
             }

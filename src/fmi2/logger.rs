@@ -11,13 +11,17 @@ use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
 use std::ffi::CString;
 
 /// The declared log categories, in XML order, with descriptions.
-pub const CATEGORIES: [(&str, &str); 7] = [
+pub const CATEGORIES: [(&str, &str); 8] = [
     ("logEvents", "Initialization, reset, state save and restore"),
     ("logStatusWarning", "Warnings"),
     ("logStatusDiscard", "A step that could not be completed"),
     (
         "logOverload",
         "Information (status fmi2OK): the first mesh force beyond the tooth strength of a run, and a summary at fmi2Terminate",
+    ),
+    (
+        "logOperatingMap",
+        "Information (status fmi2OK): the operating point left the EHL map's range (once per excursion; the nearest edge is used)",
     ),
     (
         "logStatusError",
@@ -38,13 +42,15 @@ pub enum Category {
     Discard = 2,
     /// An overload: information, status fmi2OK (docs/hosts.md).
     Overload = 3,
-    Error = 4,
-    Fatal = 5,
+    /// An excursion outside the EHL map: information, status fmi2OK.
+    OperatingMap = 4,
+    Error = 5,
+    Fatal = 6,
 }
 
 /// Categories that fmi2SetDebugLogging switches (Events, Warning, Discard,
-/// Overload); Error and Fatal are always on.
-const SWITCHABLE: usize = 4;
+/// Overload, OperatingMap); Error and Fatal are always on.
+const SWITCHABLE: usize = 5;
 
 /// Index of "logAll" in `CATEGORIES`.
 const LOG_ALL: usize = CATEGORIES.len() - 1;
@@ -59,7 +65,7 @@ impl Category {
             Category::Events => fmi2Status::fmi2OK,
             Category::Warning => fmi2Status::fmi2Warning,
             Category::Discard => fmi2Status::fmi2Discard,
-            Category::Overload => fmi2Status::fmi2OK,
+            Category::Overload | Category::OperatingMap => fmi2Status::fmi2OK,
             Category::Error => fmi2Status::fmi2Error,
             Category::Fatal => fmi2Status::fmi2Fatal,
         }
@@ -75,7 +81,7 @@ pub struct Logger {
     /// always on).
     enabled: [bool; SWITCHABLE],
     /// Category name strings handed to the host, NUL-terminated.
-    names: [CString; 6],
+    names: [CString; 7],
 }
 
 /// Turns arbitrary text into a C string: interior NULs become spaces.
@@ -94,16 +100,18 @@ impl Logger {
             callback,
             environment,
             instance_name: c_text(instance_name),
-            // Warnings, discards and overloads (at most two lines a run) are
-            // on by default so that a host that never calls
-            // fmi2SetDebugLogging still hears about them (FMI 2.0.4 sec.
-            // 2.1.5: which categories loggingOn sets is the FMU's choice).
-            enabled: [logging_on, true, true, true],
+            // Warnings, discards, overloads (at most two lines a run) and map
+            // excursions (one line each) are on by default so that a host
+            // that never calls fmi2SetDebugLogging still hears about them
+            // (FMI 2.0.4 sec. 2.1.5: which categories loggingOn sets is the
+            // FMU's choice).
+            enabled: [logging_on, true, true, true, true],
             names: [
                 Category::Events,
                 Category::Warning,
                 Category::Discard,
                 Category::Overload,
+                Category::OperatingMap,
                 Category::Error,
                 Category::Fatal,
             ]

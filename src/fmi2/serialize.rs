@@ -62,7 +62,9 @@ pub fn serialize(s: &Snapshot) -> Result<Vec<u8>, String> {
     envelope::seal(Kind::FmuState, guid_hash(), &body).map_err(|e| report(&e))
 }
 
-pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
+/// Decodes a state; `reuse` is the instance's current model, whose
+/// operating map is shared when the parameters are equal (`Slave::restore`).
+pub fn deserialize(bytes: &[u8], reuse: Option<&Slave>) -> Result<Snapshot, String> {
     let body: FmuStateBody =
         envelope::open(Kind::FmuState, guid_hash(), bytes).map_err(|e| report(&e))?;
     let state = ModelState::from_code(body.state)
@@ -70,7 +72,7 @@ pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
     let params = body.params.into_owned();
     let slave = match body.slave {
         Some(record) => Some(
-            Slave::restore(params.clone(), body.inputs, record)
+            Slave::restore(params.clone(), body.inputs, record, reuse)
                 .map_err(|e| format!("the model state cannot be restored: {}", report(&e)))?,
         ),
         None => None,
@@ -97,7 +99,7 @@ mod tests {
         s.inputs.t1 = 123.25;
         s.stop_time = Some(0.5);
         let b = serialize(&s).unwrap();
-        let r = deserialize(&b).unwrap();
+        let r = deserialize(&b, None).unwrap();
         assert_eq!(r.params, s.params);
         assert_eq!(r.inputs, s.inputs);
         assert_eq!(r.stop_time, Some(0.5));
@@ -108,14 +110,14 @@ mod tests {
     fn every_truncation_and_every_flipped_byte_is_rejected() {
         let b = serialize(&Snapshot::initial()).unwrap();
         for n in 0..b.len() {
-            assert!(deserialize(&b[..n]).is_err(), "truncated to {n}");
+            assert!(deserialize(&b[..n], None).is_err(), "truncated to {n}");
         }
         for i in 0..b.len() {
             let mut c = b.clone();
             c[i] ^= 0x5a;
-            assert!(deserialize(&c).is_err(), "byte {i} flipped");
+            assert!(deserialize(&c, None).is_err(), "byte {i} flipped");
         }
-        assert!(deserialize(b"GEARPAIR").is_err());
-        assert!(deserialize(&[0u8; 64]).is_err());
+        assert!(deserialize(b"GEARPAIR", None).is_err());
+        assert!(deserialize(&[0u8; 64], None).is_err());
     }
 }

@@ -321,7 +321,7 @@ fn set_fields(point: &mut MeshPoint, acc: &[f64; FIELDS]) {
 
 /// A map operating point (SI): pinion speed \[rad/s\], pinion torque \[N m\]
 /// (its magnitude is used), oil temperature \[K\].
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct OperatingPoint {
     pub speed: f64,
     pub torque: f64,
@@ -329,7 +329,7 @@ pub struct OperatingPoint {
 }
 
 /// Which axes a look-up had to clamp to the range (speed, torque, temperature).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct Clamped {
     pub speed: bool,
     pub torque: bool,
@@ -770,46 +770,44 @@ pub const TRACK_TEMPERATURE_TOLERANCE: f64 = 0.05;
 /// What one `MapTracker::update` did.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct TrackUpdate {
-    /// The table was re-interpolated.
-    pub refreshed: bool,
+    /// The clamped point moved by more than the tolerances: the look-up to
+    /// re-interpolate the caller's table at (`OperatingMap::fill_at`).
+    pub refresh: Option<Lookup>,
     /// The operating point has just left the range on some axis (an
     /// excursion starts): the message names the axis, the value and the
     /// range. `None` while the excursion lasts and inside the range.
     pub excursion: Option<String>,
 }
 
-/// The run-time look-up: the table interpolated at the last operating
-/// point that moved by more than the tolerances, allocation-free once
-/// built (`fill_at` writes in place). Outside the range the nearest edge is
-/// used; an excursion (any axis leaving the range) is reported once, when
-/// it starts. Near standstill (below speedMin, including 0 and negative
-/// speeds) the table of speedMin is held: the full-film EHL model of the
-/// map does not hold there, and the damping of the slowest mapped film is
-/// the stated choice (docs/damping.md).
-#[derive(Clone, Debug, PartialEq)]
+/// The run-time look-up: which operating point the caller's table was
+/// last interpolated at, and which axes are outside the range. It holds no
+/// table (the caller's table is re-filled in place, `OperatingMap::fill_at`,
+/// allocation-free), so it is two points of state, cheap to copy into an
+/// FMU state. Outside the range the nearest edge is used; an excursion
+/// (any axis leaving the range) is reported once, when it starts. Near
+/// standstill (below speedMin, including 0 and negative speeds) the table
+/// of speedMin is held: the full-film EHL model of the map does not hold
+/// there, and the damping of the slowest mapped film is the stated choice
+/// (docs/damping.md; the dynamics scale the tractions down to 0 at
+/// standstill, `dynamics` module docs).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct MapTracker {
-    table: MeshTable,
     /// The clamped operating point the table is for.
     at: OperatingPoint,
     clamped: Clamped,
 }
 
 impl MapTracker {
-    /// A tracker with the table at `op`.
-    pub fn new(map: &OperatingMap, op: &OperatingPoint) -> MapTracker {
+    /// A tracker for a table interpolated at `op`, and the look-up to fill
+    /// that table with. An excursion at `op` itself is reported by the
+    /// first `update` (the tracker starts "inside").
+    pub fn new(map: &OperatingMap, op: &OperatingPoint) -> (MapTracker, Lookup) {
         let lookup = map.lookup(op);
-        let mut table = map.template().clone();
-        map.fill_at(&lookup, &mut table);
-        MapTracker {
-            table,
+        let tracker = MapTracker {
             at: map.clamp(op),
-            clamped: lookup.clamped,
-        }
-    }
-
-    /// The current table.
-    pub fn table(&self) -> &MeshTable {
-        &self.table
+            clamped: Clamped::default(),
+        };
+        (tracker, lookup)
     }
 
     /// The clamped operating point of the current table.
@@ -817,8 +815,8 @@ impl MapTracker {
         self.at
     }
 
-    /// Moves to `op`: re-interpolates when the clamped point moved by more
-    /// than `TRACK_LOG_TOLERANCE` (speed, torque) or
+    /// Moves to `op`: asks for a re-interpolation when the clamped point
+    /// moved by more than `TRACK_LOG_TOLERANCE` (speed, torque) or
     /// `TRACK_TEMPERATURE_TOLERANCE`, and reports the start of an excursion.
     pub fn update(&mut self, map: &OperatingMap, op: &OperatingPoint) -> TrackUpdate {
         let lookup = map.lookup(op);
@@ -836,9 +834,8 @@ impl MapTracker {
             || (to.torque / self.at.torque).ln().abs() > TRACK_LOG_TOLERANCE
             || (to.oil_temperature - self.at.oil_temperature).abs() > TRACK_TEMPERATURE_TOLERANCE;
         if moved {
-            map.fill_at(&lookup, &mut self.table);
             self.at = to;
-            out.refreshed = true;
+            out.refresh = Some(lookup);
         }
         out
     }

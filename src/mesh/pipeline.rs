@@ -11,8 +11,14 @@
 //! `initialize` runs all four; the stages are public for commands that stop
 //! earlier or want snapshots of the pass (`gearpair profiles`). With the
 //! constant damping model the EHL is skipped and the damping fields stay zero.
+//!
+//! `initialize_mapped` is the co-simulation's variant: for the EHL models
+//! stage 3 is the operating map (`operating_map`, one pass per map node over
+//! the declared range, which always includes the start values), and the
+//! table of stage 4 is the map interpolated at the start values.
 
 use super::damping::{self, DampingError, PassOptions, ToothPass};
+use super::operating_map::{MapOptions, MapRange, OperatingMap, OperatingPoint};
 use crate::ehl::EhlOptions;
 use crate::gear::{self, GearPair};
 use crate::lubricant::Lubricant;
@@ -88,4 +94,69 @@ pub fn ehl_pass(
         snapshot_at,
     )?;
     Ok(pass)
+}
+
+/// The declared map range of `params` (speedMin .. oilTemperatureMax),
+/// widened to include the start values: nominalSpeed (when > 0: a start from
+/// standstill uses the map's lowest speed, `MapTracker`), the start value
+/// of T1 (its magnitude) and oilTemperature.
+pub fn map_range(params: &ModelParameters) -> MapRange {
+    let m = &params.map;
+    let declared = MapRange {
+        speed: (m.speed_min, m.speed_max),
+        torque: (m.torque_min, m.torque_max),
+        oil_temperature: (m.oil_temperature_min, m.oil_temperature_max),
+    };
+    let speed = if params.nominal_speed.abs() > 0.0 {
+        params.nominal_speed.abs()
+    } else {
+        m.speed_min
+    };
+    declared.including(speed, params.nominal_torque, params.oil_temperature)
+}
+
+/// The start operating point of `params` (nominalSpeed, T1, oilTemperature).
+pub fn start_point(params: &ModelParameters) -> OperatingPoint {
+    OperatingPoint {
+        speed: params.nominal_speed,
+        torque: params.nominal_torque,
+        oil_temperature: params.oil_temperature,
+    }
+}
+
+/// Builds the operating map of `params` over `map_range(params)` with the
+/// pass options of `params` (deterministic: bit-identical for any thread
+/// count, so a restored FMU state rebuilds the same map).
+pub fn build_map(params: &ModelParameters) -> Result<OperatingMap, ModelError> {
+    if !(params.nominal_torque.abs() > 0.0) {
+        return Err(DampingError::Parameter {
+            field: "T1",
+            value: params.nominal_torque,
+            reason: "the EHL damping models (dampingModel 1, 2) need a nonzero start value of \
+                     T1 [N m] for the pitch Hertz pressure and the start table (or use \
+                     dampingModel 0)"
+                .into(),
+        }
+        .into());
+    }
+    let options = MapOptions {
+        pass: pass_options(params),
+        ..MapOptions::default()
+    };
+    Ok(OperatingMap::build(params, &map_range(params), &options)?)
+}
+
+/// The co-simulation's pipeline (module docs): the mesh model with its table
+/// at the start values and, for the EHL models, the operating map.
+pub fn initialize_mapped(
+    params: &ModelParameters,
+) -> Result<(MeshModel, Option<OperatingMap>), ModelError> {
+    let gears = GearPair::new(params)?;
+    let mut mesh = gear::mesh_model(&gears, params)?;
+    if params.damping_model == DampingModel::ConstantZeta {
+        return Ok((mesh, None));
+    }
+    let map = build_map(params)?;
+    mesh.table = map.table_at(&start_point(params)).0;
+    Ok((mesh, Some(map)))
 }

@@ -43,8 +43,11 @@ pub const MAGIC: &[u8; 8] = b"GEARPAIR";
 /// toolTipRadius1/2 and boreCondition; 6: the viscosity law and its
 /// constants; 7: the gear's shaft (loadMode, flange inputs, shaft twist and
 /// load work in the state), the overload record and J1 = J2 = 0 for
-/// inertias from the geometry).
-pub const LAYOUT_VERSION: u32 = 7;
+/// inertias from the geometry); 8: the operating map (its range,
+/// dampingLoad and zetaAdditional in the parameters, the input
+/// oilTemperature, the tracked operating point and the calculated
+/// parameters in the slave's record).
+pub const LAYOUT_VERSION: u32 = 8;
 
 /// Header bytes before the body.
 pub const HEADER_LEN: usize = 32;

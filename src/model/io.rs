@@ -21,6 +21,11 @@ pub struct Inputs {
     pub flange_angle: f64,
     #[serde(default)]
     pub flange_speed: f64,
+    /// Oil temperature \[K\]: its value at initialization selects the
+    /// lubricant data the tables are built with (as T1 sets the nominal
+    /// torque); during the run the EHL map follows it.
+    #[serde(default)]
+    pub oil_temperature: f64,
 }
 
 /// The FMU's outputs (docs/fmu.md "Outputs"), SI units.

@@ -27,7 +27,7 @@
 
 use super::io::Inputs;
 use super::params::{
-    BARUS_ALPHA_ALLOWED, BoreCondition, DampingModel, DriveMode, EyringForm, LoadMode,
+    BARUS_ALPHA_ALLOWED, BoreCondition, DampingLoad, DampingModel, DriveMode, EyringForm, LoadMode,
     ModelParameters, ParamError, ROELANDS_REFERENCE_TEMPERATURE_ALLOWED,
     ROELANDS_REFERENCE_VISCOSITY_ALLOWED, ROELANDS_S0_ALLOWED, ROELANDS_Z_ALLOWED, ReliefShape,
     StiffnessModel, ViscosityModel, barus_alpha_in_range, roelands_reference_temperature_in_range,
@@ -171,6 +171,7 @@ pub fn start_inputs(p: &ModelParameters) -> Inputs {
         reference_speed: p.nominal_speed,
         flange_angle: 0.0,
         flange_speed: p.nominal_speed * f64::from(p.z1) / f64::from(p.z2),
+        oil_temperature: p.oil_temperature,
     }
 }
 
@@ -425,14 +426,6 @@ pub static PARAMETERS: &[ParamSpec] = &[
         NONE,
         "Polar moment of inertia of the gear; 0 (the start value) = derived from the geometry: the steel disk (7850 kg/m3) from the bore to the standard pitch circle m z over the face width; the value in use is the calculated parameter inertia2",
         INERTIA
-    ),
-    param_real!(
-        "oilTemperature",
-        oil_temperature,
-        Some("K"),
-        Some("degC"),
-        "Oil temperature; selects and interpolates the ATF data",
-        POSITIVE
     ),
     lubricant!(
         "eta0",
@@ -819,6 +812,71 @@ pub static PARAMETERS: &[ParamSpec] = &[
         "Ambient viscosity of the Roelands fluid at roelandsReferenceTemperature (viscosityModel = 2)",
         ROELANDS_REFERENCE_VISCOSITY
     ),
+    param_real!(
+        "speedMin",
+        map.speed_min,
+        Some("rad/s"),
+        Some("rpm"),
+        "Lowest pinion speed of the EHL operating map (widened to include nominalSpeed; below it the map's edge is used)",
+        POSITIVE
+    ),
+    param_real!(
+        "speedMax",
+        map.speed_max,
+        Some("rad/s"),
+        Some("rpm"),
+        "Highest pinion speed of the EHL operating map (widened to include nominalSpeed)",
+        POSITIVE
+    ),
+    param_real!(
+        "torqueMin",
+        map.torque_min,
+        Some("N.m"),
+        NONE,
+        "Lowest pinion torque abs(T1) of the EHL operating map (widened to include the start value of T1)",
+        POSITIVE
+    ),
+    param_real!(
+        "torqueMax",
+        map.torque_max,
+        Some("N.m"),
+        NONE,
+        "Highest pinion torque abs(T1) of the EHL operating map (widened to include the start value of T1)",
+        POSITIVE
+    ),
+    param_real!(
+        "oilTemperatureMin",
+        map.oil_temperature_min,
+        Some("K"),
+        Some("degC"),
+        "Lowest oil temperature of the EHL operating map (widened to include the start value of oilTemperature)",
+        POSITIVE
+    ),
+    param_real!(
+        "oilTemperatureMax",
+        map.oil_temperature_max,
+        Some("K"),
+        Some("degC"),
+        "Highest oil temperature of the EHL operating map (widened to include the start value of oilTemperature)",
+        POSITIVE
+    ),
+    param_code!(
+        "dampingLoad",
+        damping_load,
+        DampingLoad,
+        0,
+        1,
+        "0 (quasi-static pair loads) or 1 (dynamic mesh force)",
+        "Pair loads of the EHL damping look-up: 0 the quasi-static pair loads at the current torque T1 (LK2011), 1 each pair's share of the instantaneous dynamic mesh force"
+    ),
+    param_real!(
+        "zetaAdditional",
+        zeta_additional,
+        NONE,
+        NONE,
+        "Damping ratio on the line of action added to the mesh damping for bearings and structure (c = 2 zeta sqrt(k_m m_e) at the start values); 0 = the model's damping alone",
+        NON_NEGATIVE
+    ),
 ];
 
 /// The row with this FMU name.
@@ -847,6 +905,15 @@ impl ModelParameters {
                 field: "T1",
                 value: self.nominal_torque,
                 allowed: "a finite number".into(),
+            });
+        }
+        // The start value of the input oilTemperature (the tables are built
+        // at it, as at T1).
+        if !(self.oil_temperature.is_finite() && self.oil_temperature > 0.0) {
+            return Err(ParamError {
+                field: "oilTemperature",
+                value: self.oil_temperature,
+                allowed: "> 0".into(),
             });
         }
         Ok(())

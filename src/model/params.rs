@@ -471,6 +471,66 @@ impl Default for LoadParameters {
     }
 }
 
+/// Which pair loads the EHL damping is looked up at (FMU `dampingLoad`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum DampingLoad {
+    /// 0: the quasi-static pair loads at the current torque T1 (LK2011).
+    #[default]
+    QuasiStatic,
+    /// 1: each pair's share of the instantaneous dynamic mesh force
+    /// (`dynamics` module docs, "Dynamic load").
+    Dynamic,
+}
+
+impl DampingLoad {
+    pub fn from_code(code: i32) -> Option<Self> {
+        match code {
+            0 => Some(Self::QuasiStatic),
+            1 => Some(Self::Dynamic),
+            _ => None,
+        }
+    }
+    pub fn code(self) -> i32 {
+        match self {
+            Self::QuasiStatic => 0,
+            Self::Dynamic => 1,
+        }
+    }
+}
+
+/// rpm -> rad/s.
+const RPM: f64 = std::f64::consts::PI / 30.0;
+
+/// The declared operating range of the EHL map (FMU `speedMin` ..
+/// `oilTemperatureMax`; `mesh::operating_map`), SI units. The start values
+/// cover the example pair's useful range: 500-4000 rpm, 50-450 N m and
+/// 25-75 degC (the ATF data of LK2011 Table 2, docs/model.md sec. 7).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct MapParameters {
+    /// Pinion speed range \[rad/s\].
+    pub speed_min: f64,
+    pub speed_max: f64,
+    /// Pinion torque range, abs(T1) \[N m\].
+    pub torque_min: f64,
+    pub torque_max: f64,
+    /// Oil temperature range \[K\].
+    pub oil_temperature_min: f64,
+    pub oil_temperature_max: f64,
+}
+
+impl Default for MapParameters {
+    fn default() -> Self {
+        MapParameters {
+            speed_min: 500.0 * RPM,
+            speed_max: 4000.0 * RPM,
+            torque_min: 50.0,
+            torque_max: 450.0,
+            oil_temperature_min: 298.15,
+            oil_temperature_max: 348.15,
+        }
+    }
+}
+
 /// Every physics parameter of one gear-pair instance, SI units.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ModelParameters {
@@ -555,6 +615,16 @@ pub struct ModelParameters {
     pub damping_model: DampingModel,
     /// Damping ratio for `DampingModel::ConstantZeta` [-].
     pub zeta_constant: f64,
+    /// Damping ratio on the LOA added to the model's damping (bearings,
+    /// structure), c = 2 zeta sqrt(k_m m_e) at the start values [-]; 0 = none.
+    #[serde(default)]
+    pub zeta_additional: f64,
+    /// The pair loads the EHL damping is looked up at.
+    #[serde(default)]
+    pub damping_load: DampingLoad,
+    /// The operating range of the EHL map.
+    #[serde(default)]
+    pub map: MapParameters,
     // --- numerics ---
     /// Number of EHL grid nodes per contact.
     pub ehl_nodes: usize,
@@ -633,6 +703,9 @@ impl Default for ModelParameters {
             nominal_torque: DEFAULT_TORQUE,
             damping_model: DampingModel::EhlFull,
             zeta_constant: 0.05,
+            zeta_additional: 0.0,
+            damping_load: DampingLoad::QuasiStatic,
+            map: MapParameters::default(),
             ehl_nodes: DEFAULT_PASS_NODES,
             mesh_samples: 400,
             max_step_mesh_fraction: 1.0 / 200.0,

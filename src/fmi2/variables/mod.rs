@@ -139,9 +139,11 @@ pub enum Access {
         get: fn(&ModelParameters) -> &str,
         set: fn(&mut ModelParameters, &str) -> Result<(), &'static str>,
     },
+    /// Real inputs: `set` rejects a value outside the input's own range
+    /// (oilTemperature > 0 K) with the message `<allowed range>`.
     InputReal {
         get: fn(&Inputs) -> f64,
-        set: fn(&mut Inputs, f64),
+        set: fn(&mut Inputs, f64) -> Result<(), &'static str>,
     },
     CalculatedReal(fn(&CalculatedParameters) -> f64),
     OutputReal(fn(&Outputs) -> f64),

@@ -4,6 +4,7 @@
 //! group.
 
 use super::{Access, Variable};
+use crate::model::param_spec::POSITIVE;
 use crate::model::param_spec::unit::{DEG, M, MM, MPA, NONE, PA, RAD, UM};
 
 macro_rules! input {
@@ -20,7 +21,10 @@ macro_rules! input {
             max: None,
             access: Access::InputReal {
                 get: |i| i.$field,
-                set: |i, v| i.$field = v,
+                set: |i, v| {
+                    i.$field = v;
+                    Ok(())
+                },
             },
         }
     };
@@ -101,6 +105,21 @@ pub static INPUTS: &[Variable] = &[
         Some("rpm"),
         "Speed of the flange at the far end of the gear's shaft (loadMode 1), e.g. the next stage's omega1"
     ),
+    Variable {
+        name: "oilTemperature",
+        description: "Oil temperature, > 0 K. Its value at initialization selects the lubricant data (ATF table, LK2011 Table 2) the tables are built with; during the run the EHL damping follows it through the operating map (oilTemperatureMin..oilTemperatureMax)",
+        unit: Some("K"),
+        display_unit: Some("degC"),
+        min: None,
+        max: None,
+        access: Access::InputReal {
+            get: |i| i.oil_temperature,
+            set: |i, v| {
+                i.oil_temperature = POSITIVE.check(v)?;
+                Ok(())
+            },
+        },
+    },
 ];
 
 /// The calculated parameters, known after initialization.
