@@ -582,7 +582,9 @@ impl Slave {
         match (&record.tracker, mapped) {
             (Some(tracker), true) => {
                 let at = tracker.operating_point();
-                if !(at.speed.is_finite() && at.torque.is_finite() && at.oil_temperature.is_finite())
+                if !(at.speed.is_finite()
+                    && at.torque.is_finite()
+                    && at.oil_temperature.is_finite())
                 {
                     return Err(bad("non-finite operating point of the map"));
                 }
@@ -602,7 +604,11 @@ impl Slave {
                 dynamics.attach_map(map, &at);
             }
             (None, false) => {}
-            _ => return Err(bad("the operating-map record does not match the damping model")),
+            _ => {
+                return Err(bad(
+                    "the operating-map record does not match the damping model",
+                ));
+            }
         }
         let state = record.state;
         if state.segment >= dynamics.segment_count() {

@@ -534,6 +534,14 @@ impl LubricantModel {
         self.viscosity.model
     }
 
+    /// The oil temperatures \[K\] the data cover when they are limited by
+    /// a measured table (`ViscosityModel::Table`: its first and last
+    /// temperature); `None` for the closed-form laws (their limits are
+    /// checked by `at`).
+    pub fn temperature_range(&self) -> Option<(f64, f64)> {
+        self.table.as_ref().map(|t| t.temperature_range())
+    }
+
     /// The lubricant at oil temperature `temperature` \[K\].
     ///
     /// - two-slope: the ATF row at T (`Lubricant::atf_row`), overridden by

@@ -261,7 +261,12 @@ fn fmu_zeta_parameters_equal_the_study() {
     .expect("slave");
     let calc = slave.calculated();
     let mesh = slave.dynamics().mesh();
-    let modal = damping::ModalData::from_model(mesh, &params);
+    // k_m of eq. (14): the cycle mean of the slave's table (the map's table
+    // at the start values, `Dynamics::attach_map`).
+    let modal = damping::ModalData {
+        mean_stiffness: gearpair::gear::mean_mesh_stiffness(&mesh.table),
+        ..damping::ModalData::from_model(mesh, &params)
+    };
     let st = damping::cycle_stats(&mesh.table, |p| modal.zeta(DampingModel::EhlPitch, p));
     let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * a.abs().max(b.abs());
     println!(

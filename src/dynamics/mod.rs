@@ -21,7 +21,12 @@
 //!   v = r1 w1 - r2 w2: tau1_d = -r1 c v, tau2_d = +r2 c v;
 //! - `DampingModel::EhlPitch`, eq. (11c): the same with c = tan^2(phi) sum_n D_n;
 //! - `DampingModel::EhlFull`, eq. (10c): with g_n = R1n th1' - R2n th2',
-//!   tau1_d = -sum_n D_n R1n g_n, tau2_d = +sum_n D_n R2n g_n;
+//!   tau1_d = -sum_n D_n R1n g_n, tau2_d = +sum_n D_n R2n g_n, where th1',
+//!   th2' are the speeds of the mesh mode (see "Full EHL damping" below);
+//! - in addition, for every model, `zetaAdditional`: a dashpot c_add =
+//!   2 zetaAdditional sqrt(k_m m_e) on v (k_m at the start values), always
+//!   active, for the bearings and the structure that the film does not
+//!   cover (docs/fmu.md, "Operating map"); 0 by default;
 //!
 //! and the traction torques of eq. (10a,b) (EHL models only, drive-side contact):
 //! tau1_f = sum_n R1n (F_sn - F_rn), tau2_f = -sum_n R2n (F_sn + F_rn)
@@ -85,9 +90,58 @@
 //!   loaded contact (LK2011 eq. 8). When the teeth separate the gap is of the
 //!   order of the backlash (tens of um) against a film of < 1 um: the film
 //!   breaks, no EHL film force acts. Damping and tractions are therefore 0
-//!   for |x| <= b. In back-side contact the drive-flank D_n table is used
+//!   for |x| <= b (zetaAdditional stays active). In back-side contact the drive-flank D_n table is used
 //!   (a mirror approximation: the back flanks are not tabulated) and the
 //!   tractions are 0 (they belong to the drive flanks' EHL solution).
+//!
+//! # Full EHL damping: vibration measured from the rigid-body rotation
+//!
+//! LK2011 write eq. (10c) for a pair at a constant nominal speed: th1', th2'
+//! are the speeds relative to the nominal rotation. When the speed changes
+//! (a run-up, a torque-driven pair slowing under its own friction: 35 rpm
+//! in 0.5 s at the LK2011 baseline) the distance to a fixed nominal grows
+//! and eq. (10c) would brake or drive the rigid rotation itself. Here th1',
+//! th2' are measured from the pair's current rigid-body rotation W = (J1 w1
+//! + J2 (r1/r2) w2)/(J1 + J2 (r1/r2)^2) (`drive`, D3), which no mesh force
+//! can change: th1' = w1 - W, th2' = w2 - W r1/r2, i.e.
+//! th1' = J2 (r1/r2) v / (r2 J_eff), th2' = -J1 v / (r2 J_eff) with
+//! J_eff = J1 + J2 (r1/r2)^2, so r1 th1' - r2 th2' = v. The film damps the
+//! mesh mode only, as the mesh-mode projection of zeta does
+//! (`damping::ModalData`). At a constant speed with no rigid-body motion
+//! this is eq. (10c) with the nominal rotation.
+//!
+//! # Operating map
+//!
+//! With the EHL models the co-simulation slave attaches the operating map
+//! (`mesh::operating_map`): the table (k, e, D_n, F_sn, F_rn, films) is the
+//! map interpolated at the current operating point, re-filled in place
+//! (`refill`) when the slave's tracker says the point moved; the
+//! coefficient table, k_m of zeta (eq. 14) and the shortest natural period
+//! follow from the table (`derive_from_table`). The slave owns the dynamics
+//! behind an `Arc`; a refill copies it first only while an FMU state
+//! shares it.
+//!
+//! **Dynamic load** (`dampingLoad` = 1): D_n, F_sn and F_rn are taken from
+//! the map at the dynamic load instead of the quasi-static one, at every
+//! right-hand-side evaluation: the torque T_eq = r1 abs(k delta) of the
+//! instantaneous spring force, with the table's speed and oil temperature,
+//! and each pair's share of it from the map's load sharing at T_eq. k(s)
+//! and e(s) stay the quasi-static table's (the spring force must be known
+//! first). This captures the film's dependence on the instantaneous load
+//! (LK2011's "next step") and gives no film damping while the teeth are
+//! apart (delta = 0); it does not capture the film's squeeze history: each
+//! D_n is that of a film in quasi-steady transient EHL at that load, not the
+//! film left behind by a fast load change (the map's passes run at constant
+//! load). The cost is one map evaluation per right-hand side (~ 48 nodes x
+//! 2 knots x 21 fields).
+//!
+//! **Near standstill.** Below speedMin (start-up, w1 -> 0, reverse
+//! rotation) the full-film EHL model does not hold. The film damping holds
+//! the map's speedMin value (bounded, the slowest film mapped), and the
+//! tractions, which belong to the sliding of the running pair, are scaled by
+//! w1 / speedMin in [-1, 1], so they vanish at standstill and change sign
+//! with the rotation (a stated choice: a running-in friction law of the
+//! mixed regime is not modelled).
 //!
 //! # Mesh power loss (definition)
 //!
@@ -96,8 +150,8 @@
 //! the two bodies. For ConstantZeta it is c v^2 >= 0, for EhlPitch
 //! c v^2 + the traction power; for EhlFull sum_n D_n g_n (R1n w1 - R2n w2)
 //! plus the traction power, where the damper part = sum D_n g_n^2 + sum D_n
-//! g_n (R1n Omega1 - R2n Omega2) can be locally negative (the cross term of
-//! the vibration with the nominal sliding, as eq. 7 splits the traction). The
+//! g_n (R1n W - R2n W r1/r2) can be locally negative (the cross term of
+//! the vibration with the rigid-body sliding, as eq. 7 splits the traction). The
 //! traction power is -(w1 tau1_f + w2 tau2_f) = sum_n [F_sn (R2n w2 - R1n w1) +
 //! F_rn (R1n w1 + R2n w2)] (sliding + rolling loss, eq. 10 signs). The
 //! time integral W_loss closes the energy balance exactly:

@@ -678,7 +678,8 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         non_null(serializedState, F, "serializedState")?;
         // SAFETY: the host's buffer has `size` bytes.
         let bytes = unsafe { std::slice::from_raw_parts(serializedState as *const u8, size) };
-        let snap = serialize::deserialize(bytes, inst.s.slave.as_ref()).map_err(|e| format!("{}: {e}", F.name()))?;
+        let snap = serialize::deserialize(bytes, inst.s.slave.as_ref())
+            .map_err(|e| format!("{}: {e}", F.name()))?;
         // SAFETY: checked non-NULL.
         unsafe { store_state(FMUstate, snap, c as usize) };
         Ok(fmi2OK)

@@ -21,7 +21,7 @@ use super::damping::{self, DampingError, PassOptions, ToothPass};
 use super::operating_map::{MapOptions, MapRange, OperatingMap, OperatingPoint};
 use crate::ehl::EhlOptions;
 use crate::gear::{self, GearPair};
-use crate::lubricant::Lubricant;
+use crate::lubricant::{Lubricant, LubricantModel};
 use crate::model::error::ModelError;
 use crate::model::mesh_model::MeshModel;
 use crate::model::mesh_table::MeshTable;
@@ -97,22 +97,28 @@ pub fn ehl_pass(
 }
 
 /// The declared map range of `params` (speedMin .. oilTemperatureMax),
-/// widened to include the start values: nominalSpeed (when > 0: a start from
-/// standstill uses the map's lowest speed, `MapTracker`), the start value
-/// of T1 (its magnitude) and oilTemperature.
-pub fn map_range(params: &ModelParameters) -> MapRange {
+/// with the temperatures limited to those of a measured viscosity table
+/// (`viscosityModel` 3), then widened to include the start values:
+/// nominalSpeed (when > 0: a start from standstill uses the map's lowest
+/// speed, `MapTracker`), the start value of T1 (its magnitude) and
+/// oilTemperature.
+pub fn map_range(params: &ModelParameters) -> Result<MapRange, ModelError> {
     let m = &params.map;
+    let mut temperatures = (m.oil_temperature_min, m.oil_temperature_max);
+    if let Some((lo, hi)) = LubricantModel::from_params(params)?.temperature_range() {
+        temperatures = (temperatures.0.clamp(lo, hi), temperatures.1.clamp(lo, hi));
+    }
     let declared = MapRange {
         speed: (m.speed_min, m.speed_max),
         torque: (m.torque_min, m.torque_max),
-        oil_temperature: (m.oil_temperature_min, m.oil_temperature_max),
+        oil_temperature: temperatures,
     };
     let speed = if params.nominal_speed.abs() > 0.0 {
         params.nominal_speed.abs()
     } else {
         m.speed_min
     };
-    declared.including(speed, params.nominal_torque, params.oil_temperature)
+    Ok(declared.including(speed, params.nominal_torque, params.oil_temperature))
 }
 
 /// The start operating point of `params` (nominalSpeed, T1, oilTemperature).
@@ -143,7 +149,7 @@ pub fn build_map(params: &ModelParameters) -> Result<OperatingMap, ModelError> {
         pass: pass_options(params),
         ..MapOptions::default()
     };
-    Ok(OperatingMap::build(params, &map_range(params), &options)?)
+    Ok(OperatingMap::build(params, &map_range(params)?, &options)?)
 }
 
 /// The co-simulation's pipeline (module docs): the mesh model with its table

@@ -2,8 +2,9 @@
 
 use serde::{Deserialize, Serialize};
 
-/// The FMU's continuous inputs.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+/// The FMU's continuous inputs. `Default`: zero torques and speeds, the
+/// baseline oil temperature 50 degC (`params::DEFAULT_OIL_TEMPERATURE`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
     /// Torque applied to the pinion (driving) \[N m\]; with the speed-held
     /// drive the feed-forward part of the pinion torque
@@ -24,8 +25,20 @@ pub struct Inputs {
     /// Oil temperature \[K\]: its value at initialization selects the
     /// lubricant data the tables are built with (as T1 sets the nominal
     /// torque); during the run the EHL map follows it.
-    #[serde(default)]
     pub oil_temperature: f64,
+}
+
+impl Default for Inputs {
+    fn default() -> Self {
+        Inputs {
+            t1: 0.0,
+            t2: 0.0,
+            reference_speed: 0.0,
+            flange_angle: 0.0,
+            flange_speed: 0.0,
+            oil_temperature: super::params::DEFAULT_OIL_TEMPERATURE,
+        }
+    }
 }
 
 /// The FMU's outputs (docs/fmu.md "Outputs"), SI units.

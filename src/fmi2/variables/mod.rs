@@ -298,7 +298,9 @@ mod tests {
     /// with the documented causality.
     #[test]
     fn every_fmu_md_name_is_present() {
-        let inputs = ["T1", "T2"];
+        // oilTemperature became an input with the operating map (docs/fmu.md,
+        // "Operating map").
+        let inputs = ["T1", "T2", "oilTemperature"];
         let params = [
             "z1",
             "z2",
@@ -316,7 +318,6 @@ mod tests {
             "poissonRatio",
             "J1",
             "J2",
-            "oilTemperature",
             "eta0",
             "rho0",
             "alpha1",
