@@ -71,7 +71,7 @@
 //! only for steps that are not a whole number of nanoseconds.
 
 use crate::dynamics::integrator::{Settings, Statistics, advance};
-use crate::dynamics::{DynState, Dynamics, OMEGA1};
+use crate::dynamics::{DynState, Dynamics};
 use crate::mesh::operating_map::{MapTracker, OperatingPoint};
 use crate::mesh::pipeline;
 use crate::model::envelope::{self, Kind};
@@ -297,11 +297,12 @@ impl Slave {
     }
 
     /// The operating point the EHL table follows (module docs, "Operating
-    /// map"): the pinion speed w1 of the state, the input T1 and the input
-    /// oilTemperature.
+    /// map"): the pinion speed of the pair's rigid-body rotation W (`drive`,
+    /// D3: w1 without the mesh vibration, which the dynamics resolve
+    /// themselves), the input T1 and the input oilTemperature.
     pub fn operating_point(&self) -> OperatingPoint {
         OperatingPoint {
-            speed: self.state.y[OMEGA1],
+            speed: self.dynamics.rigid_body_speed(&self.state.y),
             torque: self.inputs.t1,
             oil_temperature: self.inputs.oil_temperature,
         }

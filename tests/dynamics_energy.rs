@@ -20,15 +20,19 @@ fn balance(
     pair: PairPoint,
     t1: f64,
     t2_fraction: f64,
+    zeta_additional: f64,
 ) -> (f64, f64, u64, [u64; 3]) {
     let base = ModelParameters::default();
-    let p = params(
-        base.inertias().0,
-        base.inertias().1,
-        model,
-        0.05,
-        base.nominal_speed,
-    );
+    let p = ModelParameters {
+        zeta_additional,
+        ..params(
+            base.inertias().0,
+            base.inertias().1,
+            model,
+            0.05,
+            base.nominal_speed,
+        )
+    };
     // k near k_m, the example pair's backlash 2b = 136 um (docs/validation.md secs. 1, 4).
     let mesh = constant_mesh(&p, 4.0e8, 136.0e-6, pair);
     let dynamics = Dynamics::new(&p, mesh).unwrap();
@@ -68,6 +72,7 @@ fn energy_balance_closes() {
             PairPoint::default(),
             300.0,
             0.5,
+            0.0,
         ),
         (
             "constant zeta, reverse torque (back side)",
@@ -75,6 +80,7 @@ fn energy_balance_closes() {
             PairPoint::default(),
             -300.0,
             1.0,
+            0.0,
         ),
         (
             "EHL full, D = 2e4 N s/m, F_s = 40 N, F_r = 4 N, balanced",
@@ -82,6 +88,7 @@ fn energy_balance_closes() {
             pitch_pair(2.0e4, 40.0, 4.0),
             300.0,
             1.0,
+            0.0,
         ),
         (
             "EHL pitch, D = 2e4 N s/m, F_s = -40 N, F_r = 4 N, braking",
@@ -89,10 +96,27 @@ fn energy_balance_closes() {
             pitch_pair(2.0e4, -40.0, 4.0),
             300.0,
             1.5,
+            0.0,
+        ),
+        (
+            "EHL full with zetaAdditional = 0.03, balanced",
+            DampingModel::EhlFull,
+            pitch_pair(2.0e4, 40.0, 4.0),
+            300.0,
+            1.0,
+            0.03,
+        ),
+        (
+            "constant zeta with zetaAdditional = 0.02, reverse torque",
+            DampingModel::ConstantZeta,
+            PairPoint::default(),
+            -300.0,
+            1.0,
+            0.02,
         ),
     ];
-    for (name, model, pair, t1, t2) in cases {
-        let (residual, loss, events, regimes) = balance(model, pair, t1, t2);
+    for (name, model, pair, t1, t2, za) in cases {
+        let (residual, loss, events, regimes) = balance(model, pair, t1, t2, za);
         println!(
             "{name}: W_loss = {loss:.6e} J, residual = {residual:.3e} J ({:.2e} of W_loss), \
              {events} events, comm points drive/separated/back = {regimes:?}",

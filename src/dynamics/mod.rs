@@ -726,6 +726,14 @@ impl Dynamics {
             .0
     }
 
+    /// The pair's rigid-body speed W \[rad/s\] at state `y` (`drive`, D3):
+    /// the pinion speed without the mesh vibration, which the mesh forces
+    /// cannot change.
+    pub fn rigid_body_speed(&self, y: &StateVector) -> f64 {
+        let w2 = (self.r1 * y[OMEGA1] - y[DTE_RATE]) * self.inv_r2;
+        self.drive.rigid_body_speed(y[OMEGA1], w2)
+    }
+
     /// The pinion torque T_p \[N m\] at state `y` (T1, or eq. D1 of `drive`).
     pub fn pinion_torque(&self, y: &StateVector, inputs: &Inputs) -> f64 {
         let w2 = (self.r1 * y[OMEGA1] - y[DTE_RATE]) * self.inv_r2;

@@ -794,6 +794,7 @@ pub struct TrackUpdate {
 pub struct MapTracker {
     /// The clamped operating point the table is for.
     at: OperatingPoint,
+    /// The axes of an excursion already reported (and not yet ended).
     clamped: Clamped,
 }
 
@@ -822,13 +823,20 @@ impl MapTracker {
         let lookup = map.lookup(op);
         let c = lookup.clamped;
         let mut out = TrackUpdate::default();
-        let started = (c.speed && !self.clamped.speed)
-            || (c.torque && !self.clamped.torque)
-            || (c.oil_temperature && !self.clamped.oil_temperature);
+        // Hysteresis: an excursion starts when an axis is beyond its edge by
+        // more than the tracking tolerance, and ends when it is back inside
+        // the range, so a point that dithers at an edge is reported once.
+        let beyond = map.beyond(op);
+        let r = &mut self.clamped;
+        let started = (beyond.speed && !r.speed)
+            || (beyond.torque && !r.torque)
+            || (beyond.oil_temperature && !r.oil_temperature);
         if started {
             out.excursion = Some(map.excursion_message(op, &c));
         }
-        self.clamped = c;
+        r.speed = (r.speed || beyond.speed) && c.speed;
+        r.torque = (r.torque || beyond.torque) && c.torque;
+        r.oil_temperature = (r.oil_temperature || beyond.oil_temperature) && c.oil_temperature;
         let to = map.clamp(op);
         let moved = (to.speed / self.at.speed).ln().abs() > TRACK_LOG_TOLERANCE
             || (to.torque / self.at.torque).ln().abs() > TRACK_LOG_TOLERANCE
@@ -852,6 +860,23 @@ impl OperatingMap {
             speed: cl(op.speed, &self.speed),
             torque: cl(op.torque.abs(), &self.torque),
             oil_temperature: cl(op.oil_temperature, &self.temperature),
+        }
+    }
+
+    /// The axes on which `op` is beyond the range by more than the tracking
+    /// tolerances (`TRACK_LOG_TOLERANCE` in ln of speed and torque,
+    /// `TRACK_TEMPERATURE_TOLERANCE`); NaN counts as beyond.
+    pub fn beyond(&self, op: &OperatingPoint) -> Clamped {
+        let out_log = |x: f64, (lo, hi): (f64, f64)| {
+            !(x >= lo * (-TRACK_LOG_TOLERANCE).exp() && x <= hi * TRACK_LOG_TOLERANCE.exp())
+        };
+        let (tlo, thi) = self.range.oil_temperature;
+        let t = op.oil_temperature;
+        Clamped {
+            speed: out_log(op.speed, self.range.speed),
+            torque: out_log(op.torque.abs(), self.range.torque),
+            oil_temperature: !(t >= tlo - TRACK_TEMPERATURE_TOLERANCE
+                && t <= thi + TRACK_TEMPERATURE_TOLERANCE),
         }
     }
 
