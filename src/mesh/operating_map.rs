@@ -832,7 +832,7 @@ impl MapTracker {
             || (beyond.torque && !r.torque)
             || (beyond.oil_temperature && !r.oil_temperature);
         if started {
-            out.excursion = Some(map.excursion_message(op, &c));
+            out.excursion = Some(map.excursion_message(op, &beyond));
         }
         r.speed = (r.speed || beyond.speed) && c.speed;
         r.torque = (r.torque || beyond.torque) && c.torque;
