@@ -101,9 +101,9 @@
 //! (a run-up, a torque-driven pair slowing under its own friction: 35 rpm
 //! in 0.5 s at the LK2011 baseline) the distance to a fixed nominal grows
 //! and eq. (10c) would brake or drive the rigid rotation itself. Here th1',
-//! th2' are measured from the pair's current rigid-body rotation W = (J1 w1
-//! + J2 (r1/r2) w2)/(J1 + J2 (r1/r2)^2) (`drive`, D3), which no mesh force
-//! can change: th1' = w1 - W, th2' = w2 - W r1/r2, i.e.
+//! th2' are measured from the pair's current rigid-body rotation
+//! W = (J1 w1 + J2 (r1/r2) w2)/(J1 + J2 (r1/r2)^2) (`drive`, D3), which no
+//! mesh force can change: th1' = w1 - W, th2' = w2 - W r1/r2, i.e.
 //! th1' = J2 (r1/r2) v / (r2 J_eff), th2' = -J1 v / (r2 J_eff) with
 //! J_eff = J1 + J2 (r1/r2)^2, so r1 th1' - r2 th2' = v. The film damps the
 //! mesh mode only, as the mesh-mode projection of zeta does
