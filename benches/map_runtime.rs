@@ -58,7 +58,11 @@ fn main() {
     let n = 200;
     let t = Instant::now();
     for k in 0..n {
-        let (l, at) = if k % 2 == 0 { (&lb, &other) } else { (&la, &start) };
+        let (l, at) = if k % 2 == 0 {
+            (&lb, &other)
+        } else {
+            (&la, &start)
+        };
         dynamics.refill(black_box(l), at);
     }
     println!(
@@ -81,7 +85,11 @@ fn main() {
         let st = d.initial_state(&inputs, 0.0);
         let mut y = st.y;
         let pb = d.mesh().base_pitch;
-        let n_rhs = if load == DampingLoad::Dynamic { 200_000 } else { 5_000_000 };
+        let n_rhs = if load == DampingLoad::Dynamic {
+            200_000
+        } else {
+            5_000_000
+        };
         let t = Instant::now();
         let mut acc = 0.0;
         for i in 0..n_rhs {

@@ -345,7 +345,7 @@
     <ScalarVariable name="naturalFrequency" valueReference="86" description="Natural frequency sqrt(k_m/m_e)/(2 pi)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="zetaMean" valueReference="87" description="Mean damping ratio over one mesh cycle at the nominal operating point" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="zetaMean" valueReference="87" description="Mean damping ratio over one mesh cycle at the start values (nominalSpeed, T1, oilTemperature), zetaAdditional included" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="zetaMax" valueReference="88" description="Largest damping ratio over one mesh cycle at the nominal operating point" causality="calculatedParameter" variability="fixed" initial="calculated">
@@ -393,10 +393,10 @@
     <ScalarVariable name="ste" valueReference="102" description="Static transmission error e(t)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <ScalarVariable name="meshDamping" valueReference="103" description="Mesh damping, the sum of D_n(t) over the pairs in contact" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="meshDamping" valueReference="103" description="Mesh damping, the sum of D_n(t) over the pairs in contact (EHL models: from the operating map at the current operating point), plus the zetaAdditional dashpot as its eq. (14) equivalent" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s/m"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta" valueReference="104" description="Damping ratio of LK2011 eq. (14)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="zeta" valueReference="104" description="Damping ratio of LK2011 eq. (14) at the current operating point, plus zetaAdditional" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="rollAngle" valueReference="105" description="Pinion roll angle of the current mesh position" causality="output" variability="continuous" initial="calculated">

@@ -172,7 +172,7 @@ pub static CALCULATED: &[Variable] = &[
         zeta_mean,
         NONE,
         NONE,
-        "Mean damping ratio over one mesh cycle at the nominal operating point"
+        "Mean damping ratio over one mesh cycle at the start values (nominalSpeed, T1, oilTemperature), zetaAdditional included"
     ),
     calculated!(
         "zetaMax",
@@ -282,9 +282,15 @@ pub static OUTPUTS: &[Variable] = &[
         mesh_damping,
         Some("N.s/m"),
         NONE,
-        "Mesh damping, the sum of D_n(t) over the pairs in contact"
+        "Mesh damping, the sum of D_n(t) over the pairs in contact (EHL models: from the operating map at the current operating point), plus the zetaAdditional dashpot as its eq. (14) equivalent"
     ),
-    output!("zeta", zeta, NONE, NONE, "Damping ratio of LK2011 eq. (14)"),
+    output!(
+        "zeta",
+        zeta,
+        NONE,
+        NONE,
+        "Damping ratio of LK2011 eq. (14) at the current operating point, plus zetaAdditional"
+    ),
     output!(
         "rollAngle",
         roll_angle,
