@@ -299,11 +299,14 @@ impl Slave {
     /// The operating point the EHL table follows (module docs, "Operating
     /// map"): the pinion speed of the pair's rigid-body rotation W (`drive`,
     /// D3: w1 without the mesh vibration, which the dynamics resolve
-    /// themselves), the input T1 and the input oilTemperature.
+    /// themselves), the torque applied to the pinion (the input T1; with the
+    /// speed-held drive T1 plus the drive's correction, the output
+    /// driveTorque, so that a drive fed with T1 = 0 still maps the torque it
+    /// transmits) and the input oilTemperature.
     pub fn operating_point(&self) -> OperatingPoint {
         OperatingPoint {
             speed: self.dynamics.rigid_body_speed(&self.state.y),
-            torque: self.inputs.t1,
+            torque: self.dynamics.pinion_torque(&self.state.y, &self.inputs),
             oil_temperature: self.inputs.oil_temperature,
         }
     }

@@ -209,8 +209,10 @@ fn excursions_are_logged_once_and_the_run_continues() {
         map: MapParameters {
             speed_min: 1500.0 * RPM,
             speed_max: 2200.0 * RPM,
-            torque_min: 250.0,
-            torque_max: 350.0,
+            // Wide enough for the drive torque of the speed steps (the
+            // torque applied to the pinion, 128-472 N m here).
+            torque_min: 100.0,
+            torque_max: 500.0,
             oil_temperature_min: 323.15,
             oil_temperature_max: 323.15,
         },
@@ -255,7 +257,7 @@ fn excursions_are_logged_once_and_the_run_continues() {
         &mut slave,
         0.01,
         1.0e-4,
-        |_| inputs(&p, 400.0, 2600.0, 60.0),
+        |_| inputs(&p, 600.0, 2600.0, 60.0),
         |_, _| {},
     );
     assert_eq!(msgs.len(), 1, "{msgs:?}");

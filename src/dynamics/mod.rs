@@ -125,7 +125,9 @@
 //! the map at the dynamic load instead of the quasi-static one, at every
 //! right-hand-side evaluation: the torque T_eq = r1 abs(k delta) of the
 //! instantaneous spring force, with the table's speed and oil temperature,
-//! and each pair's share of it from the map's load sharing at T_eq. k(s)
+//! and each pair's share of it from the map's load sharing at T_eq (T_eq
+//! is clamped to the map's torque range without a log line: when the teeth
+//! rattle it crosses the edges every cycle). k(s)
 //! and e(s) stay the quasi-static table's (the spring force must be known
 //! first). This captures the film's dependence on the instantaneous load
 //! (LK2011's "next step") and gives no film damping while the teeth are

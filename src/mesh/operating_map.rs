@@ -896,7 +896,7 @@ impl OperatingMap {
         }
         if c.torque {
             parts.push(format!(
-                "pinion torque abs(T1) = {:.3} N m outside torqueMin..torqueMax = {:.3}..{:.3} N m",
+                "pinion torque {:.3} N m (magnitude) outside torqueMin..torqueMax = {:.3}..{:.3} N m",
                 op.torque.abs(),
                 r.torque.0,
                 r.torque.1
