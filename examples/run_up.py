@@ -264,7 +264,8 @@ def per_cycle(rec):
     zf = film_zeta(rec)
     cols = {k: [] for k in ["t_start", "t_end", "speed_rpm", "reference_rpm", "T1_Nm",
                             "zeta_film_mean", "zeta_film_min", "zeta_film_max",
-                            "dte_min_um", "dte_max_um", "meshForce_min_N", "meshForce_max_N"]}
+                            "dte_min_um", "dte_max_um", "meshForce_min_N", "meshForce_max_N",
+                            "apart_fraction"]}
     t = rec["time"]
     for a, b in zip(bounds[1:-2], bounds[2:-1]):  # whole cycles only
         sl = slice(a, b + 1)
@@ -283,6 +284,7 @@ def per_cycle(rec):
         cols["dte_max_um"].append(rec["dte"][sl].max() * 1e6)
         cols["meshForce_min_N"].append(rec["meshForce"][sl].min())
         cols["meshForce_max_N"].append(rec["meshForce"][sl].max())
+        cols["apart_fraction"].append(np.mean(rec["contactState"][sl] != 1))
     return {k: np.asarray(v) for k, v in cols.items()}
 
 
@@ -325,7 +327,7 @@ def main(argv=None):
         r = recs[case]
         print(f"{case}: {len(r['time'])} communication points, {r['wall_time']:.1f} s wall; "
               f"logOperatingMap: {len(r['log'])} message(s)")
-        for m in r["log"][:2] + r["log"][-1:]:
+        for m in r["log"] if len(r["log"]) <= 3 else r["log"][:2] + r["log"][-1:]:
             print(f"  {m[2]}")
     cycles = {case: per_cycle(r) for case, r in recs.items()}
 
@@ -352,6 +354,17 @@ def main(argv=None):
         study[w] = st
         print(f"{w:11.1f}  {tq:8.1f}  {z_map:.4e} / {z_frozen:.4e} / {st:.4e} ({z_map / st - 1:+.2%})")
 
+    print("speeds [rpm]   peak meshForce [kN] map / frozen   teeth apart (share of time) map / frozen")
+    for lo in np.arange(args.from_rpm, args.to_rpm, 250.0):
+        row = []
+        for case in ("map", "frozen"):
+            c = cycles[case]
+            m = (c["speed_rpm"] >= lo) & (c["speed_rpm"] < lo + 250.0)
+            row.append((c["meshForce_max_N"][m].max() * 1e-3, np.mean(c["apart_fraction"][m])) if m.any()
+                       else (float("nan"), float("nan")))
+        print(f"{lo:5.0f}-{lo + 250:5.0f}   {row[0][0]:6.2f} / {row[1][0]:6.2f}"
+              f"                  {row[0][1]:.3f} / {row[1][1]:.3f}")
+
     fig, axes = plt.subplots(4, 1, sharex=True, figsize=(9, 11),
                              gridspec_kw={"height_ratios": [1, 2, 1.5, 1.5]})
     colors = {"map": "tab:blue", "frozen": "tab:red"}
@@ -364,31 +377,29 @@ def main(argv=None):
     ax2.plot(rpm(r["referenceSpeed"]), r["T1"], color="tab:green", label="T1 [N m]")
     ax2.set_ylabel("T1 = T2 [N m]", color="tab:green")
     ax.set_title("drive: referenceSpeed ramp (time, left) and T1 (right)", fontsize=9)
-    for case, rc in recs.items():
-        speed = rpm(rc["omega1"])
-        zf = film_zeta(rc)
-        cm = cycle_mean(rc["time"], rc["phi1"], zf, rc["z1"])
-        axes[1].plot(speed, zf, color=colors[case], alpha=0.15, lw=0.3, rasterized=True)
-        axes[1].plot(speed, cm, color=colors[case], lw=1.6, label=f"{labels[case]}: cycle mean")
-        axes[2].plot(speed, rc["dte"] * 1e6, color=colors[case], alpha=0.5, lw=0.3, rasterized=True,
-                     label=labels[case])
-        axes[3].plot(speed, rc["meshForce"] * 1e-3, color=colors[case], alpha=0.5, lw=0.3,
-                     rasterized=True, label=labels[case])
+    for case, c in cycles.items():
+        speed = c["speed_rpm"]
+        band = dict(color=colors[case], alpha=0.25, lw=0, step=None)
+        # The film's zeta is 0 while the teeth are apart: the band reaches the axis.
+        axes[1].fill_between(speed, np.maximum(c["zeta_film_min"], 1e-6), c["zeta_film_max"], **band)
+        axes[1].plot(speed, c["zeta_film_mean"], color=colors[case], lw=1.4,
+                     label=f"{labels[case]}: cycle mean")
+        axes[2].fill_between(speed, c["dte_min_um"], c["dte_max_um"], label=labels[case], **band)
+        axes[3].fill_between(speed, c["meshForce_min_N"] * 1e-3, c["meshForce_max_N"] * 1e-3,
+                             label=labels[case], **band)
     if have_study:
         axes[1].plot(list(study.keys()), list(study.values()), "ko", ms=5,
                      label="gearpair study --model full (direct pass)")
     axes[1].set_yscale("log")
-    axes[1].set_ylabel("film zeta [-]\n(zeta - zetaAdditional)")
+    axes[1].set_ylim(2e-5, 5e-2)
+    axes[1].set_ylabel("film zeta [-] (zeta - zetaAdditional)\nband: range in each mesh cycle")
     axes[1].legend(fontsize=8, loc="upper right")
-    axes[2].set_ylabel("dte [um]")
-    axes[3].set_ylabel("meshForce [kN]")
+    axes[2].set_ylabel("dte [um]\n(range in each mesh cycle)")
+    axes[3].set_ylabel("meshForce [kN]\n(range in each mesh cycle)")
     axes[3].set_xlabel("pinion speed omega1 [rpm]")
     for ax in axes[1:]:
         ax.grid(True, alpha=0.3)
-    leg = axes[2].legend(fontsize=8, loc="upper left")
-    for line in leg.get_lines():
-        line.set_linewidth(2.0)
-        line.set_alpha(1.0)
+    axes[2].legend(fontsize=8, loc="upper right")
     fig.suptitle(f"gearpair run-up {args.from_rpm:.0f} -> {args.to_rpm:.0f} rpm in {args.ramp_time:g} s, "
                  f"T1 {args.torque:.0f} N m to {args.base_rpm:.0f} rpm, then constant power, oil {args.oil_temp:.0f} degC,\n"
                  f"dampingModel 2 (EHL full) + zetaAdditional {args.zeta_additional:g}", fontsize=10)

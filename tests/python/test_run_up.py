@@ -16,14 +16,18 @@ Tolerance 5%, its parts:
   - the map's interpolation error against direct passes: zeta mean 0.33%,
     zeta max 2.12% at worst over 12 off-grid points (README "Operating map
     of the EHL damping", asserted at 3% by tests/operating_map.rs);
-  - the tracker: the table moves when the operating point moved by more
-    than 0.5% in ln(speed) (`TRACK_LOG_TOLERANCE`), and zeta ~ w1^-1.1
-    (zeta mean 1.3e-3 at 500 rpm, 1.1e-4 at 4500 rpm), so <= 0.6% in zeta;
-  - the sampled cycle mean: a trapezoid over 80 communication points per
-    mesh period at 1500 rpm (h = 1e-5 s), across the two LPSTC/HPSTC jumps
-    of zeta(t) per cycle.
-Measured (the run below): within 1% for the map; the frozen table's mean
-stays at its 500 rpm value, 2.9 times the study's at 1500 rpm.
+  - the tracker: the table moves when the rigid-body speed moved by more
+    than 0.5% in ln(speed) (`TRACK_LOG_TOLERANCE`), and zeta ~ w^-0.95 at
+    300 N m (study: 1.43e-3, 7.43e-4, 3.83e-4 at 500, 1000, 2000 rpm), so
+    <= 0.5%;
+  - the sampled cycle mean: a trapezoid over 320 communication points per
+    mesh period at 1500 rpm (h = 2.5e-6 s) across the narrow peak of
+    zeta(t) at the end of single-pair contact (at 1e-5 s the single-cycle
+    mean scatters by 6% at 1500 rpm, 15% low at 4000 rpm: examples/run_up.py).
+Measured (this run, 1504.1 rpm at the end): map -0.23% from the study; the
+frozen table +185% (2.85 times), and -0.02% from the study at 500 rpm, its
+start. The frozen table is asserted outside the 5% (it keeps the 500 rpm
+damping) and within 5% of the start's study.
 """
 
 import math
@@ -43,6 +47,10 @@ import run_up  # noqa: E402  (examples/run_up.py)
 ZETA_ADDITIONAL = 0.02
 TORQUE = 300.0
 OIL_C = 50.0
+#: Communication step [s]: 320 points per mesh period at 1500 rpm (the film's
+#: zeta(t) has a narrow peak at the end of single-pair contact, ~5% of the
+#: cycle; examples/run_up.py).
+INTERVAL = 2.5e-6
 #: Tolerance of the cycle-mean zeta against `gearpair study` (module docs).
 TOLERANCE = 0.05
 
@@ -57,13 +65,14 @@ def gearpair_bin() -> pathlib.Path:
 
 @pytest.fixture(scope="module")
 def schedule():
-    return run_up.Schedule(500.0, 1500.0, TORQUE, TORQUE, ramp_time=0.25, hold=0.025)
+    # base_rpm at the end speed: T1 = TORQUE throughout.
+    return run_up.Schedule(500.0, 1500.0, TORQUE, base_rpm=1500.0, ramp_time=0.25, hold=0.025)
 
 
 @pytest.fixture(scope="module")
 def runs(fmu_path, model_description, unzipdir, schedule):
     return {case: run_up.run_up(fmu_path, schedule, case == "frozen", ZETA_ADDITIONAL, OIL_C,
-                                interval=1e-5, model_description=model_description,
+                                interval=INTERVAL, model_description=model_description,
                                 unzipdir=unzipdir)
             for case in ("map", "frozen")}
 
@@ -78,7 +87,29 @@ def last_cycle(rec):
     return w, z, window
 
 
-def test_map_follows_the_run_up_and_the_frozen_table_keeps_the_start(runs, schedule):
+@pytest.fixture(scope="module")
+def drive(model_description):
+    """(w_d [rad/s], zeta_d) of the speed-held drive (start values)."""
+    start = {v.name: v.start for v in model_description.modelVariables}
+    return 2.0 * math.pi * float(start["driveFrequency"]), float(start["driveDampingRatio"])
+
+
+def rec_window_times(rec):
+    return rec["time"][last_cycle(rec)[2]]
+
+
+def drive_response(schedule, drive, t):
+    """Rigid-body speed W(t) [rad/s] of the held drive after the ramp's end
+    (the start transient has decayed by exp(-zeta_d w_d ramp_time), 1e-10)."""
+    w_d, zeta = drive
+    w_dd = w_d * math.sqrt(1.0 - zeta**2)
+    a = (schedule.w1 - schedule.w0) / schedule.ramp_time
+    tau = np.asarray(t) - (schedule.hold + schedule.ramp_time)
+    error = -(a / w_dd) * np.exp(-zeta * w_d * tau) * np.sin(w_dd * tau)
+    return schedule.w1 - error
+
+
+def test_map_follows_the_run_up_and_the_frozen_table_keeps_the_start(runs, schedule, drive):
     binary = gearpair_bin()
     results = {}
     for case, rec in runs.items():
@@ -91,10 +122,18 @@ def test_map_follows_the_run_up_and_the_frozen_table_keeps_the_start(runs, sched
         assert np.all(rec["contactState"][window] == 1), case
         results[case] = (w, z)
     w_end = results["map"][0]
-    # The drive reached the end speed (the held rigid-body speed follows the
-    # reference to 5e-8 in steady state, README "In a drivetrain"; 0.5%
-    # allows the 20 Hz drive mode's decay after the ramp and the mesh ripple).
-    assert w_end == pytest.approx(1500.0, rel=5e-3)
+    # Precondition: the drive reached the end speed. Oracle: the speed-held
+    # drive's closed loop on the rigid-body speed W (README "In a
+    # drivetrain": (2 zeta_d w_d s + w_d^2) / (s^2 + 2 zeta_d w_d s + w_d^2)
+    # from referenceSpeed), whose error after the ramp's end is
+    # -(a / w_dd) exp(-zeta_d w_d t) sin(w_dd t), w_dd = w_d sqrt(1 - zeta_d^2),
+    # a the ramp's acceleration; averaged over the same last mesh period.
+    expected = run_up.rpm(np.mean(drive_response(schedule, drive, rec_window_times(runs["map"]))))
+    # 1e-4: the mean of the mesh vibration in omega1 over the window
+    # (omega1 - W, ~ the change of dte' over the period / (2 r_b1)) and the
+    # torque disturbances of the EHL tractions; measured 7e-7.
+    print(f"end speed {w_end:.3f} rpm, analytic drive response {expected:.3f} rpm")
+    assert w_end == pytest.approx(expected, rel=1e-4)
     at_end = run_up.study_zeta_mean(binary, w_end, TORQUE, OIL_C)
     at_start = run_up.study_zeta_mean(binary, 500.0, TORQUE, OIL_C)
     z_map, z_frozen = results["map"][1], results["frozen"][1]
