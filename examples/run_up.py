@@ -35,7 +35,8 @@ The inputs are set at every communication point (--interval, default
 2.5e-6 s: 120 points per mesh period at 4000 rpm; the film's zeta(t) has a
 narrow peak at the end of single-pair contact, about 5% of the mesh cycle
 and 26 times its mean at 4000 rpm, which 1e-5 s would sample 15% low) and
-held over the step. Run time: about 2-4 min on a shared 2-core machine.
+held over the step. Run time: about 1 min (51-76 s wall, 27-30 s CPU, 280 MB
+on the shared 2-core machine).
 
 The zeta output is the film's zeta(t) plus zetaAdditional; the plot and the
 CSV show the film's part, zeta - zetaAdditional, and its cycle mean: the
@@ -108,7 +109,7 @@ class Schedule:
         return self.torque_at_speed(self.reference_speed(t))
 
 
-def run_up(fmu_path, schedule, frozen, zeta_additional, oil_temp_c=50.0, interval=1e-5,
+def run_up(fmu_path, schedule, frozen, zeta_additional, oil_temp_c=50.0, interval=2.5e-6,
            model_description=None, unzipdir=None):
     """Runs one FMU instance through `schedule` and returns its record.
 

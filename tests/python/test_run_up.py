@@ -150,8 +150,12 @@ def test_map_follows_the_run_up_and_the_frozen_table_keeps_the_start(runs, sched
 def test_frozen_table_logs_the_excursion_and_runs_on(runs):
     """A speed outside the map (here the collapsed range) is information,
     status fmi2OK, once per excursion (docs/fmu.md "Operating map"), and
-    the run goes to the end (the first test checks the end time)."""
+    the run goes to the end (the first test checks the end time). The map
+    run stays inside its default range (500-4000 rpm; it starts at the
+    edge, within the tracking tolerance) and logs nothing."""
     log = runs["frozen"]["log"]
-    assert log, "no logOperatingMap message"
-    assert all(status == 0 for status, _, _ in log)
-    assert any("pinion speed" in message and "speedMin..speedMax" in message for _, _, message in log)
+    assert len(log) == 1, log  # one excursion: the speed leaves 500 rpm once
+    status, _, message = log[0]
+    assert status == 0
+    assert "pinion speed" in message and "speedMin..speedMax" in message
+    assert runs["map"]["log"] == []
