@@ -1,15 +1,18 @@
 //! Benchmark of `gearpair sweep` (issue 13, "Speed"): a 41-point up-and-down
 //! sweep over 500-4500 rpm of the example pair at 300 N m, 50 degC, with
-//! constant zeta 0.05 and with the EHL damping (full model, one tooth pass
-//! per speed), on all available threads. Reports the wall time (one run
-//! each: the sweep is deterministic, and the machine is shared) and the
-//! process CPU time, the time of the per-speed mesh models alone, the
-//! settling cycles and how many points reached the cap.
+//! constant zeta 0.05 and with the EHL damping (full model, the tables of
+//! one operating map over the sweep's speeds), on all available threads.
+//! Reports the wall time (one run each: the sweep is deterministic, and the
+//! machine is shared) and the process CPU time, the time of the per-speed
+//! mesh models alone, the settling cycles and how many points reached the
+//! cap; for the EHL sweep also the cost of the former path, one direct
+//! tooth pass per speed (`direct_point_models`), against the map's.
 //!
 //! Run: `cargo bench --bench sweep`.
 
 use gearpair::commands::sweep::{
-    Directions, PointStatus, SweepConditions, point_models, run_sweep,
+    Directions, PointStatus, SweepConditions, direct_point_models, point_models, run_sweep,
+    sweep_map,
 };
 use gearpair::model::params::DampingModel;
 use std::time::Instant;
@@ -35,7 +38,7 @@ fn main() {
     );
     for (name, model) in [
         ("constant zeta 0.05", DampingModel::ConstantZeta),
-        ("EHL full (tooth pass per speed)", DampingModel::EhlFull),
+        ("EHL full (operating map)", DampingModel::EhlFull),
     ] {
         let c = SweepConditions {
             from_rpm: 500.0,
@@ -56,6 +59,29 @@ fn main() {
             "{name}: mesh models of the {:?} speeds: {build_wall:.2} s wall, {build_cpu:.2} s CPU",
             built
         );
+        if model != DampingModel::ConstantZeta {
+            let (start, cpu) = (Instant::now(), cpu_seconds());
+            let map = sweep_map(&c);
+            let (wall, cpu) = (start.elapsed().as_secs_f64(), cpu_seconds() - cpu);
+            match map {
+                Ok(m) => println!(
+                    "{name}: the map alone: {} passes ({} speed nodes), {wall:.2} s wall, \
+                     {cpu:.2} s CPU, {:.1} MB",
+                    m.passes,
+                    m.speed.len(),
+                    m.memory_bytes() as f64 / 1e6
+                ),
+                Err(e) => println!("{name}: map failed: {e}"),
+            }
+            let (start, cpu) = (Instant::now(), cpu_seconds());
+            let built = direct_point_models(&c).map(|m| m.len());
+            let (wall, cpu) = (start.elapsed().as_secs_f64(), cpu_seconds() - cpu);
+            println!(
+                "{name}: former path, a direct tooth pass per speed, {:?} speeds: \
+                 {wall:.2} s wall, {cpu:.2} s CPU",
+                built
+            );
+        }
         let (start, cpu) = (Instant::now(), cpu_seconds());
         let report = match run_sweep(&c, &|_, _, _| {}) {
             Ok(r) => r,

@@ -1,15 +1,16 @@
 """Frequency response of the example pair (LK2011) from `gearpair sweep`.
 
 Runs four sweeps of the binary, 500-4500 rpm up and down at 300 N m and
-50 degC: constant zeta 0.05 and the EHL damping (full model, a tooth pass
-per speed), and plots the dynamic factor and the RMS of the alternating DTE
+50 degC: constant zeta 0.05 and the EHL damping (full model, the tables of
+one operating map over the sweep's speeds), and plots the dynamic factor and the RMS of the alternating DTE
 against the mesh frequency, up and down, with the points at which the teeth
 separate marked, f_n and ISO 6336-1's n_E1 drawn. Writes
 docs/frequency_response.png (and the two JSON reports next to it with
 --keep-json).
 
     python examples/frequency_response.py [--bin target/release/gearpair]
-        [--out docs/frequency_response.png] [--steps 41]
+        [--out docs/frequency_response.png] [--steps 41] [--threads 2]
+        [--keep-json]
 
 About a minute: the EHL sweep settles the film's light damping (zeta
 ~ 1e-4 to 1e-3) over thousands of mesh cycles per point.
@@ -35,7 +36,7 @@ def sweep(binary, model, args):
         "--from-rpm", str(args.from_rpm), "--to-rpm", str(args.to_rpm),
         "--steps", str(args.steps), "--torque", str(args.torque),
         "--oil-temp", str(args.oil_temp), "--model", model,
-        "--direction", "both", "--json",
+        "--direction", "both", "--threads", str(args.threads), "--json",
     ]
     if model == "const":
         cmd += ["--zeta", str(args.zeta)]
@@ -69,6 +70,7 @@ def main():
     ap.add_argument("--torque", type=float, default=300.0)
     ap.add_argument("--oil-temp", type=float, default=50.0)
     ap.add_argument("--zeta", type=float, default=0.05)
+    ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--keep-json", action="store_true")
     args = ap.parse_args()
     out = pathlib.Path(args.out)

@@ -191,8 +191,8 @@ fn csv_has_a_header_and_a_row_per_point() {
 }
 
 /// Results do not depend on the thread count: the JSON of an EHL sweep
-/// (per-speed tooth passes built in parallel) is byte-identical with 1 and
-/// 2 threads.
+/// (the operating map's tooth passes and the per-speed models built in
+/// parallel) is byte-identical with 1 and 2 threads.
 #[test]
 fn results_do_not_depend_on_the_thread_count() {
     let run = |threads: &str| {
@@ -360,8 +360,10 @@ fn example_pair_constant_zeta_resonances() {
 /// cycle integral) up to the pinion's speed ripple (~1e-4) and the
 /// rectangle rule of the substep samples across the LPSTC/HPSTC jumps
 /// (O(1/n) of the jump with n ~ 200-350 samples per cycle): tolerance 1 %.
-/// The sweep builds one EHL tooth pass per speed (the map of the
-/// operating-map work is not used).
+/// The sweep's tables come from one operating map over 550-800 rpm (nodes
+/// at 550 and 800 rpm); between the nodes the map's interpolation error in
+/// speed adds to that (<= 0.06 % here against a direct pass,
+/// tests/sweep_map.rs), inside the same 1 %.
 #[test]
 fn ehl_zeta_mean_falls_with_speed_as_in_the_study() {
     let v = json(&[

@@ -55,18 +55,45 @@
 //! (`Dynamics::initial_state`). With `Direction::Both` the down sweep starts
 //! from the up sweep's last state.
 //!
+//! # EHL damping: one operating map per sweep
+//!
+//! For the EHL damping models the per-speed mesh tables come from one
+//! operating map (`mesh::operating_map`, docs/damping.md "Operating map")
+//! built over the sweep's speed range at its torque and oil temperature
+//! (those two axes collapsed: `MapRange` with min == max, one node each), the
+//! speed nodes log-spaced at most `operating_map::DEFAULT_SPEED_RATIO`
+//! apart (500-4500 rpm: 4 nodes, ratio 2.08); each point's table is
+//! `OperatingMap::table_at` at its speed (`sweep_map`, `map_mesh_model`).
+//! What this changes against one direct tooth pass per speed (the former
+//! path, `direct_point_models`):
+//!
+//! - **Accuracy.** At a map node (the first and last speed of the sweep,
+//!   and every node between) the table is that node's direct pass on the
+//!   map's phase grid: zeta within the table's accuracy (0.5 %,
+//!   tests/sweep_map.rs). Between the nodes the damping is interpolated in
+//!   ln w1 (cubic Lagrange, ln of D_n and the films): the issue-10 error
+//!   table (docs/damping.md, speed axis at ratio 2.83) is <= 0.17 % on zeta
+//!   mean, max and harmonics and <= 0.53 % rms on D_n along the cycle, the
+//!   worst point of the whole map 2.1 % (zeta max on a diagonal); the
+//!   sweep's own ratio is smaller. The load table (k(t), e(t), the pair
+//!   loads, k_m, m_e) is the sweep torque's, exactly as before.
+//! - **Cost.** A 41-speed sweep over 500-4500 rpm runs 4 tooth passes
+//!   instead of 41 (benches/sweep.rs), and the interpolation per speed is a
+//!   few microseconds.
+//!
 //! # Threads
 //!
-//! The points of one direction depend on each other; the per-speed mesh
-//! models (for the EHL damping a transient tooth pass per speed) do not, and
-//! are built on `threads` threads, each model by the same deterministic
-//! code whatever thread builds it: the results do not depend on the thread
-//! count (bit-identical; tests/sweep_cli.rs).
+//! The points of one direction depend on each other; the map's tooth passes
+//! (and the per-speed models built from it) do not, and are built on
+//! `threads` threads, each by the same deterministic code whatever thread
+//! builds it (the map stores each pass at its node's index): the results do
+//! not depend on the thread count (bit-identical; tests/sweep_cli.rs).
 
 use crate::dynamics::drive::{DriveMode, DriveParameters};
 use crate::dynamics::integrator::{Settings, Statistics, advance, max_substep};
 use crate::dynamics::{Contact, DTE, DTE_RATE, DynState, Dynamics, OMEGA1, PHASE};
 use crate::gear::GearPair;
+use crate::mesh::operating_map::{MapOptions, MapRange, OperatingMap, OperatingPoint};
 use crate::mesh::pipeline;
 use crate::model::error::{ModelError, ParamError, report};
 use crate::model::io::Inputs;
@@ -859,26 +886,22 @@ impl SweepConditions {
     }
 }
 
-/// Builds the point model at `rpm`: the mesh model (for the EHL models with
-/// its tooth pass at this speed; `base` = the speed-independent load table
-/// for ConstantZeta), the speed-held drive (`dynamics::drive`, default
-/// f_d = 20 Hz, zeta_d = 1/sqrt 2) with reference speed Omega and the
+/// Builds the point model at `rpm` from its mesh model `mesh` (the load
+/// table of the sweep torque with, for the EHL models, the damping fields at
+/// this speed): the speed-held drive (`dynamics::drive`, default f_d =
+/// 20 Hz, zeta_d = 1/sqrt 2) with reference speed Omega and the
 /// feed-forward torque T1 = torque, the load T2 = T1 r_b2 / r_b1. The drive
 /// acts on the rigid-body speed only (not on the mesh mode) and makes up the
 /// mean traction losses of the EHL models, so the pair stays at Omega.
-fn point_model(
+pub fn point_model(
     c: &SweepConditions,
     rpm: f64,
-    base: Option<&MeshModel>,
+    mesh: MeshModel,
 ) -> Result<PointModel, ModelError> {
     let mut p = c.parameters(rpm)?;
     p.drive = DriveParameters {
         mode: DriveMode::SpeedHeld,
         ..DriveParameters::default()
-    };
-    let mesh = match base {
-        Some(m) => m.clone(),
-        None => pipeline::initialize(&p)?.mesh,
     };
     let (r1, r2) = (mesh.base_radius1, mesh.base_radius2);
     let dynamics = Dynamics::new(&p, mesh)?;
@@ -897,42 +920,151 @@ fn point_model(
     })
 }
 
-/// The point models of all speeds, built on `c.threads` threads (round
-/// robin by index; each model depends on its speed only); a speed whose
-/// model cannot be built gets the reason (the error chain as one line).
-pub fn point_models(c: &SweepConditions) -> Result<Vec<Result<PointModel, String>>, ModelError> {
+/// The operating map of an EHL sweep (module docs, "EHL damping"): the
+/// sweep's speed range, its torque and oil temperature (those two axes
+/// collapsed to one node), the default node spacing
+/// (`MapOptions::default`: neighbouring speed nodes at most
+/// `operating_map::DEFAULT_SPEED_RATIO` apart), the tooth-pass options of
+/// the sweep's parameters, built on `c.threads` threads (bit-identical for
+/// any number).
+pub fn sweep_map(c: &SweepConditions) -> Result<OperatingMap, ModelError> {
     let speeds = c.speeds_rpm();
-    let base = if c.model == DampingModel::ConstantZeta {
-        Some(pipeline::initialize(&c.parameters(speeds[0])?)?.mesh)
-    } else {
-        None
+    let params = c.parameters(speeds[0])?;
+    let (torque, temperature) = (c.torque_nm, params.oil_temperature);
+    let range = MapRange {
+        speed: (speeds[0] * RPM, speeds[speeds.len() - 1] * RPM),
+        torque: (torque, torque),
+        oil_temperature: (temperature, temperature),
     };
-    let threads = c.threads.min(speeds.len()).max(1);
-    let mut slots: Vec<Option<Result<PointModel, String>>> = vec![None; speeds.len()];
+    let options = MapOptions {
+        threads: c.threads,
+        pass: pipeline::pass_options(&params),
+        ..MapOptions::default()
+    };
+    Ok(OperatingMap::build(&params, &range, &options)?)
+}
+
+/// The mesh model at `rpm` from the map: `base` (the load table at the
+/// sweep torque: its geometry, k_m of eq. L5 and m_e) with the map's
+/// interpolated table at (rpm, torque, oil temperature). The map's table
+/// has the load table's k(t), e(t) and loads (its torque is a node) on the
+/// map's phase grid, with D_n, F_sn, F_rn, film and max eta* interpolated
+/// in speed.
+pub fn map_mesh_model(
+    c: &SweepConditions,
+    map: &OperatingMap,
+    base: &MeshModel,
+    rpm: f64,
+) -> MeshModel {
+    let op = OperatingPoint {
+        speed: rpm * RPM,
+        torque: c.torque_nm,
+        oil_temperature: c.oil_temp_c + CELSIUS_OFFSET,
+    };
+    // The range is the sweep's own: no speed of the sweep is clamped.
+    let (table, _) = map.table_at(&op);
+    MeshModel {
+        table,
+        ..base.clone()
+    }
+}
+
+/// The mesh model at `rpm` from a direct tooth pass at that speed
+/// (`pipeline::initialize`: what the map approximates; the sweep's former
+/// path, kept as the reference for tests/sweep_map.rs and benches/sweep.rs).
+pub fn direct_mesh_model(c: &SweepConditions, rpm: f64) -> Result<MeshModel, ModelError> {
+    Ok(pipeline::initialize(&c.parameters(rpm)?)?.mesh)
+}
+
+/// `f(i)` for i in 0..n on `threads` threads (round robin by index), each
+/// result at its index; a panicked worker leaves its slots as `panicked`.
+fn on_threads<T: Clone + Send>(
+    n: usize,
+    threads: usize,
+    panicked: T,
+    f: &(dyn Fn(usize) -> T + Sync),
+) -> Vec<T> {
+    let threads = threads.min(n).max(1);
+    let mut slots: Vec<Option<T>> = vec![None; n];
     std::thread::scope(|scope| {
         let handles: Vec<_> = (0..threads)
             .map(|t| {
-                let speeds = &speeds;
-                let base = base.as_ref();
                 scope.spawn(move || {
-                    (t..speeds.len())
+                    (t..n)
                         .step_by(threads)
-                        .map(|i| (i, point_model(c, speeds[i], base).map_err(|e| report(&e))))
+                        .map(|i| (i, f(i)))
                         .collect::<Vec<_>>()
                 })
             })
             .collect();
-        // A panicked builder leaves its slots empty: reported per point below.
         for list in handles.into_iter().filter_map(|h| h.join().ok()) {
             for (i, m) in list {
                 slots[i] = Some(m);
             }
         }
     });
-    Ok(slots
+    slots
         .into_iter()
-        .map(|s| s.unwrap_or_else(|| Err("the mesh model build panicked".to_string())))
-        .collect())
+        .map(|s| s.unwrap_or_else(|| panicked.clone()))
+        .collect()
+}
+
+/// The point models of all speeds (module docs, "EHL damping"): for
+/// ConstantZeta the one load table; for the EHL models the tables of one
+/// operating map over the sweep's speeds (`sweep_map`, `map_mesh_model`).
+/// A speed whose model cannot be built gets the reason (the error chain as
+/// one line); if the map cannot be built, every speed gets the map's error.
+pub fn point_models(c: &SweepConditions) -> Result<Vec<Result<PointModel, String>>, ModelError> {
+    let speeds = c.speeds_rpm();
+    let base = pipeline::initialize(&ModelParameters {
+        damping_model: DampingModel::ConstantZeta,
+        ..c.parameters(speeds[0])?
+    })?
+    .mesh;
+    let map = if c.model == DampingModel::ConstantZeta {
+        None
+    } else {
+        match sweep_map(c) {
+            Ok(map) => Some(map),
+            Err(e) => {
+                let reason = format!("operating map: {}", report(&e));
+                return Ok(speeds.iter().map(|_| Err(reason.clone())).collect());
+            }
+        }
+    };
+    let build = |i: usize| {
+        let mesh = match &map {
+            Some(map) => map_mesh_model(c, map, &base, speeds[i]),
+            None => base.clone(),
+        };
+        point_model(c, speeds[i], mesh).map_err(|e| report(&e))
+    };
+    Ok(on_threads(
+        speeds.len(),
+        c.threads,
+        Err("the mesh model build panicked".to_string()),
+        &build,
+    ))
+}
+
+/// The point models of all speeds with the EHL damping of a direct tooth
+/// pass at each speed (`direct_mesh_model`, on `c.threads` threads): the
+/// reference the map's models are measured against (tests, benches/sweep.rs).
+pub fn direct_point_models(
+    c: &SweepConditions,
+) -> Result<Vec<Result<PointModel, String>>, ModelError> {
+    let speeds = c.speeds_rpm();
+    let build = |i: usize| {
+        direct_mesh_model(c, speeds[i])
+            .and_then(|mesh| point_model(c, speeds[i], mesh))
+            .map_err(|e| report(&e))
+    };
+    Ok(on_threads(
+        speeds.len(),
+        c.threads,
+        Err("the mesh model build panicked".to_string()),
+        &build,
+    ))
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize)]

@@ -1,0 +1,93 @@
+//! The EHL sweep through the operating map (src/commands/sweep.rs, module
+//! docs "EHL damping"): the sweep's per-speed tables come from one map over
+//! its speed range (torque and oil temperature collapsed to one node).
+//!
+//! `sweep_point_at_a_map_node_equals_the_direct_pass`: the example pair at
+//! 300 N m, 50 degC, full model, 550-800 rpm in 6 speeds (the teeth stay in
+//! contact there, so the cycle-mean zeta depends on the table only; at
+//! 500 rpm the 7th mesh harmonic meets f_n, tests/sweep_cli.rs). The map's
+//! speed nodes are 550 and 800 rpm (ratio 1.45 < `DEFAULT_SPEED_RATIO`).
+//! Each point is run from the quasi-static equilibrium twice: with the
+//! map's table and with a direct tooth pass at its speed
+//! (`direct_point_models`, the sweep's former path), the same dynamics,
+//! steady-state criterion and samples.
+//!
+//! - At the nodes the map's table is the node's pass on the map's common
+//!   phase grid, so the sweep's zeta_mean equals the direct one to the
+//!   table's accuracy: 0.5 % (tests/operating_map.rs,
+//!   `grid_point_equals_direct_pass`: the map's phase grid against the
+//!   single-point table's own refined knots; docs/damping.md measures
+//!   < 0.08 % for the grid alone).
+//! - Between the nodes the damping is interpolated in speed: within the
+//!   3 % of issue 10's interpolation-error tolerance on zeta mean (the
+//!   measured errors are printed).
+
+use gearpair::commands::sweep::{
+    Direction, Directions, PointModel, SteadyOptions, SweepConditions, direct_point_models,
+    point_models, run_point, sweep_map,
+};
+use gearpair::model::params::DampingModel;
+
+fn conditions() -> SweepConditions {
+    SweepConditions {
+        from_rpm: 550.0,
+        to_rpm: 800.0,
+        steps: 6,
+        torque_nm: 300.0,
+        oil_temp_c: 50.0,
+        model: DampingModel::EhlFull,
+        directions: Directions::Up,
+        threads: 2,
+        ..Default::default()
+    }
+}
+
+/// The point's cycle-mean zeta and separation fraction, run from the
+/// quasi-static equilibrium.
+fn zeta_mean(model: &PointModel, opts: &SteadyOptions) -> (f64, f64) {
+    let start = model.dynamics.initial_state(&model.inputs, 0.0);
+    let (point, end) = run_point(model, Direction::Up, start, opts);
+    assert!(end.is_some(), "{:?}", point.error);
+    (
+        point.zeta_mean.expect("measured"),
+        point.separation_fraction.expect("measured"),
+    )
+}
+
+#[test]
+fn sweep_point_at_a_map_node_equals_the_direct_pass() {
+    let c = conditions();
+    let speeds = c.speeds_rpm();
+    let map = sweep_map(&c).expect("map");
+    let nodes_rpm: Vec<f64> = map
+        .speed
+        .nodes
+        .iter()
+        .map(|w| w * 30.0 / std::f64::consts::PI)
+        .collect();
+    assert_eq!(map.torque.len(), 1, "torque axis collapsed");
+    assert_eq!(map.temperature.len(), 1, "temperature axis collapsed");
+    let is_node = |rpm: f64| nodes_rpm.iter().any(|n| (n / rpm - 1.0).abs() < 1e-12);
+    assert!(is_node(speeds[0]) && is_node(speeds[speeds.len() - 1]));
+    let via_map = point_models(&c).expect("models");
+    let direct = direct_point_models(&c).expect("models");
+    let mut nodes_checked = 0;
+    for ((rpm, m), d) in speeds.iter().zip(&via_map).zip(&direct) {
+        let (m, d) = (m.as_ref().expect("map model"), d.as_ref().expect("direct"));
+        let (ours, sep_ours) = zeta_mean(m, &c.steady);
+        let (theirs, sep_theirs) = zeta_mean(d, &c.steady);
+        assert_eq!(sep_ours, 0.0, "{rpm} rpm separates (map)");
+        assert_eq!(sep_theirs, 0.0, "{rpm} rpm separates (direct)");
+        let err = ours / theirs - 1.0;
+        let node = is_node(*rpm);
+        println!(
+            "{rpm} rpm{}: zeta_mean map {ours:.6e}, direct pass {theirs:.6e}, {:+.4} %",
+            if node { " (map node)" } else { "" },
+            100.0 * err
+        );
+        let tol = if node { 5e-3 } else { 3e-2 };
+        assert!(err.abs() < tol, "{rpm} rpm: {ours} vs {theirs} (tol {tol})");
+        nodes_checked += node as usize;
+    }
+    assert_eq!(nodes_checked, 2);
+}
