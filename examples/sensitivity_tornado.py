@@ -13,7 +13,8 @@ Left: d ln(zeta mean)/d ln(x) and d ln(zeta max)/d ln(x) per input, sorted
 by the largest |d ln(zeta mean)/d ln(x)|. Right (when the JSON has
 `ranges`): zeta mean at the ends of each input's plausible range over its
 default value, on a log axis, with the factor LK2011's level lies above
-ours (`--gap`, 3.3 by default).
+ours (`--gap`, 3.0 by default: LK2011's implied zeta mean 0.43% / 0.115%
+at 500 / 2000 rpm over ours with the refined PEM, 0.143% / 0.0383%; README).
 """
 
 import argparse
@@ -36,8 +37,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("json", nargs="+", help="outputs of gearpair sensitivity --json")
     parser.add_argument("--out", default="sensitivity.png")
-    parser.add_argument("--gap", type=float, default=3.3,
-                        help="LK2011's zeta level over gearpair's (the issue's ~3.3)")
+    parser.add_argument("--gap", type=float, default=3.0,
+                        help="LK2011's zeta level over gearpair's (3.0 with the refined PEM)")
     args = parser.parse_args()
     reports = []
     for path in args.json:
