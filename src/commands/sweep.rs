@@ -78,8 +78,8 @@
 //!   sweep's own ratio is smaller. The load table (k(t), e(t), the pair
 //!   loads, k_m, m_e) is the sweep torque's, exactly as before.
 //! - **Cost.** A 41-speed sweep over 500-4500 rpm runs 4 tooth passes
-//!   instead of 41 (benches/sweep.rs), and the interpolation per speed is a
-//!   few microseconds.
+//!   instead of 41 (benches/sweep.rs: 0.15 s CPU against 1.6-1.7 s); the
+//!   interpolated table and the dynamics of one speed take < 1 ms.
 //!
 //! # Threads
 //!
