@@ -21,11 +21,20 @@
 //! - Between the nodes the damping is interpolated in speed: within the
 //!   3 % of issue 10's interpolation-error tolerance on zeta mean (the
 //!   measured errors are printed).
+//!
+//! `map_tables_between_the_nodes_of_the_default_sweep`: the sweep's default
+//! range, 500-4500 rpm (4 speed nodes, ratio 2.08), at 300 N m, 50 degC: the
+//! map's table against a direct tooth pass at the geometric midpoints of
+//! the node intervals (where the cubic's error peaks) and at two quarter
+//! points; zeta (eq. 14, the full model) mean, max and the first three
+//! harmonics within issue 10's 3 %, the errors printed.
 
 use gearpair::commands::sweep::{
-    Direction, Directions, PointModel, SteadyOptions, SweepConditions, direct_point_models,
-    point_models, run_point, sweep_map,
+    Direction, Directions, PointModel, SteadyOptions, SweepConditions, direct_mesh_model,
+    direct_point_models, map_mesh_model, point_models, run_point, sweep_map,
 };
+use gearpair::mesh::damping::{CycleStats, ModalData, cycle_stats};
+use gearpair::model::mesh_model::MeshModel;
 use gearpair::model::params::DampingModel;
 
 fn conditions() -> SweepConditions {
@@ -90,4 +99,61 @@ fn sweep_point_at_a_map_node_equals_the_direct_pass() {
         nodes_checked += node as usize;
     }
     assert_eq!(nodes_checked, 2);
+}
+
+/// zeta statistics of a mesh model's table (eq. 14, its own k_m and m_e).
+fn zeta_stats(c: &SweepConditions, model: &MeshModel, rpm: f64) -> CycleStats {
+    let params = c.parameters(rpm).expect("parameters");
+    let modal = ModalData::from_model(model, &params);
+    cycle_stats(&model.table, |p| modal.zeta(c.model, p))
+}
+
+#[test]
+fn map_tables_between_the_nodes_of_the_default_sweep() {
+    let c = SweepConditions {
+        threads: 2,
+        ..Default::default()
+    };
+    assert_eq!((c.from_rpm, c.to_rpm, c.torque_nm), (500.0, 4500.0, 300.0));
+    let map = sweep_map(&c).expect("map");
+    let nodes: Vec<f64> = map
+        .speed
+        .nodes
+        .iter()
+        .map(|w| w * 30.0 / std::f64::consts::PI)
+        .collect();
+    assert_eq!(nodes.len(), 4, "{nodes:?}");
+    let mut speeds: Vec<f64> = nodes.windows(2).map(|w| (w[0] * w[1]).sqrt()).collect();
+    speeds.push(nodes[0] * (nodes[1] / nodes[0]).powf(0.25));
+    speeds.push(nodes[2] * (nodes[3] / nodes[2]).powf(0.75));
+    let base = direct_mesh_model(
+        &SweepConditions {
+            model: DampingModel::ConstantZeta,
+            ..c.clone()
+        },
+        c.from_rpm,
+    )
+    .expect("load table");
+    for rpm in speeds {
+        let a = zeta_stats(&c, &map_mesh_model(&c, &map, &base, rpm), rpm);
+        let b = zeta_stats(&c, &direct_mesh_model(&c, rpm).expect("direct"), rpm);
+        let rows = [
+            ("mean", a.mean, b.mean),
+            ("max", a.max, b.max),
+            ("a1", a.harmonics[0], b.harmonics[0]),
+            ("a2", a.harmonics[1], b.harmonics[1]),
+            ("a3", a.harmonics[2], b.harmonics[2]),
+        ];
+        let errs: Vec<String> = rows
+            .iter()
+            .map(|(n, x, y)| format!("{n} {:+.3} %", 100.0 * (x / y - 1.0)))
+            .collect();
+        println!("{rpm:.0} rpm: {}", errs.join(", "));
+        for (n, x, y) in rows {
+            assert!(
+                (x / y - 1.0).abs() < 0.03,
+                "{rpm:.0} rpm, zeta {n}: map {x} vs direct {y}"
+            );
+        }
+    }
 }

@@ -71,12 +71,13 @@
 //!   and every node between) the table is that node's direct pass on the
 //!   map's phase grid: zeta within the table's accuracy (0.5 %,
 //!   tests/sweep_map.rs). Between the nodes the damping is interpolated in
-//!   ln w1 (cubic Lagrange, ln of D_n and the films): the issue-10 error
-//!   table (docs/damping.md, speed axis at ratio 2.83) is <= 0.17 % on zeta
-//!   mean, max and harmonics and <= 0.53 % rms on D_n along the cycle, the
-//!   worst point of the whole map 2.1 % (zeta max on a diagonal); the
-//!   sweep's own ratio is smaller. The load table (k(t), e(t), the pair
-//!   loads, k_m, m_e) is the sweep torque's, exactly as before.
+//!   ln w1 (cubic Lagrange, ln of D_n and the films): over 500-4500 rpm
+//!   zeta mean, max and a1..a3 are within 0.14 %, 0.41 % and 0.18 % of a
+//!   direct pass at the interval midpoints and quarter points
+//!   (tests/sweep_map.rs, 3 % asserted; the issue-10 error table of
+//!   docs/damping.md has <= 0.17 % / 0.53 % rms on D_n along its speed
+//!   axis). The load table (k(t), e(t), the pair loads, k_m, m_e) is the
+//!   sweep torque's, exactly as before.
 //! - **Cost.** A 41-speed sweep over 500-4500 rpm runs 4 tooth passes
 //!   instead of 41 (benches/sweep.rs: 0.15 s CPU against 1.6-1.7 s); the
 //!   interpolated table and the dynamics of one speed take < 1 ms.
