@@ -85,9 +85,13 @@ impl From<ModelError> for SensitivityError {
 }
 
 /// Central-difference step h in ln(x) (5%): large against the pass's
-/// discretisation noise in ln zeta (~1e-4, docs/damping.md: zeta's mean
-/// moves by < 0.1% between Courant 2 and 1), small for the truncation error
-/// S''' h^2/6 of the near-power-law dependences.
+/// discretisation noise in ln zeta, small for the truncation error
+/// S''' h^2/6 of the near-power-law dependences. The pass's error itself is
+/// larger (zeta's mean moves by 0.26% at 2000 rpm, 50 degC when both of its
+/// Courant numbers are halved, `tests/damping_convergence.rs`), but a
+/// difference sees only the part that does not vary smoothly with the
+/// inputs: at most ~2e-4 in ln zeta, by the step halving of the means at
+/// 500 and 2000 rpm (README "How sure is zeta?"), i.e. ~4e-3 in S.
 pub const SENSITIVITY_STEP: f64 = 0.05;
 
 /// One input of the sensitivity analysis (names as docs/fmu.md).
@@ -146,8 +150,10 @@ impl Input {
             Input::Tau0 => (
                 0.4,
                 4.0,
-                "2-20 MPa: a few MPa is typical of mineral oils and ATFs; 20 MPa is the value at \
-                 which our HPSTC/pitch eta* ratio would be LK2011's 0.1 (README)",
+                "2-20 MPa: a few MPa is typical of mineral oils and ATFs; Eyring stresses fitted to \
+                 traction data rise with pressure towards 10-20 MPa at GPa pressures (Evans and \
+                 Johnson 1986); our HPSTC/pitch eta* ratio (0.020 at 5 MPa) would be LK2011's 0.1 \
+                 at about 24 MPa, above the range (0.083 at 20 MPa; docs/damping.md)",
             ),
             Input::Eta0 => (
                 0.9,
@@ -172,8 +178,12 @@ impl Input {
             Input::MeanMeshStiffness => (
                 0.8,
                 1.1,
-                "0.8: the plane-strain finite-element mean stiffness with tooth interaction \
-                 (13.62 against the PEM's 16.45 N/(mm um)); 1.1: stiffer than the PEM",
+                "0.8: kept from the simple-PEM analysis, where it was the plane-strain \
+                 finite-element mean stiffness with the teeth interacting (13.62 N/(mm um)) \
+                 against independent pairs (FE 16.45, simple PEM 15.23); the default refined \
+                 PEM couples the teeth (12.68 N/(mm um) at the FE's load, 7% below it), so the FE \
+                 supports x1.07 and the 0.8 end has no basis now (its zeta is an upper bound); \
+                 1.1: above the FE's x1.07 (docs/stiffness.md)",
             ),
             Input::FaceWidth => (
                 0.9,
