@@ -127,13 +127,17 @@ impl BandedLu {
         }
         for k in (0..n).rev() {
             // Row k of U: columns k ..= k + kl + ku, stored contiguously from offset kl.
+            // The sum runs from the farthest column to the nearest, so that
+            // only the last term waits for b[k + 1] (just computed): the
+            // back substitution is a dependency chain, and this keeps one
+            // multiply-add per row on it instead of the whole row.
             let cols = (w - kl).min(n - k);
             let row = &self.data[k * w + kl..k * w + kl + cols];
             let s: f64 = row[1..]
                 .iter()
                 .zip(&b[k + 1..k + cols])
-                .map(|(u, x)| u * x)
-                .sum();
+                .rev()
+                .fold(0.0, |acc, (u, x)| acc + u * x);
             b[k] = (b[k] - s) * self.inverse_diagonal[k];
         }
     }

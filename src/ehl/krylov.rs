@@ -42,8 +42,32 @@ pub struct Gmres {
     z: Vec<f64>,
 }
 
+/// Lanes of the dot product (independent partial sums).
+const DOT_LANES: usize = 4;
+
+/// a . b with `DOT_LANES` partial sums combined at the end: the same
+/// products, summed in a fixed order that does not wait for each addition
+/// (a sequential sum is one long dependency chain, the inner loop of the
+/// Gram-Schmidt orthogonalisation). Deterministic: the order depends on the
+/// length only.
 fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut acc = [0.0; DOT_LANES];
+    let mut ca = a.chunks_exact(DOT_LANES);
+    let mut cb = b.chunks_exact(DOT_LANES);
+    for (x, y) in (&mut ca).zip(&mut cb) {
+        for l in 0..DOT_LANES {
+            acc[l] += x[l] * y[l];
+        }
+    }
+    let tail: f64 = ca
+        .remainder()
+        .iter()
+        .zip(cb.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
 impl Gmres {
