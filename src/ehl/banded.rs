@@ -64,15 +64,32 @@ impl BandedLu {
         }
     }
 
+    /// Row i of the storage and the column of its first entry (i - kl, may
+    /// be negative): entry (i, j) is at `j - first` (for assembling a row
+    /// without the per-entry checks of [`add`](Self::add)).
+    #[inline]
+    pub fn row_mut(&mut self, i: usize) -> (&mut [f64], isize) {
+        let w = self.width;
+        (
+            &mut self.data[i * w..(i + 1) * w],
+            i as isize - self.kl as isize,
+        )
+    }
+
     /// Factorises A = P L U in place. Returns false for an exactly singular pivot.
+    ///
+    /// Row-slice form of the elimination: row r of the band holds columns
+    /// r - kl ..= r + kl + ku contiguously, so the update of row r by row k
+    /// is one contiguous multiply-subtract.
     pub fn factor(&mut self) -> bool {
-        let (n, kl, ku) = (self.n, self.kl, self.ku);
+        let (n, kl, ku, w) = (self.n, self.kl, self.ku, self.width);
         for k in 0..n {
             let last_row = (k + kl).min(n - 1);
+            // Column k of row r is at offset kl - (r - k) of that row.
             let mut piv = k;
-            let mut best = self.data[self.index(k, k)].abs();
+            let mut best = self.data[k * w + kl].abs();
             for r in k + 1..=last_row {
-                let v = self.data[self.index(r, k)].abs();
+                let v = self.data[r * w + kl - (r - k)].abs();
                 if v > best {
                     best = v;
                     piv = r;
@@ -83,23 +100,24 @@ impl BandedLu {
                 return false;
             }
             let last_col = (k + kl + ku).min(n - 1);
+            let len = last_col - k + 1;
             if piv != k {
-                for j in k..=last_col {
-                    let (a, b) = (self.index(k, j), self.index(piv, j));
-                    self.data.swap(a, b);
-                }
+                let (top, bottom) = self.data.split_at_mut(piv * w);
+                let off = kl - (piv - k);
+                top[k * w + kl..k * w + kl + len].swap_with_slice(&mut bottom[off..off + len]);
             }
-            let d = self.data[self.index(k, k)];
+            let d = self.data[k * w + kl];
             self.inverse_diagonal[k] = 1.0 / d;
+            let (top, rest) = self.data.split_at_mut((k + 1) * w);
+            let pivot_row = &top[k * w + kl + 1..k * w + kl + len];
             for r in k + 1..=last_row {
-                let ir = self.index(r, k);
-                let l = self.data[ir] / d;
-                self.data[ir] = l;
+                let at = (r - k - 1) * w + kl - (r - k);
+                let l = rest[at] / d;
+                rest[at] = l;
                 self.multipliers[k * kl + (r - k - 1)] = l;
                 if l != 0.0 {
-                    for j in k + 1..=last_col {
-                        let (a, b) = (self.index(r, j), self.index(k, j));
-                        self.data[a] -= l * self.data[b];
+                    for (x, u) in rest[at + 1..at + len].iter_mut().zip(pivot_row) {
+                        *x -= l * u;
                     }
                 }
             }

@@ -72,13 +72,30 @@ const GMRES_TOL_MAX: f64 = 1.0e-2;
 const GMRES_TOL_MIN: f64 = 1.0e-10;
 /// A transient step keeps the factorised preconditioner of an earlier Newton
 /// iteration while GMRES needs at most this many iterations with it ...
-const PRECONDITIONER_REUSE_KRYLOV: usize = 12;
+/// (a cost trade-off, no effect on the converged state: over the four passes
+/// of `benches/operating_map.rs` 12 gave 19.5k GMRES iterations, 6 gave 16.3k
+/// and 7% fewer instructions, 0 (always refactorise) 13.0k but no fewer
+/// instructions, the assembly and factorisation eating the saving).
+const PRECONDITIONER_REUSE_KRYLOV: usize = 6;
 /// ... and for at most this many Newton iterations.
 const PRECONDITIONER_MAX_AGE: usize = 20;
 /// Backtracking halvings tried per Newton step.
 const MAX_BACKTRACKS: usize = 12;
 /// Armijo sufficient-decrease constant of the backtracking line search.
 const ARMIJO: f64 = 1.0e-4;
+
+/// sqrt(a^2 + b^2) by the direct formula (a few times faster than the
+/// libm `hypot`, to ~1 ulp), with `f64::hypot` where a^2 + b^2 would
+/// overflow or underflow.
+#[inline]
+fn hypot(a: f64, b: f64) -> f64 {
+    let s = a * a + b * b;
+    if s.is_finite() && s >= f64::MIN_POSITIVE {
+        s.sqrt()
+    } else {
+        a.hypot(b)
+    }
+}
 
 /// Reference scales of the dimensionless problem.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -345,7 +362,7 @@ impl EhlSystem {
             } else {
                 xe * xe / (1.0 + xe * xe)
             };
-            let eta_flow = eta / 1.0_f64.hypot(xe);
+            let eta_flow = eta / hypot(1.0, xe);
             let eps = rho * h * h * h / (eta_flow * inst.lambda);
             self.eps[i] = eps;
             self.deps_dp[i] = eps * (dln_rho - dln_eta * (1.0 - chi));
@@ -381,7 +398,7 @@ impl EhlSystem {
             self.f[i] = fi;
             // Fischer-Burmeister: phi(a, b) = a + b - sqrt(a^2 + b^2), a = P, b = -s F.
             let (a, b) = (self.p[i], -ss * fi);
-            let r = a.hypot(b);
+            let r = hypot(a, b);
             self.phi[i] = a + b - r;
             let (da, db) = if r > 0.0 {
                 (1.0 - a / r, 1.0 - b / r)
@@ -458,10 +475,15 @@ impl EhlSystem {
                 continue;
             }
             let d = self.row_scale[i];
-            self.band.add(i, i, d * self.fb_da[i]);
             let ss = d * s_scale * self.fb_db[i];
             let l = self.l_stencil[i];
             let b = self.b_stencil[i];
+            let (row, first) = self.band.row_mut(i);
+            // Columns i - m ..= i + m of the row (inside the band storage).
+            let lo_j = i.saturating_sub(m);
+            let hi_j = (i + m).min(n - 1);
+            let at = |j: usize| (j as isize - first) as usize;
+            row[at(i)] += d * self.fb_da[i];
             let mut col = 0.0;
             for (o, (&lo, &bo)) in l.iter().zip(b.iter()).enumerate() {
                 let k = i + o;
@@ -469,14 +491,12 @@ impl EhlSystem {
                     continue;
                 }
                 let k = k - 2;
-                self.band.add(i, k, -ss * lo);
+                row[at(k)] -= ss * lo;
                 col += bo;
                 if kappa != 0.0 && bo != 0.0 {
-                    let lo_j = i.saturating_sub(m);
-                    let hi_j = (i + m).min(n - 1);
+                    let c = -ss * kappa * bo;
                     for j in lo_j..=hi_j {
-                        let kij = self.deformation.kernel(k as isize - j as isize);
-                        self.band.add(i, j, -ss * kappa * bo * kij);
+                        row[at(j)] += c * self.deformation.kernel(k as isize - j as isize);
                     }
                 }
             }
