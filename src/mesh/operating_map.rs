@@ -321,7 +321,7 @@ fn set_fields(point: &mut MeshPoint, acc: &[f64; FIELDS]) {
 
 /// A map operating point (SI): pinion speed \[rad/s\], pinion torque \[N m\]
 /// (its magnitude is used), oil temperature \[K\].
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct OperatingPoint {
     pub speed: f64,
     pub torque: f64,
@@ -329,7 +329,7 @@ pub struct OperatingPoint {
 }
 
 /// Which axes a look-up had to clamp to the range (speed, torque, temperature).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct Clamped {
     pub speed: bool,
     pub torque: bool,
@@ -770,46 +770,45 @@ pub const TRACK_TEMPERATURE_TOLERANCE: f64 = 0.05;
 /// What one `MapTracker::update` did.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct TrackUpdate {
-    /// The table was re-interpolated.
-    pub refreshed: bool,
+    /// The clamped point moved by more than the tolerances: the look-up to
+    /// re-interpolate the caller's table at (`OperatingMap::fill_at`).
+    pub refresh: Option<Lookup>,
     /// The operating point has just left the range on some axis (an
     /// excursion starts): the message names the axis, the value and the
     /// range. `None` while the excursion lasts and inside the range.
     pub excursion: Option<String>,
 }
 
-/// The run-time look-up: the table interpolated at the last operating
-/// point that moved by more than the tolerances, allocation-free once
-/// built (`fill_at` writes in place). Outside the range the nearest edge is
-/// used; an excursion (any axis leaving the range) is reported once, when
-/// it starts. Near standstill (below speedMin, including 0 and negative
-/// speeds) the table of speedMin is held: the full-film EHL model of the
-/// map does not hold there, and the damping of the slowest mapped film is
-/// the stated choice (docs/damping.md).
-#[derive(Clone, Debug, PartialEq)]
+/// The run-time look-up: which operating point the caller's table was
+/// last interpolated at, and which axes are outside the range. It holds no
+/// table (the caller's table is re-filled in place, `OperatingMap::fill_at`,
+/// allocation-free), so it is two points of state, cheap to copy into an
+/// FMU state. Outside the range the nearest edge is used; an excursion
+/// (any axis leaving the range) is reported once, when it starts. Near
+/// standstill (below speedMin, including 0 and negative speeds) the table
+/// of speedMin is held: the full-film EHL model of the map does not hold
+/// there, and the damping of the slowest mapped film is the stated choice
+/// (docs/damping.md; the dynamics scale the tractions down to 0 at
+/// standstill, `dynamics` module docs).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct MapTracker {
-    table: MeshTable,
     /// The clamped operating point the table is for.
     at: OperatingPoint,
+    /// The axes of an excursion already reported (and not yet ended).
     clamped: Clamped,
 }
 
 impl MapTracker {
-    /// A tracker with the table at `op`.
-    pub fn new(map: &OperatingMap, op: &OperatingPoint) -> MapTracker {
+    /// A tracker for a table interpolated at `op`, and the look-up to fill
+    /// that table with. An excursion at `op` itself is reported by the
+    /// first `update` (the tracker starts "inside").
+    pub fn new(map: &OperatingMap, op: &OperatingPoint) -> (MapTracker, Lookup) {
         let lookup = map.lookup(op);
-        let mut table = map.template().clone();
-        map.fill_at(&lookup, &mut table);
-        MapTracker {
-            table,
+        let tracker = MapTracker {
             at: map.clamp(op),
-            clamped: lookup.clamped,
-        }
-    }
-
-    /// The current table.
-    pub fn table(&self) -> &MeshTable {
-        &self.table
+            clamped: Clamped::default(),
+        };
+        (tracker, lookup)
     }
 
     /// The clamped operating point of the current table.
@@ -817,28 +816,34 @@ impl MapTracker {
         self.at
     }
 
-    /// Moves to `op`: re-interpolates when the clamped point moved by more
-    /// than `TRACK_LOG_TOLERANCE` (speed, torque) or
+    /// Moves to `op`: asks for a re-interpolation when the clamped point
+    /// moved by more than `TRACK_LOG_TOLERANCE` (speed, torque) or
     /// `TRACK_TEMPERATURE_TOLERANCE`, and reports the start of an excursion.
     pub fn update(&mut self, map: &OperatingMap, op: &OperatingPoint) -> TrackUpdate {
         let lookup = map.lookup(op);
         let c = lookup.clamped;
         let mut out = TrackUpdate::default();
-        let started = (c.speed && !self.clamped.speed)
-            || (c.torque && !self.clamped.torque)
-            || (c.oil_temperature && !self.clamped.oil_temperature);
+        // Hysteresis: an excursion starts when an axis is beyond its edge by
+        // more than the tracking tolerance, and ends when it is back inside
+        // the range, so a point that dithers at an edge is reported once.
+        let beyond = map.beyond(op);
+        let r = &mut self.clamped;
+        let started = (beyond.speed && !r.speed)
+            || (beyond.torque && !r.torque)
+            || (beyond.oil_temperature && !r.oil_temperature);
         if started {
             out.excursion = Some(map.excursion_message(op, &c));
         }
-        self.clamped = c;
+        r.speed = (r.speed || beyond.speed) && c.speed;
+        r.torque = (r.torque || beyond.torque) && c.torque;
+        r.oil_temperature = (r.oil_temperature || beyond.oil_temperature) && c.oil_temperature;
         let to = map.clamp(op);
         let moved = (to.speed / self.at.speed).ln().abs() > TRACK_LOG_TOLERANCE
             || (to.torque / self.at.torque).ln().abs() > TRACK_LOG_TOLERANCE
             || (to.oil_temperature - self.at.oil_temperature).abs() > TRACK_TEMPERATURE_TOLERANCE;
         if moved {
-            map.fill_at(&lookup, &mut self.table);
             self.at = to;
-            out.refreshed = true;
+            out.refresh = Some(lookup);
         }
         out
     }
@@ -855,6 +860,23 @@ impl OperatingMap {
             speed: cl(op.speed, &self.speed),
             torque: cl(op.torque.abs(), &self.torque),
             oil_temperature: cl(op.oil_temperature, &self.temperature),
+        }
+    }
+
+    /// The axes on which `op` is beyond the range by more than the tracking
+    /// tolerances (`TRACK_LOG_TOLERANCE` in ln of speed and torque,
+    /// `TRACK_TEMPERATURE_TOLERANCE`); NaN counts as beyond.
+    pub fn beyond(&self, op: &OperatingPoint) -> Clamped {
+        let out_log = |x: f64, (lo, hi): (f64, f64)| {
+            !(x >= lo * (-TRACK_LOG_TOLERANCE).exp() && x <= hi * TRACK_LOG_TOLERANCE.exp())
+        };
+        let (tlo, thi) = self.range.oil_temperature;
+        let t = op.oil_temperature;
+        Clamped {
+            speed: out_log(op.speed, self.range.speed),
+            torque: out_log(op.torque.abs(), self.range.torque),
+            oil_temperature: !(t >= tlo - TRACK_TEMPERATURE_TOLERANCE
+                && t <= thi + TRACK_TEMPERATURE_TOLERANCE),
         }
     }
 

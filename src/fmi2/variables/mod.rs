@@ -139,9 +139,11 @@ pub enum Access {
         get: fn(&ModelParameters) -> &str,
         set: fn(&mut ModelParameters, &str) -> Result<(), &'static str>,
     },
+    /// Real inputs: `set` rejects a value outside the input's own range
+    /// (oilTemperature > 0 K) with the message `<allowed range>`.
     InputReal {
         get: fn(&Inputs) -> f64,
-        set: fn(&mut Inputs, f64),
+        set: fn(&mut Inputs, f64) -> Result<(), &'static str>,
     },
     CalculatedReal(fn(&CalculatedParameters) -> f64),
     OutputReal(fn(&Outputs) -> f64),
@@ -296,7 +298,9 @@ mod tests {
     /// with the documented causality.
     #[test]
     fn every_fmu_md_name_is_present() {
-        let inputs = ["T1", "T2"];
+        // oilTemperature became an input with the operating map (docs/fmu.md,
+        // "Operating map").
+        let inputs = ["T1", "T2", "oilTemperature"];
         let params = [
             "z1",
             "z2",
@@ -314,7 +318,6 @@ mod tests {
             "poissonRatio",
             "J1",
             "J2",
-            "oilTemperature",
             "eta0",
             "rho0",
             "alpha1",
