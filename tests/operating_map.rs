@@ -4,8 +4,9 @@
 //!   passes): the default map (500-4000 rpm, 50-450 N m, 25-75 degC)
 //!   against a direct tooth pass (`damping::tooth_pass` + `fill_table`,
 //!   the single-point table) at off-grid points: three in each axis (the
-//!   other two at the start values 2000 rpm / 300 N m / 50 degC) and three
-//!   on the diagonal. Tolerances (issue 10): zeta mean, max and the first
+//!   other two at the start values 2000 rpm / 300 N m / 50 degC), three
+//!   on the diagonal, the middle of every cell of each axis and of the
+//!   eight corner cells. Tolerances (issue 10): zeta mean, max and the first
 //!   three harmonics within 3%; D_n along the cycle within 5% rms (per pair
 //!   slot, rms of the difference over the rms of the direct D_n, 2000
 //!   phases). Prints the table of docs/damping.md.
@@ -99,7 +100,8 @@ fn rel(a: f64, b: f64) -> f64 {
     (a - b) / b
 }
 
-/// Off-grid test points of the map: three per axis (at 25%, 60% and 90%
+/// Off-grid test points of the map (issue 10: at least three inside the
+/// range in each axis and diagonally): three per axis (at 25%, 60% and 90%
 /// of the axis in its interpolation variable, ln w1, ln T1 or the
 /// temperature, which is never a node of the default axes; the other two
 /// axes at the start values 2000 rpm / 300 N m / 50 degC) and three on the
@@ -154,9 +156,73 @@ fn test_points(map: &OperatingMap) -> Vec<(String, OperatingPoint)> {
     pts
 }
 
-#[test]
-#[ignore]
-fn interpolation_error_against_direct_passes() {
+/// The off-grid points of the map's own layout, farthest from its nodes:
+/// the middle of every cell of each axis (in its interpolation variable:
+/// geometric for speed and torque, arithmetic for the temperature; the
+/// other two axes at the start values), where a Lagrange interpolant's
+/// error peaks whatever the node layout, and the middles of the eight
+/// corner cells (first or last cell of every axis at once: one-sided
+/// stencils on all three axes).
+fn cell_points(map: &OperatingMap) -> Vec<(String, OperatingPoint)> {
+    let start = OperatingPoint {
+        speed: 2000.0 * RPM,
+        torque: 300.0,
+        oil_temperature: 323.15,
+    };
+    let mut pts = Vec::new();
+    let geo = |a: f64, b: f64| (a * b).sqrt();
+    let ari = |a: f64, b: f64| 0.5 * (a + b);
+    for w in map.speed.nodes.windows(2) {
+        pts.push((
+            "speed mid-cell".to_string(),
+            OperatingPoint {
+                speed: geo(w[0], w[1]),
+                ..start
+            },
+        ));
+    }
+    for w in map.torque.nodes.windows(2) {
+        pts.push((
+            "torque mid-cell".to_string(),
+            OperatingPoint {
+                torque: geo(w[0], w[1]),
+                ..start
+            },
+        ));
+    }
+    for w in map.temperature.nodes.windows(2) {
+        pts.push((
+            "oil mid-cell".to_string(),
+            OperatingPoint {
+                oil_temperature: ari(w[0], w[1]),
+                ..start
+            },
+        ));
+    }
+    let ends = |nodes: &[f64], mid: &dyn Fn(f64, f64) -> f64| {
+        let n = nodes.len();
+        [mid(nodes[0], nodes[1]), mid(nodes[n - 2], nodes[n - 1])]
+    };
+    for speed in ends(&map.speed.nodes, &geo) {
+        for torque in ends(&map.torque.nodes, &geo) {
+            for oil_temperature in ends(&map.temperature.nodes, &ari) {
+                pts.push((
+                    "corner cell".to_string(),
+                    OperatingPoint {
+                        speed,
+                        torque,
+                        oil_temperature,
+                    },
+                ));
+            }
+        }
+    }
+    pts
+}
+
+/// The default map (node spacing from the environment variables of the
+/// module doc), built and timed.
+fn default_map() -> (OperatingMap, MapOptions) {
     let env = |k: &str, d: f64| {
         std::env::var(k)
             .ok()
@@ -191,13 +257,23 @@ fn interpolation_error_against_direct_passes() {
         map.memory_bytes() as f64 / 1e6,
         t0.elapsed().as_secs_f64()
     );
+    (map, options)
+}
+
+/// The error table of `map` against direct passes at `points` (printed);
+/// returns (worst zeta statistic error, worst D_n rms error), relative.
+fn error_table(
+    map: &OperatingMap,
+    options: &MapOptions,
+    points: Vec<(String, OperatingPoint)>,
+) -> (f64, f64) {
     println!(
         "| axis | speed [rpm] | torque [N m] | oil [degC] | zeta mean [%] | mean err [%] | max err [%] | a1 err [%] | a2 err [%] | a3 err [%] | D_n rms err [%] |"
     );
     println!("|---|---|---|---|---|---|---|---|---|---|---|");
     let mut worst_zeta: f64 = 0.0;
     let mut worst_d: f64 = 0.0;
-    for (axis, op) in test_points(&map) {
+    for (axis, op) in points {
         let (mt, clamped) = map.table_at(&op);
         assert!(!clamped.any(), "{op:?} is inside the range");
         let dt = direct_table(&op, &options.pass);
@@ -231,6 +307,29 @@ fn interpolation_error_against_direct_passes() {
         100.0 * worst_zeta,
         100.0 * worst_d
     );
+    (worst_zeta, worst_d)
+}
+
+#[test]
+#[ignore]
+fn interpolation_error_against_direct_passes() {
+    let (map, options) = default_map();
+    let (worst_zeta, worst_d) = error_table(&map, &options, test_points(&map));
+    assert!(
+        worst_zeta < 0.03,
+        "zeta statistics off by {worst_zeta} (limit 3%)"
+    );
+    assert!(worst_d < 0.05, "D_n off by {worst_d} rms (limit 5%)");
+}
+
+/// The same tolerances (issue 10) at the middle of every cell and of the
+/// corner cells of the map's own layout (`cell_points`), the off-grid
+/// points farthest from its nodes.
+#[test]
+#[ignore]
+fn interpolation_error_at_cell_middles() {
+    let (map, options) = default_map();
+    let (worst_zeta, worst_d) = error_table(&map, &options, cell_points(&map));
     assert!(
         worst_zeta < 0.03,
         "zeta statistics off by {worst_zeta} (limit 3%)"
