@@ -49,7 +49,7 @@ fn main() {
         let lub = Lubricant::from_params(&p).unwrap();
         let (c0, w0) = (process_cpu(), Instant::now());
         let reps = 5;
-        let mut steps = 0;
+        let mut counts = (0, 0, 0);
         for _ in 0..reps {
             let pass = tooth_pass(
                 &g,
@@ -61,15 +61,17 @@ fn main() {
                 &[],
             )
             .unwrap();
-            steps = pass.steps;
+            counts = (pass.steps, pass.newton_iterations, pass.krylov_iterations);
         }
+        let (steps, newton, krylov) = counts;
         println!(
-            "  {rpm:>5.0} rpm {torque:>4.0} N m {oil:>3.0} degC: {steps} steps, CPU {:.1} ms, wall {:.1} ms per pass",
+            "  {rpm:>5.0} rpm {torque:>4.0} N m {oil:>3.0} degC: {steps} steps, {newton} Newton, {krylov} GMRES iterations, CPU {:.1} ms, wall {:.1} ms per pass",
             (process_cpu() - c0) / reps as f64 * 1e3,
             w0.elapsed().as_secs_f64() / reps as f64 * 1e3
         );
     }
     println!("default map:");
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     for threads in [1, 0] {
         let options = MapOptions {
             threads,
@@ -79,8 +81,9 @@ fn main() {
         let map = OperatingMap::build(&params, &MapRange::default(), &options).unwrap();
         let wall = w0.elapsed().as_secs_f64();
         let cpu = process_cpu() - c0;
+        let used = if threads == 0 { cores } else { threads };
         println!(
-            "  threads {}: {} x {} x {} = {} passes ({} EHL steps), {} knots, memory {:.2} MB: wall {:.2} s, CPU {:.2} s",
+            "  threads {}: {} x {} x {} = {} passes ({} EHL steps), {} knots, memory {:.2} MB: wall {:.2} s, CPU {:.2} s (CPU / {used} threads = {:.2} s, the idle-machine wall time)",
             if threads == 0 {
                 "all".to_string()
             } else {
@@ -94,7 +97,8 @@ fn main() {
             map.knot_count(),
             map.memory_bytes() as f64 / 1e6,
             wall,
-            cpu
+            cpu,
+            cpu / used as f64
         );
     }
 }
