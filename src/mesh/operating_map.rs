@@ -832,7 +832,7 @@ impl MapTracker {
             || (beyond.torque && !r.torque)
             || (beyond.oil_temperature && !r.oil_temperature);
         if started {
-            out.excursion = Some(map.excursion_message(op, &c));
+            out.excursion = Some(map.excursion_message(op, &beyond));
         }
         r.speed = (r.speed || beyond.speed) && c.speed;
         r.torque = (r.torque || beyond.torque) && c.torque;
@@ -896,7 +896,7 @@ impl OperatingMap {
         }
         if c.torque {
             parts.push(format!(
-                "pinion torque abs(T1) = {:.3} N m outside torqueMin..torqueMax = {:.3}..{:.3} N m",
+                "pinion torque {:.3} N m (magnitude) outside torqueMin..torqueMax = {:.3}..{:.3} N m",
                 op.torque.abs(),
                 r.torque.0,
                 r.torque.1
