@@ -3,14 +3,18 @@
 //! - `interpolation_error_against_direct_passes` (#[ignore]d, ~20 s of
 //!   passes): the default map (500-4000 rpm, 50-450 N m, 25-75 degC)
 //!   against a direct tooth pass (`damping::tooth_pass` + `fill_table`,
-//!   the single-point table) at off-grid points: three in each axis (the
-//!   other two at the start values 2000 rpm / 300 N m / 50 degC), three
-//!   on the diagonal, the middle of every cell of each axis and of the
-//!   eight corner cells. Tolerances (issue 10): zeta mean, max and the first
-//!   three harmonics within 3%; D_n along the cycle within 5% rms (per pair
-//!   slot, rms of the difference over the rms of the direct D_n, 2000
-//!   phases). Prints the table of docs/damping.md.
+//!   the single-point table) at the issue's off-grid points: three in each
+//!   axis (the other two at the start values 2000 rpm / 300 N m / 50 degC)
+//!   and three on the diagonal. Tolerances (issue 10): zeta mean, max and
+//!   the first three harmonics within 3%; D_n along the cycle within 5% rms
+//!   (per pair slot, rms of the difference over the rms of the direct D_n,
+//!   2000 phases). Prints the table of docs/damping.md.
 //!   Run: `cargo test --release --test operating_map -- --ignored --nocapture`.
+//! - `interpolation_error_at_cell_middles` (#[ignore]d): the same
+//!   tolerances at the middle of every cell of each axis and of the eight
+//!   corner cells of the map's layout. The default 3 x 7 x 5 map fails it
+//!   (zeta max 4.8% off at 841 rpm, 60 N m, 68.75 degC; docs/damping.md);
+//!   4 x 7 x 5 (`MAP_SPEED_RATIO=2.0`) passes.
 //! - `map_is_bit_identical_for_any_thread_count`: a small map (2 x 2 x 2
 //!   nodes) built with 1 and with 3 worker threads, compared bit for bit.
 //! - `grid_point_equals_direct_pass`: at a map node the map's table gives
@@ -22,7 +26,7 @@
 //! - `point_evaluation_equals_the_interpolated_table`: `eval_point`.
 //! - `bad_ranges_are_named_errors_and_a_point_range_is_one_node`.
 //!
-//! The node spacing of the ignored test can be varied with the environment
+//! The node spacing of the ignored tests can be varied with the environment
 //! variables MAP_SPEED_RATIO, MAP_TORQUE_RATIO, MAP_TEMPERATURE_STEP and
 //! MAP_COARSE_COURANT (the coarser grids of docs/damping.md).
 
@@ -324,7 +328,10 @@ fn interpolation_error_against_direct_passes() {
 
 /// The same tolerances (issue 10) at the middle of every cell and of the
 /// corner cells of the map's own layout (`cell_points`), the off-grid
-/// points farthest from its nodes.
+/// points farthest from its nodes. Fails at the default 3 x 7 x 5 layout
+/// (zeta max 4.8% off in the corner cell at 841 rpm, 60 N m, 68.75 degC),
+/// passes with 4 speed nodes (`MAP_SPEED_RATIO=2.0`: worst 2.8%);
+/// docs/damping.md, "Operating map".
 #[test]
 #[ignore]
 fn interpolation_error_at_cell_middles() {
