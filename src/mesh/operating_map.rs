@@ -138,12 +138,15 @@ pub struct MapOptions {
     pub pass: PassOptions,
 }
 
-/// Default speed-node ratio: 500-4000 rpm in 3 nodes (a factor 2.83).
-/// The node spacings are the coarsest of those tried that keep the
-/// interpolation error within the tolerances (docs/damping.md,
-/// "Operating map": 4 speeds x 4 torques x 3 temperatures was 11% off in
+/// Default speed-node ratio: 500-4000 rpm in 4 nodes (500, 1000, 2000,
+/// 4000 rpm). The node spacings are the coarsest of those tried that keep
+/// the interpolation error within the tolerances everywhere in the
+/// range, at the middle of every cell as well as at the 12 points
+/// (docs/damping.md, "Operating map": 3 speeds, ratio 2.9, met the 12
+/// points but was 4.8% off in zeta max at the cell middle 841 rpm, 60 N m,
+/// 68.75 degC; 4 speeds x 4 torques x 3 temperatures was 11% off in
 /// zeta's harmonics, mostly from the torque and temperature axes).
-pub const DEFAULT_SPEED_RATIO: f64 = 2.9;
+pub const DEFAULT_SPEED_RATIO: f64 = 2.0;
 /// Default torque-node ratio: 50-450 N m in 7 nodes (a factor 1.44).
 pub const DEFAULT_TORQUE_RATIO: f64 = 1.5;
 /// Default temperature spacing \[K\]: 25-75 degC in 5 nodes (12.5 K; the ATF

@@ -152,10 +152,17 @@ def test_frozen_table_logs_the_excursion_and_runs_on(runs):
     status fmi2OK, once per excursion (docs/fmu.md "Operating map"), and
     the run goes to the end (the first test checks the end time). The map
     run stays inside its default range (500-4000 rpm; it starts at the
-    edge, within the tracking tolerance) and logs nothing."""
+    edge, within the tracking tolerance) and logs nothing.
+
+    The map's torque is the one applied to the pinion (driveTorque with the
+    speed-held drive): during the ramp it exceeds T2 by the acceleration
+    torque J_eff dW/dt, so the frozen range (300 N m) may also see a torque
+    excursion; the speed leaves it exactly once."""
     log = runs["frozen"]["log"]
-    assert len(log) == 1, log  # one excursion: the speed leaves 500 rpm once
-    status, _, message = log[0]
-    assert status == 0
-    assert "pinion speed" in message and "speedMin..speedMax" in message
+    assert all(status == 0 for status, _, _ in log), log
+    speed = [m for _, _, m in log if "pinion speed" in m]
+    assert len(speed) == 1, log  # one excursion: the speed leaves 500 rpm once
+    assert "speedMin..speedMax" in speed[0]
+    for _, _, m in log:
+        assert "pinion speed" in m or "pinion torque" in m, m
     assert runs["map"]["log"] == []
