@@ -1,7 +1,7 @@
 //! The operating map of the EHL damping (src/operating_map.rs; issue 10).
 //!
-//! - `interpolation_error_against_direct_passes` (#[ignore]d, ~20 s of
-//!   passes): the default map (500-4000 rpm, 50-450 N m, 25-75 degC)
+//! - `interpolation_error_against_direct_passes` (~3 s on an idle machine:
+//!   the map and 12 passes): the default map (500-4000 rpm, 50-450 N m, 25-75 degC)
 //!   against a direct tooth pass (`damping::tooth_pass` + `fill_table`,
 //!   the single-point table) at the issue's off-grid points: three in each
 //!   axis (the other two at the start values 2000 rpm / 300 N m / 50 degC)
@@ -9,12 +9,12 @@
 //!   the first three harmonics within 3%; D_n along the cycle within 5% rms
 //!   (per pair slot, rms of the difference over the rms of the direct D_n,
 //!   2000 phases). Prints the table of docs/damping.md.
-//!   Run: `cargo test --release --test operating_map -- --ignored --nocapture`.
-//! - `interpolation_error_at_cell_middles` (#[ignore]d): the same
-//!   tolerances at the middle of every cell of each axis and of the eight
-//!   corner cells of the map's layout. The default 3 x 7 x 5 map fails it
-//!   (zeta max 4.8% off at 841 rpm, 60 N m, 68.75 degC; docs/damping.md);
-//!   4 x 7 x 5 (`MAP_SPEED_RATIO=2.0`) passes.
+//!   Run: `cargo test --release --test operating_map -- --nocapture`.
+//! - `interpolation_error_at_cell_middles`: the same tolerances at the
+//!   middle of every cell of each axis and of the eight corner cells of the
+//!   map's layout. The former default 3 x 7 x 5 map failed it (zeta max
+//!   4.8% off at 841 rpm, 60 N m, 68.75 degC; docs/damping.md); the default
+//!   4 x 7 x 5 passes (worst 2.77%).
 //! - `map_is_bit_identical_for_any_thread_count`: a small map (2 x 2 x 2
 //!   nodes) built with 1 and with 3 worker threads, compared bit for bit.
 //! - `grid_point_equals_direct_pass`: at a map node the map's table gives
@@ -26,7 +26,7 @@
 //! - `point_evaluation_equals_the_interpolated_table`: `eval_point`.
 //! - `bad_ranges_are_named_errors_and_a_point_range_is_one_node`.
 //!
-//! The node spacing of the ignored tests can be varied with the environment
+//! The node spacing of the two error tests can be varied with the environment
 //! variables MAP_SPEED_RATIO, MAP_TORQUE_RATIO, MAP_TEMPERATURE_STEP and
 //! MAP_COARSE_COURANT (the coarser grids of docs/damping.md).
 
@@ -315,7 +315,6 @@ fn error_table(
 }
 
 #[test]
-#[ignore]
 fn interpolation_error_against_direct_passes() {
     let (map, options) = default_map();
     let (worst_zeta, worst_d) = error_table(&map, &options, test_points(&map));
@@ -328,12 +327,11 @@ fn interpolation_error_against_direct_passes() {
 
 /// The same tolerances (issue 10) at the middle of every cell and of the
 /// corner cells of the map's own layout (`cell_points`), the off-grid
-/// points farthest from its nodes. Fails at the default 3 x 7 x 5 layout
-/// (zeta max 4.8% off in the corner cell at 841 rpm, 60 N m, 68.75 degC),
-/// passes with 4 speed nodes (`MAP_SPEED_RATIO=2.0`: worst 2.8%);
+/// points farthest from its nodes. Failed at the former default 3 x 7 x 5
+/// layout (zeta max 4.8% off in the corner cell at 841 rpm, 60 N m, 68.75
+/// degC); passes with the default 4 speed nodes (worst 2.77%);
 /// docs/damping.md, "Operating map".
 #[test]
-#[ignore]
 fn interpolation_error_at_cell_middles() {
     let (map, options) = default_map();
     let (worst_zeta, worst_d) = error_table(&map, &options, cell_points(&map));

@@ -3,9 +3,12 @@
 //! ways: fmusim (Reference-FMUs 0.0.39, FMI2CSSimulation.c) takes
 //! t_n = t0 + n h and passes h_n = t_{n+1} - t_n (which varies by a few
 //! ulps), the FMU Compliance Checker accumulates t += h and passes h. At
-//! the LK2011 baseline with the film's damping alone the teeth rattle, and
-//! before the FMU's time was quantized a round-off difference grew to 5e-3
-//! on omega1 within 0.05 s. The FMU integrates over whole ticks of
+//! the LK2011 baseline with the film's damping alone (`ModelParameters::
+//! default()`: dampingModel 2, torque mode) the teeth rattled with the
+//! simple PEM, and before the FMU's time was quantized a round-off
+//! difference grew to 5e-3 on omega1 within 0.05 s; with the refined PEM
+//! they stay in contact, and the test asserts the same bit-identity. The
+//! FMU integrates over whole ticks of
 //! `cosim::TIME_QUANTUM` counted from the start time, so both sequences
 //! give the same ticks and bit-identical outputs.
 

@@ -721,11 +721,14 @@ impl ModelParameters {
     /// that every host reproduces (README "Default experiment"):
     /// - `DampingModel::ConstantZeta` with zeta = 0.05 (film, bearings and
     ///   structure together, the classical value of Kahraman & Singh, JSV
-    ///   142(1), 1990), chosen on the simple PEM: with the EHL film alone (zeta 3.8e-4 mean at the baseline)
-    ///   and the simple PEM (f_n = 3154 Hz, 2 f_mesh = 3333 Hz 6 % above it,
-    ///   the second superharmonic resonance) the pair rattles chaotically and
-    ///   a host with another step size gets another result (README, "In a
-    ///   drivetrain");
+    ///   142(1), 1990). It was chosen on the simple PEM, where with the EHL
+    ///   film alone (zeta 3.5e-4 mean at the baseline; f_n = 3154 Hz,
+    ///   2 f_mesh = 3333 Hz 6 % above it, the second superharmonic
+    ///   resonance) the pair rattled chaotically and a host with another step
+    ///   size got another result; with the refined PEM (f_n = 2879 Hz) the
+    ///   film-alone baseline stays in contact, and the constant zeta stays
+    ///   the default as the classical value for a stand-alone run (README,
+    ///   "In a drivetrain");
     /// - the speed-held drive, so the run stays at 2000 rpm.
     ///
     /// The LK2011 baseline with the EHL damping is one parameter away:
