@@ -421,7 +421,6 @@ impl Slave {
         // target >= ticks for h > 0 (both rounded from increasing times);
         // max() guards a restored state.
         let target = (target as i64).max(self.ticks);
-        let duration = (target - self.ticks) as f64 * TIME_QUANTUM;
         let (r1, r2) = self.dynamics.base_radii();
         let input_force = (self.inputs.t1 / r1).abs().max((self.inputs.t2 / r2).abs());
         let mut stats = Statistics::default();
@@ -460,7 +459,6 @@ impl Slave {
             }
             tick = end;
         }
-        let _ = duration;
         self.time = current_time + h;
         self.ticks = target;
         let end = self

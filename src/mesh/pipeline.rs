@@ -73,16 +73,7 @@ pub fn ehl_pass(
     table: &MeshTable,
     snapshot_at: &[f64],
 ) -> Result<ToothPass, ModelError> {
-    if !(params.nominal_torque.abs() > 0.0) {
-        return Err(DampingError::Parameter {
-            field: "T1",
-            value: params.nominal_torque,
-            reason: "the EHL damping models (dampingModel 1, 2) build their tables at the start \
-                     value of T1 [N m], which must be nonzero (or use dampingModel 0)"
-                .into(),
-        }
-        .into());
-    }
+    require_start_torque(params)?;
     let lubricant = Lubricant::from_params(params)?;
     let pass = damping::tooth_pass(
         gears,
@@ -94,6 +85,22 @@ pub fn ehl_pass(
         snapshot_at,
     )?;
     Ok(pass)
+}
+
+/// The EHL models build their tables at the start value of T1, which must
+/// be nonzero (the pair loads and the pitch Hertz pressure scale with it).
+fn require_start_torque(params: &ModelParameters) -> Result<(), ModelError> {
+    if params.nominal_torque.abs() > 0.0 {
+        return Ok(());
+    }
+    Err(DampingError::Parameter {
+        field: "T1",
+        value: params.nominal_torque,
+        reason: "the EHL damping models (dampingModel 1, 2) build their tables at the start \
+                 value of T1 [N m], which must be nonzero (or use dampingModel 0)"
+            .into(),
+    }
+    .into())
 }
 
 /// The declared map range of `params` (speedMin .. oilTemperatureMax),
@@ -134,17 +141,7 @@ pub fn start_point(params: &ModelParameters) -> OperatingPoint {
 /// pass options of `params` (deterministic: bit-identical for any thread
 /// count, so a restored FMU state rebuilds the same map).
 pub fn build_map(params: &ModelParameters) -> Result<OperatingMap, ModelError> {
-    if !(params.nominal_torque.abs() > 0.0) {
-        return Err(DampingError::Parameter {
-            field: "T1",
-            value: params.nominal_torque,
-            reason: "the EHL damping models (dampingModel 1, 2) need a nonzero start value of \
-                     T1 [N m] for the pitch Hertz pressure and the start table (or use \
-                     dampingModel 0)"
-                .into(),
-        }
-        .into());
-    }
+    require_start_torque(params)?;
     let options = MapOptions {
         pass: pass_options(params),
         ..MapOptions::default()
