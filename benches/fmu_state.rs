@@ -2,8 +2,9 @@
 //! wall time and heap bytes allocated per fmi2GetFMUstate (into a fresh
 //! state and into an existing one, FMI 2.0.4 sec. 2.1.8), per
 //! fmi2SetFMUstate, and per fmi2SerializeFMUstate / fmi2DeSerializeFMUstate
-//! with the serialized size, for the baseline instance (dampingModel 2, the
-//! default table of meshSamples = 400 knots) after 20 steps of 1e-4 s.
+//! with the serialized size, for the baseline instance (dampingModel 2 with
+//! its operating map, the table on the map's 534-knot phase grid) after 20
+//! steps of 1e-4 s.
 //!
 //! Run: `cargo bench --bench fmu_state`. Plain `Instant` loops (median of
 //! batches); bytes from a counting global allocator, so the figures are the
@@ -94,8 +95,14 @@ fn main() {
     };
     assert!(!c.is_null());
     let t = Instant::now();
+    // The LK2011 baseline: dampingModel 2 (the FMU's start value is 0), so
+    // the state shares the operating map of the EHL damping.
+    let vr = gearpair::fmi2::variables::by_name("dampingModel")
+        .expect("dampingModel")
+        .0;
     // SAFETY: a live instance, one thread.
     unsafe {
+        assert_eq!(fmi2SetInteger(c, &vr, 1, &2), fmi2Status::fmi2OK);
         assert_eq!(
             fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
             fmi2Status::fmi2OK
@@ -193,9 +200,12 @@ fn body_formats() {
         let r: SlaveRecord = postcard::from_bytes(&b).unwrap();
         black_box(r);
     });
+    // JSON has no NaN (the overload record's times before an overload are
+    // NaN, written as null): decoded into a generic value, which is the
+    // parsing cost without the typed check.
     let (json_us, _) = measure(|| {
         let b = serde_json::to_vec(black_box(&record)).unwrap();
-        let r: SlaveRecord = serde_json::from_slice(&b).unwrap();
+        let r: serde_json::Value = serde_json::from_slice(&b).unwrap();
         black_box(r);
     });
     let post = postcard::to_allocvec(&record).unwrap().len();
