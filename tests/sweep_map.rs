@@ -23,7 +23,7 @@
 //!   measured errors are printed).
 //!
 //! `map_tables_between_the_nodes_of_the_default_sweep`: the sweep's default
-//! range, 500-4500 rpm (4 speed nodes, ratio 2.08), at 300 N m, 50 degC: the
+//! range, 500-4500 rpm (5 speed nodes, ratio 1.73), at 300 N m, 50 degC: the
 //! map's table against a direct tooth pass at the geometric midpoints of
 //! the node intervals (where the cubic's error peaks) and at two quarter
 //! points; zeta (eq. 14, the full model) mean, max and the first three
@@ -122,10 +122,11 @@ fn map_tables_between_the_nodes_of_the_default_sweep() {
         .iter()
         .map(|w| w * 30.0 / std::f64::consts::PI)
         .collect();
-    assert_eq!(nodes.len(), 4, "{nodes:?}");
+    // 500-4500 rpm at the default ratio 2.0 (`DEFAULT_SPEED_RATIO`): 5 nodes.
+    assert_eq!(nodes.len(), 5, "{nodes:?}");
     let mut speeds: Vec<f64> = nodes.windows(2).map(|w| (w[0] * w[1]).sqrt()).collect();
     speeds.push(nodes[0] * (nodes[1] / nodes[0]).powf(0.25));
-    speeds.push(nodes[2] * (nodes[3] / nodes[2]).powf(0.75));
+    speeds.push(nodes[3] * (nodes[4] / nodes[3]).powf(0.75));
     let base = direct_mesh_model(
         &SweepConditions {
             model: DampingModel::ConstantZeta,

@@ -62,7 +62,7 @@
 //! built over the sweep's speed range at its torque and oil temperature
 //! (those two axes collapsed: `MapRange` with min == max, one node each), the
 //! speed nodes log-spaced at most `operating_map::DEFAULT_SPEED_RATIO`
-//! apart (500-4500 rpm: 4 nodes, ratio 2.08); each point's table is
+//! apart (500-4500 rpm: 5 nodes, ratio 1.73); each point's table is
 //! `OperatingMap::table_at` at its speed (`sweep_map`, `map_mesh_model`).
 //! What this changes against one direct tooth pass per speed (the former
 //! path, `direct_point_models`):
