@@ -35,20 +35,34 @@
 //! one line for the end of the run. The computation itself is as accurate
 //! in an overload as outside it.
 //!
-//! **Shared tables.** The tables built at initialization (the mesh model
-//! with its load-distribution and EHL fields, and the coefficient tables
-//! `Dynamics` derives from it) never change afterwards: the slave holds
-//! them behind an `Arc`, so `Clone` (an FMU state, `fmi2GetFMUstate`) copies
-//! only the dynamic state and shares the tables.
+//! **Operating map.** For the EHL damping models the slave builds the
+//! operating map at initialization (`pipeline::initialize_mapped`) and the
+//! table follows the operating point (`operating_point`: the pair's
+//! rigid-body speed, the torque applied to the pinion, the input
+//! oilTemperature), sampled at the start of every step and every
+//! `MAP_UPDATE_TICKS` of physics time; `MapTracker` says when to
+//! re-interpolate (0.5% in speed or torque, 0.05 K) and when an excursion
+//! beyond the range starts (reported once in the `StepReport`, never an
+//! error).
+//!
+//! **Shared tables.** The slave holds the dynamics (the mesh model with its
+//! load-distribution and EHL fields, the coefficient tables `Dynamics`
+//! derives from it, and the map) behind an `Arc`, so `Clone` (an FMU state,
+//! `fmi2GetFMUstate`) copies only the dynamic state and shares the tables.
+//! Only a re-interpolation changes them, in place; it copies them first
+//! (`Arc::make_mut`) only while a saved state shares them, and the map
+//! itself is never copied.
 //!
 //! **Serialization** (`to_bytes` / `from_bytes`): the one envelope of
 //! `model::envelope` (kind `Slave`) around a `SlaveBytes` body: the
 //! parameters, the inputs and a [`SlaveRecord`] (serde derives, postcard).
-//! The record stores the mesh model by value, so a fresh slave in another
-//! process continues bit-identically without re-running the load
-//! distribution or the EHL: `Dynamics::new` rebuilds its derived tables from
-//! the stored mesh model exactly as at initialization, and the table itself
-//! is validated on decoding (`MeshTable::new`).
+//! The record stores the mesh model by value (with its table at the
+//! tracked operating point) and the tracked point, so a fresh slave in
+//! another process continues bit-identically: `Dynamics::new` rebuilds its
+//! derived tables from the stored mesh model exactly as at initialization,
+//! the table itself is validated on decoding (`MeshTable::new`), and the
+//! map is rebuilt from the parameters (deterministic) or shared with a live
+//! slave of the same parameters (`restore`).
 //!
 //! **Communication points.** One rule, [`check_communication_point`], used
 //! by `do_step` and by the FMI layer: the host's current time must match
