@@ -38,8 +38,8 @@
 //! **Operating map.** For the EHL damping models the slave builds the
 //! operating map at initialization (`pipeline::initialize_mapped`) and the
 //! table follows the operating point (`operating_point`: the pair's
-//! rigid-body speed, the torque applied to the pinion, the input
-//! oilTemperature), sampled at the start of every step and every
+//! rigid-body speed, the quasi-static mesh torque of the applied torques,
+//! the input oilTemperature), sampled at the start of every step and every
 //! `MAP_UPDATE_TICKS` of physics time; `MapTracker` says when to
 //! re-interpolate (0.5% in speed or torque, 0.05 K) and when an excursion
 //! beyond the range starts (reported once in the `StepReport`, never an
@@ -313,14 +313,17 @@ impl Slave {
     /// The operating point the EHL table follows (module docs, "Operating
     /// map"): the pinion speed of the pair's rigid-body rotation W (`drive`,
     /// D3: w1 without the mesh vibration, which the dynamics resolve
-    /// themselves), the torque applied to the pinion (the input T1; with the
-    /// speed-held drive T1 plus the drive's correction, the output
-    /// driveTorque, so that a drive fed with T1 = 0 still maps the torque it
-    /// transmits) and the input oilTemperature.
+    /// themselves), the quasi-static mesh torque of the applied torques
+    /// (`Dynamics::quasi_static_torque`: T1 in a steady torque-driven run; it
+    /// follows the speed-held drive's torque and a shaft's load torque, so a
+    /// drive fed with T1 = 0 still maps the torque it transmits, and a
+    /// run-up the torque the mesh carries) and the input oilTemperature.
     pub fn operating_point(&self) -> OperatingPoint {
         OperatingPoint {
             speed: self.dynamics.rigid_body_speed(&self.state.y),
-            torque: self.dynamics.pinion_torque(&self.state.y, &self.inputs),
+            torque: self
+                .dynamics
+                .quasi_static_torque(&self.state.y, &self.inputs),
             oil_temperature: self.inputs.oil_temperature,
         }
     }

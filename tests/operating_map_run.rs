@@ -209,8 +209,9 @@ fn excursions_are_logged_once_and_the_run_continues() {
         map: MapParameters {
             speed_min: 1500.0 * RPM,
             speed_max: 2200.0 * RPM,
-            // Wide enough for the drive torque of the speed steps (the
-            // torque applied to the pinion, 128-472 N m here).
+            // Wide enough for the mesh torque of the speed steps (the drive
+            // torque swings over 128-472 N m here, the mesh carries part of
+            // the swing).
             torque_min: 100.0,
             torque_max: 500.0,
             oil_temperature_min: 323.15,

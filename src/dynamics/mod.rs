@@ -728,6 +728,22 @@ impl Dynamics {
             .0
     }
 
+    /// The quasi-static mesh torque on the pinion \[N m\] at state `y`: r1 F
+    /// with the LOA force F = m_e (r1 T_p / J1 + r2 T_L / J2) that gives both
+    /// rigid gears the same base-circle acceleration under the pinion torque
+    /// T_p and the load torque T_L (eqs. 10a,b without the mesh vibration;
+    /// the force of `initial_state`). In a steady run F = T1/r1; in a run-up
+    /// it lies between T_p and T_L r1/r2 by the inertias. The tractions'
+    /// torques are left out: they vary within the mesh cycle, the operating
+    /// point of the map should not.
+    pub fn quasi_static_torque(&self, y: &StateVector, inputs: &Inputs) -> f64 {
+        let m_e = 1.0 / (self.r1 * self.r1 * self.inv_j1 + self.r2 * self.r2 * self.inv_j2);
+        let force = m_e
+            * (self.r1 * self.pinion_torque(y, inputs) * self.inv_j1
+                + self.r2 * self.load_torque(y, inputs) * self.inv_j2);
+        self.r1 * force
+    }
+
     /// The pair's rigid-body speed W \[rad/s\] at state `y` (`drive`, D3):
     /// the pinion speed without the mesh vibration, which the mesh forces
     /// cannot change.

@@ -831,11 +831,15 @@ impl MapTracker {
         // the range, so a point that dithers at an edge is reported once.
         let beyond = map.beyond(op);
         let r = &mut self.clamped;
-        let started = (beyond.speed && !r.speed)
-            || (beyond.torque && !r.torque)
-            || (beyond.oil_temperature && !r.oil_temperature);
-        if started {
-            out.excursion = Some(map.excursion_message(op, &beyond));
+        // The axes whose excursion starts now (an axis already reported is
+        // not named again).
+        let started = Clamped {
+            speed: beyond.speed && !r.speed,
+            torque: beyond.torque && !r.torque,
+            oil_temperature: beyond.oil_temperature && !r.oil_temperature,
+        };
+        if started.any() {
+            out.excursion = Some(map.excursion_message(op, &started));
         }
         r.speed = (r.speed || beyond.speed) && c.speed;
         r.torque = (r.torque || beyond.torque) && c.torque;

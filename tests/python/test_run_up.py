@@ -154,10 +154,10 @@ def test_frozen_table_logs_the_excursion_and_runs_on(runs):
     run stays inside its default range (500-4000 rpm; it starts at the
     edge, within the tracking tolerance) and logs nothing.
 
-    The map's torque is the one applied to the pinion (driveTorque with the
-    speed-held drive): during the ramp it exceeds T2 by the acceleration
-    torque J_eff dW/dt, so the frozen range (300 N m) may also see a torque
-    excursion; the speed leaves it exactly once."""
+    The map's torque is the quasi-static mesh torque of the applied torques
+    (docs/fmu.md "Operating map"): during the ramp it exceeds T2 by J2 dW/dt,
+    so the frozen range (300 N m) may also see a torque excursion; the speed
+    leaves it exactly once."""
     log = runs["frozen"]["log"]
     assert all(status == 0 for status, _, _ in log), log
     speed = [m for _, _, m in log if "pinion speed" in m]
