@@ -697,7 +697,21 @@ impl OperatingMap {
     }
 
     /// The interpolated fields of knot `kn` at `lookup` (transformed back).
+    /// Only k, e, e_hat and the slots in contact at the knot are computed:
+    /// `set_fields` writes zeros for the others, so skipping them changes no
+    /// result (each computed field is the same sum in the same order).
     fn knot_fields(&self, lookup: &Lookup, kn: usize) -> [f64; FIELDS] {
+        // The offsets of the slots in contact (blocks of 6 fields after k,
+        // e, e_hat).
+        let mut slots = [0usize; MAX_PAIRS];
+        let mut n = 0;
+        for (j, q) in self.template_points[kn].pairs.iter().enumerate() {
+            if q.in_contact {
+                slots[n] = 3 + 6 * j;
+                n += 1;
+            }
+        }
+        let slots = &slots[..n];
         let [a, b, c] = lookup.axes;
         let nj = self.torque.len();
         let nk = self.temperature.len();
@@ -709,16 +723,29 @@ impl OperatingMap {
                     let w = wab * c.w[ic];
                     let node = node_index(a.first + ia, b.first + ib, c.first + ic, nj, nk);
                     let v = &self.values[node][kn];
-                    for f in 0..FIELDS {
+                    for f in 0..3 {
                         acc[f] += w * v[f];
+                    }
+                    for &o in slots {
+                        for f in o..o + 6 {
+                            acc[f] += w * v[f];
+                        }
                     }
                 }
             }
         }
         let ls = &self.log_sign[kn];
-        for f in 0..FIELDS {
+        let mut back = |f: usize| {
             if ls[f] != 0.0 {
                 acc[f] = ls[f] * acc[f].exp();
+            }
+        };
+        for f in 0..3 {
+            back(f);
+        }
+        for &o in slots {
+            for f in o..o + 6 {
+                back(f);
             }
         }
         acc
