@@ -597,8 +597,7 @@ impl Slave {
         check_inputs(&inputs).map_err(|e| ModelError::state_because("the inputs", e))?;
         let mut dynamics = Dynamics::new(&params, record.mesh.into_owned())
             .map_err(|e| ModelError::state_because("the mesh model", e))?;
-        let mapped = params.damping_model != crate::model::params::DampingModel::ConstantZeta;
-        match (&record.tracker, mapped) {
+        match (&record.tracker, pipeline::uses_map(&params)) {
             (Some(tracker), true) => {
                 let at = tracker.operating_point();
                 if !(at.speed.is_finite()

@@ -176,32 +176,32 @@ fn cell_points(map: &OperatingMap) -> Vec<(String, OperatingPoint)> {
     let mut pts = Vec::new();
     let geo = |a: f64, b: f64| (a * b).sqrt();
     let ari = |a: f64, b: f64| 0.5 * (a + b);
-    for w in map.speed.nodes.windows(2) {
-        pts.push((
-            "speed mid-cell".to_string(),
-            OperatingPoint {
-                speed: geo(w[0], w[1]),
-                ..start
-            },
-        ));
-    }
-    for w in map.torque.nodes.windows(2) {
-        pts.push((
-            "torque mid-cell".to_string(),
-            OperatingPoint {
-                torque: geo(w[0], w[1]),
-                ..start
-            },
-        ));
-    }
-    for w in map.temperature.nodes.windows(2) {
-        pts.push((
-            "oil mid-cell".to_string(),
-            OperatingPoint {
-                oil_temperature: ari(w[0], w[1]),
-                ..start
-            },
-        ));
+    // The middle of every cell of each axis, the other two at the start.
+    type Cell = (
+        &'static str,
+        fn(f64, f64) -> f64,
+        fn(&mut OperatingPoint, f64),
+    );
+    let axes: [(&[f64], Cell); 3] = [
+        (
+            &map.speed.nodes,
+            ("speed mid-cell", geo, |p, x| p.speed = x),
+        ),
+        (
+            &map.torque.nodes,
+            ("torque mid-cell", geo, |p, x| p.torque = x),
+        ),
+        (
+            &map.temperature.nodes,
+            ("oil mid-cell", ari, |p, x| p.oil_temperature = x),
+        ),
+    ];
+    for (nodes, (label, mid, set)) in axes {
+        for w in nodes.windows(2) {
+            let mut p = start;
+            set(&mut p, mid(w[0], w[1]));
+            pts.push((label.to_string(), p));
+        }
     }
     let ends = |nodes: &[f64], mid: &dyn Fn(f64, f64) -> f64| {
         let n = nodes.len();

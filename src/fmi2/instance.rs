@@ -69,6 +69,14 @@ fn name_of(vr: u32) -> String {
     }
 }
 
+/// The message of a Real value outside its variable's own range.
+fn out_of_range(function: &str, vr: u32, x: f64, allowed: &str, kind: &str, kept: f64) -> String {
+    format!(
+        "{function}: {} = {x} is out of range: allowed is {allowed}; the {kind} keeps its value {kept} (value reference {vr})",
+        name_of(vr)
+    )
+}
+
 fn unknown(function: &str, vr: u32, kind: &str) -> String {
     match lookup(vr) {
         Some(v) => format!(
@@ -298,25 +306,17 @@ impl Instance {
                 ));
             }
             match lookup(vr).map(|v| v.access) {
+                // A value outside the variable's own range is an error of
+                // this call (issue 6); nothing is stored (all or none).
                 Some(Access::ParamReal { get, set }) => {
-                    // A value outside the parameter's own range is an error of
-                    // this call (issue 6); nothing is stored (all or none).
                     set(&mut params, x).map_err(|allowed| {
-                        format!(
-                            "{F}: {} = {x} is out of range: allowed is {allowed}; the parameter keeps its value {} (value reference {vr})",
-                            name_of(vr),
-                            get(&self.s.params)
-                        )
+                        out_of_range(F, vr, x, allowed, "parameter", get(&self.s.params))
                     })?;
                     params_changed = true;
                 }
                 Some(Access::InputReal { get, set }) => {
                     set(&mut inputs, x).map_err(|allowed| {
-                        format!(
-                            "{F}: {} = {x} is out of range: allowed is {allowed}; the input keeps its value {} (value reference {vr})",
-                            name_of(vr),
-                            get(&self.s.inputs)
-                        )
+                        out_of_range(F, vr, x, allowed, "input", get(&self.s.inputs))
                     })?;
                     reference_set |= lookup(vr).is_some_and(|v| v.name == "referenceSpeed");
                 }

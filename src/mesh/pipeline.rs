@@ -149,6 +149,12 @@ pub fn build_map(params: &ModelParameters) -> Result<OperatingMap, ModelError> {
     Ok(OperatingMap::build(params, &map_range(params)?, &options)?)
 }
 
+/// Whether `params` take the EHL damping from the operating map (the EHL
+/// damping models; the constant-zeta model has no film).
+pub fn uses_map(params: &ModelParameters) -> bool {
+    params.damping_model != DampingModel::ConstantZeta
+}
+
 /// The co-simulation's pipeline (module docs): the mesh model with its table
 /// at the start values and, for the EHL models, the operating map.
 pub fn initialize_mapped(
@@ -156,7 +162,7 @@ pub fn initialize_mapped(
 ) -> Result<(MeshModel, Option<OperatingMap>), ModelError> {
     let gears = GearPair::new(params)?;
     let mut mesh = gear::mesh_model(&gears, params)?;
-    if params.damping_model == DampingModel::ConstantZeta {
+    if !uses_map(params) {
         return Ok((mesh, None));
     }
     let map = build_map(params)?;

@@ -1,6 +1,9 @@
 """Small helpers to drive gearpair.fmu through fmpy's FMU2Slave."""
 
 import math
+import os
+import pathlib
+import subprocess
 
 from fmpy.fmi2 import (
     FMU2Slave,
@@ -13,6 +16,18 @@ from fmpy import calloc, free
 
 #: DefaultExperiment stepSize of modelDescription.xml [s].
 STEP = 1e-4
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+def gearpair_bin() -> pathlib.Path:
+    """The `gearpair` command-line binary (release build, following
+    CARGO_TARGET_DIR), built if it is not there."""
+    target = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
+    path = target / "release" / "gearpair"
+    if not path.is_file():
+        subprocess.run(["cargo", "build", "--release", "--bin", "gearpair"], cwd=ROOT, check=True)
+    return path
 
 
 class Recorder:

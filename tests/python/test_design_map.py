@@ -10,20 +10,10 @@ missing).
 """
 
 import json
-import os
-import pathlib
 import subprocess
 import sys
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-
-
-def gearpair_bin() -> pathlib.Path:
-    target = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
-    path = target / "release" / "gearpair"
-    if not path.is_file():
-        subprocess.run(["cargo", "build", "--release", "--bin", "gearpair"], cwd=ROOT, check=True)
-    return path
+from gearpair_host import ROOT, gearpair_bin
 
 
 def test_design_map_2x2_on_a_local_cluster(tmp_path):

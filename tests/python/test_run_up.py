@@ -31,15 +31,13 @@ damping) and within 5% of the start's study.
 """
 
 import math
-import os
-import pathlib
-import subprocess
 import sys
 
 import numpy as np
 import pytest
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+from gearpair_host import ROOT, gearpair_bin
+
 sys.path.insert(0, str(ROOT / "examples"))
 
 import run_up  # noqa: E402  (examples/run_up.py)
@@ -53,14 +51,6 @@ OIL_C = 50.0
 INTERVAL = 2.5e-6
 #: Tolerance of the cycle-mean zeta against `gearpair study` (module docs).
 TOLERANCE = 0.05
-
-
-def gearpair_bin() -> pathlib.Path:
-    target = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
-    path = target / "release" / "gearpair"
-    if not path.is_file():
-        subprocess.run(["cargo", "build", "--release", "--bin", "gearpair"], cwd=ROOT, check=True)
-    return path
 
 
 @pytest.fixture(scope="module")
