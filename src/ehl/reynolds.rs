@@ -70,15 +70,6 @@ const GMRES_FORCING: f64 = 0.1;
 const GMRES_TOL_MAX: f64 = 1.0e-2;
 /// Tightest GMRES relative tolerance (final Newton steps).
 const GMRES_TOL_MIN: f64 = 1.0e-10;
-/// A transient step keeps the factorised preconditioner of an earlier Newton
-/// iteration while GMRES needs at most this many iterations with it ...
-/// (a cost trade-off, no effect on the converged state: over the four passes
-/// of `benches/operating_map.rs` 12 gave 19.5k GMRES iterations, 6 gave 16.3k
-/// and 7% fewer instructions, 0 (always refactorise) 13.0k but no fewer
-/// instructions, the assembly and factorisation eating the saving).
-const PRECONDITIONER_REUSE_KRYLOV: usize = 6;
-/// ... and for at most this many Newton iterations.
-const PRECONDITIONER_MAX_AGE: usize = 20;
 /// Backtracking halvings tried per Newton step.
 const MAX_BACKTRACKS: usize = 12;
 /// Armijo sufficient-decrease constant of the backtracking line search.
@@ -192,8 +183,6 @@ pub(crate) struct EhlSystem {
     pub squeeze: Option<Squeeze>,
     band: BandedLu,
     band_ok: bool,
-    preconditioner_age: usize,
-    last_krylov: usize,
     h0_column: Vec<f64>,
     h0_column_solved: Vec<f64>,
     load_row_dot_h0: f64,
@@ -250,8 +239,6 @@ impl EhlSystem {
             squeeze: None,
             band: BandedLu::new(n, m, m),
             band_ok: false,
-            preconditioner_age: 0,
-            last_krylov: 0,
             h0_column: vec![0.0; n],
             h0_column_solved: vec![0.0; n],
             load_row_dot_h0: 0.0,
@@ -536,16 +523,15 @@ impl EhlSystem {
                     krylov_iterations: krylov,
                 });
             }
-            // Transient steps reuse the factorised preconditioner while GMRES stays fast.
-            let stale = self.squeeze.is_none()
-                || !self.band_ok
-                || self.last_krylov > PRECONDITIONER_REUSE_KRYLOV
-                || self.preconditioner_age >= PRECONDITIONER_MAX_AGE;
-            if stale {
-                self.build_preconditioner();
-                self.preconditioner_age = 0;
-            }
-            self.preconditioner_age += 1;
+            // The preconditioner is assembled and factorised at every Newton
+            // iterate (O(N m^2), a few GMRES iterations' worth): reusing it
+            // while GMRES stayed fast was tried and saved nothing. Over the 27
+            // passes of the map's corners, edge middles and centre (500, 1414,
+            // 4000 rpm x 50, 150, 450 N m x 25, 50, 75 degC) reuse for up to 6
+            // GMRES iterations took 75.0k GMRES iterations and 0.47 s, reuse
+            // up to 3 56.6k and 0.44 s, a fresh one at every iterate 50.6k
+            // and 0.43 s (idle machine, best of 5).
+            self.build_preconditioner();
             for k in 0..=n {
                 self.rhs[k] = -self.phi[k]
                     * if k > 0 && k < n - 1 {
@@ -566,7 +552,6 @@ impl EhlSystem {
             self.gmres = Some(gmres);
             self.rhs = rhs;
             krylov += stats.iterations;
-            self.last_krylov = stats.iterations;
             // Backtracking line search on ||Phi||, with projection on P >= 0.
             self.saved_p.copy_from_slice(&self.p);
             let saved_h0 = self.h0;

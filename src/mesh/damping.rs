@@ -218,6 +218,29 @@ pub const DEFAULT_COURANT_NUMBER: f64 = 2.0;
 /// uniform Courant 2 (docs/damping.md, "Pass time"), at a third of the steps.
 pub const DEFAULT_COARSE_COURANT_NUMBER: f64 = 8.0;
 
+/// Default far time step of the tooth pass (`PassOptions::far_courant_number`):
+/// more than one transit of the EHL domain (N - 1 Courant-1 steps) after
+/// the SAP or a load break, the squeeze transient has left the contact and
+/// the film follows the slowly varying R(s), u(s), w(s) quasi-statically,
+/// so the steps grow on (ratio `GRADING_RATIO`) from the coarse cap to
+/// Courant 32 there, still bounded by the grading towards the pitch point.
+/// Over the 27 passes of the map's corners, edge middles and centre (500,
+/// 1414, 4000 rpm x 50, 150, 450 N m x 25, 50, 75 degC) this moved zeta's
+/// mean, a1..a3 and max by at most 0.07% against the coarse cap everywhere
+/// (0.04% at Courant 64), at 39% fewer steps and 20% fewer Newton iterations
+/// (docs/damping.md, "Pass time").
+pub const DEFAULT_FAR_COURANT_NUMBER: f64 = 32.0;
+
+/// Convergence tolerances of the tooth pass's EHL steps (scaled
+/// complementarity residual, relative load error; see `ehl::reynolds`).
+/// Looser than the steady solver's (1e-6, 1e-8): over the 27 passes above,
+/// 1e-4/1e-6 moved zeta's mean, a1..a3 and max by < 0.005% against 1e-6/1e-8
+/// at 20% fewer Newton iterations; 1e-3 moved zeta max by 0.38%
+/// (docs/damping.md, "Pass time").
+pub const PASS_RESIDUAL_TOLERANCE: f64 = 1.0e-4;
+/// See [`PASS_RESIDUAL_TOLERANCE`].
+pub const PASS_LOAD_TOLERANCE: f64 = 1.0e-6;
+
 /// Numerical options of the tooth pass.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PassOptions {
@@ -229,17 +252,32 @@ pub struct PassOptions {
     /// the pitch point, reached by geometric growth (`GRADING_RATIO`) from
     /// the fine steps; a value <= `courant_number` gives uniform steps.
     pub coarse_courant_number: f64,
+    /// Largest time step, in Courant steps, more than one domain transit
+    /// after the SAP or a load break (`DEFAULT_FAR_COURANT_NUMBER`); a value
+    /// <= `coarse_courant_number` keeps the coarse cap everywhere.
+    pub far_courant_number: f64,
+}
+
+impl PassOptions {
+    /// The pass's EHL options for an N-node grid (the pass tolerances
+    /// `PASS_RESIDUAL_TOLERANCE`, `PASS_LOAD_TOLERANCE`).
+    pub fn ehl_options(nodes: usize) -> EhlOptions {
+        EhlOptions {
+            nodes,
+            residual_tolerance: PASS_RESIDUAL_TOLERANCE,
+            load_tolerance: PASS_LOAD_TOLERANCE,
+            ..EhlOptions::default()
+        }
+    }
 }
 
 impl Default for PassOptions {
     fn default() -> Self {
         PassOptions {
-            ehl: EhlOptions {
-                nodes: crate::model::params::DEFAULT_PASS_NODES,
-                ..EhlOptions::default()
-            },
+            ehl: PassOptions::ehl_options(crate::model::params::DEFAULT_PASS_NODES),
             courant_number: DEFAULT_COURANT_NUMBER,
             coarse_courant_number: DEFAULT_COARSE_COURANT_NUMBER,
+            far_courant_number: DEFAULT_FAR_COURANT_NUMBER,
         }
     }
 }
@@ -419,10 +457,12 @@ fn eyring_width(lubricant: &Lubricant, now: &StepSummary, gear: &GearPair, omega
 }
 
 /// The step end points of one segment (s0, s1], s1 last. The steps start
-/// at `h_start`, end at `h_end` and are capped at `h_max`; in between they
-/// grow (and shrink towards the end) by at most `GRADING_RATIO` per step:
-/// step k from position s is min(h_max, h_start + (r - 1)(s - s0),
-/// (h_end + (r - 1)(s1 - s))/r), i.e. geometric grading from either end.
+/// at `h_start`, end at `h_end` and are capped at `h_max`, or at
+/// `far.1` (if larger) from position `far.0` on; in between they grow (and
+/// shrink towards the end) by at most `GRADING_RATIO` per step: step k from
+/// position s is min(cap(s), h_start + (r - 1)(s - s0),
+/// (h_end + (r - 1)(s1 - s))/r, r_g h_(k-1)), i.e. geometric grading from
+/// either end and into the far cap.
 /// A last step that overshoots s1 by more than half of it is dropped, then
 /// all steps are scaled uniformly to fit the segment exactly (scaling keeps
 /// the step ratios). With h_start = h_end = h_max the steps are uniform.
@@ -432,18 +472,27 @@ fn segment_points(
     (h_start, r_start): (f64, f64),
     (h_end, r_end): (f64, f64),
     h_max: f64,
+    far: (f64, f64),
 ) -> Vec<f64> {
     let len = s1 - s0;
     let floor = 1e-6 * h_max;
     let mut steps: Vec<f64> = Vec::new();
     let mut total = 0.0;
+    let mut previous = f64::INFINITY;
     while total < len {
         let to_go = len - total;
-        let h = h_max
+        let cap = if s0 + total >= far.0 {
+            far.1.max(h_max)
+        } else {
+            h_max
+        };
+        let h = cap
             .min(h_start + (r_start - 1.0) * total)
             .min((h_end + (r_end - 1.0) * to_go) / r_end)
+            .min(GRADING_RATIO * previous)
             .max(floor);
         steps.push(h);
+        previous = h;
         total += h;
     }
     if steps.len() > 1 && total - len > 0.5 * steps[steps.len() - 1] {
@@ -609,6 +658,10 @@ pub fn tooth_pass(
     // `GRADING_RATIO` per step to the coarse cap (`coarse_courant_number`)
     // elsewhere.
     let ds_coarse = ds_target * (options.coarse_courant_number / options.courant_number).max(1.0);
+    let ds_far = ds_target * options.far_courant_number / options.courant_number;
+    // One transit of the EHL domain: N - 1 Courant-1 steps, along the LOA.
+    let transit = (options.ehl.nodes as f64 - 1.0) * solver.courant_time_step() * v_loa;
+    let mut last_break = sa;
     let mut last_step = ds_target / GRADING_RATIO;
     for &(stop, is_break) in &stops {
         let pitch_step = || {
@@ -639,7 +692,11 @@ pub fn tooth_pass(
         } else {
             (ds_coarse, GRADING_RATIO)
         };
-        let points = segment_points(s_prev, stop, (h_start, r_start), end, ds_coarse);
+        if after_break {
+            last_break = s_prev;
+        }
+        let far = (last_break + transit, ds_far);
+        let points = segment_points(s_prev, stop, (h_start, r_start), end, ds_coarse, far);
         last_step = match points.len() {
             0 => last_step,
             1 => points[0] - s_prev,

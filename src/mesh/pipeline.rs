@@ -19,7 +19,6 @@
 
 use super::damping::{self, DampingError, PassOptions, ToothPass};
 use super::operating_map::{MapOptions, MapRange, OperatingMap, OperatingPoint};
-use crate::ehl::EhlOptions;
 use crate::gear::{self, GearPair};
 use crate::lubricant::{Lubricant, LubricantModel};
 use crate::model::error::ModelError;
@@ -56,10 +55,7 @@ pub fn initialize(params: &ModelParameters) -> Result<Initialized, ModelError> {
 /// The pass options of `params` (EHL grid nodes; the defaults otherwise).
 pub fn pass_options(params: &ModelParameters) -> PassOptions {
     PassOptions {
-        ehl: EhlOptions {
-            nodes: params.ehl_nodes,
-            ..EhlOptions::default()
-        },
+        ehl: PassOptions::ehl_options(params.ehl_nodes),
         ..PassOptions::default()
     }
 }
