@@ -50,14 +50,25 @@ use crate::lubricant::Lubricant;
 const UPWIND2: [f64; 3] = [1.5, -2.0, 0.5];
 /// First-order upwind weights used at the first interior node.
 const UPWIND1: [f64; 3] = [1.0, -1.0, 0.0];
-/// Weight sigma of the Reynolds residual inside the Fischer-Burmeister function,
-/// s = sigma/(dX H_c0). At the root the weight is immaterial (complementarity is
-/// scale invariant); away from it a small weight keeps nodes whose pressure is
-/// positive on the Reynolds side of the complementarity, instead of letting a
-/// large transient flux imbalance (e.g. near the pressure spike after a grid
-/// refinement) switch them to p = 0. Chosen from trials at the example pitch
-/// point (sigma = 1: 14 Newton steps at N = 257; 1e-1: 11; 1e-2: 17; 1e-3: 5).
-const COMPLEMENTARITY_WEIGHT: f64 = 1.0e-3;
+/// Weight sigma of the Reynolds residual inside the complementarity function
+/// Phi = min(P, -s F), s = sigma/(dX H_c0). At the root the weight is
+/// immaterial (complementarity is scale invariant); away from it it decides
+/// which branch a node takes: a small weight keeps a node whose pressure is
+/// positive on the Reynolds branch, instead of letting a large transient
+/// flux imbalance (e.g. near the pressure spike after a load break) switch
+/// it to p = 0, while a cavitated node with a flux surplus (F > 0) takes the
+/// Reynolds branch and is pressurised in one Newton step. Chosen from the 27
+/// tooth passes of the map's corners, edge middles and centre (500, 1414,
+/// 4000 rpm x 50, 150, 450 N m x 25, 50, 75 degC; Newton / GMRES iterations):
+/// sigma = 1e-2: 11.1k / 41.4k; 1e-3: 9.2k / 32.9k; 1e-4: 8.6k / 30.5k;
+/// 1e-5: 8.6k / 30.7k; >= 1e-1 did not converge after a load break. The
+/// Fischer-Burmeister function phi(a, b) = a + b - sqrt(a^2 + b^2) used
+/// before (sigma = 1e-3) took 10.4k / 39.8k: it is smooth but degenerate at
+/// the outlet meniscus, where P and F vanish together, and it pressurises a
+/// node ahead of a moving meniscus only by ~2 s F per iteration, so after a
+/// load break the meniscus moved about one node per Newton iteration.
+/// Zeta's statistics of the 27 passes agree to < 0.005% between the two.
+const COMPLEMENTARITY_WEIGHT: f64 = 1.0e-4;
 /// GMRES restart length (Krylov vectors kept).
 const GMRES_RESTART: usize = 40;
 /// GMRES inner iterations allowed per Newton step.
@@ -179,8 +190,8 @@ pub(crate) struct EhlSystem {
     f: Vec<f64>,
     phi: Vec<f64>,
     active: Vec<bool>,
-    fb_da: Vec<f64>,
-    fb_db: Vec<f64>,
+    phi_da: Vec<f64>,
+    phi_db: Vec<f64>,
     row_scale: Vec<f64>,
     l_stencil: Vec<[f64; 4]>,
     b_stencil: Vec<[f64; 4]>,
@@ -244,8 +255,8 @@ impl EhlSystem {
             f: vec![0.0; n],
             phi: vec![0.0; n + 1],
             active: vec![false; n],
-            fb_da: vec![0.0; n],
-            fb_db: vec![1.0; n],
+            phi_da: vec![0.0; n],
+            phi_db: vec![1.0; n],
             row_scale: vec![1.0; n],
             l_stencil: vec![[0.0; 4]; n],
             b_stencil: vec![[0.0; 4]; n],
@@ -399,20 +410,13 @@ impl EhlSystem {
             };
             let fi = (ep * dpp - em * dpm) / dx - cu * wedge - squeeze;
             self.f[i] = fi;
-            // Fischer-Burmeister: phi(a, b) = a + b - sqrt(a^2 + b^2), a = P, b = -s F.
+            // Phi = min(a, b), a = P, b = -s F; its derivative takes the
+            // branch of the smaller argument (the P branch at a tie).
             let (a, b) = (self.p[i], -ss * fi);
-            let r = hypot(a, b);
-            self.phi[i] = a + b - r;
-            let (da, db) = if r > 0.0 {
-                (1.0 - a / r, 1.0 - b / r)
-            } else {
-                (
-                    1.0 - std::f64::consts::FRAC_1_SQRT_2,
-                    1.0 - std::f64::consts::FRAC_1_SQRT_2,
-                )
-            };
-            self.fb_da[i] = da;
-            self.fb_db[i] = db;
+            self.phi[i] = a.min(b);
+            let (da, db) = if a <= b { (1.0, 0.0) } else { (0.0, 1.0) };
+            self.phi_da[i] = da;
+            self.phi_db[i] = db;
             // Row scaling of the linear system (not of Phi): makes the dominant
             // coefficient of each row O(1), so that the GMRES tolerance measures
             // the physical (s0-scaled) Reynolds imbalance on pressurised nodes.
@@ -478,7 +482,7 @@ impl EhlSystem {
                 continue;
             }
             let d = self.row_scale[i];
-            let ss = d * s_scale * self.fb_db[i];
+            let ss = d * s_scale * self.phi_db[i];
             let l = self.l_stencil[i];
             let b = self.b_stencil[i];
             let (row, first) = self.band.row_mut(i);
@@ -486,7 +490,7 @@ impl EhlSystem {
             let lo_j = i.saturating_sub(m);
             let hi_j = (i + m).min(n - 1);
             let at = |j: usize| (j as isize - first) as usize;
-            row[at(i)] += d * self.fb_da[i];
+            row[at(i)] += d * self.phi_da[i];
             let mut col = 0.0;
             if i >= m.max(2) && i + m < n {
                 // Interior row: the whole window i - m ..= i + m and all four
@@ -776,7 +780,7 @@ impl LinearOperator for EhlSystem {
                 continue;
             }
             let d = self.row_scale[i];
-            let (da, db) = (d * self.fb_da[i], d * self.fb_db[i]);
+            let (da, db) = (d * self.phi_da[i], d * self.phi_db[i]);
             let l = &self.l_stencil[i];
             let b = &self.b_stencil[i];
             let mut acc = l[1] * v[i - 1] + l[2] * v[i] + l[3] * v[i + 1];
