@@ -17,6 +17,15 @@
 //!   `convergence_cold_oil` (#[ignore]): the same at 25 degC, the sharpest
 //!   pitch-point peak of the study.
 //!   Run with `cargo test --test damping_convergence -- --ignored --nocapture`.
+//! - `pass_cost_settings_move_zeta_by_less_than_half_a_percent` (default
+//!   suite, ~3 s): the settings that make the pass cheap without refining
+//!   or coarsening its grids (the far time-step cap
+//!   `DEFAULT_FAR_COURANT_NUMBER` and the pass tolerances
+//!   `PASS_RESIDUAL_TOLERANCE`, `PASS_LOAD_TOLERANCE`), each undone in turn
+//!   over the 27 passes of the operating map's corners, edge middles and
+//!   centre (500, 1414, 4000 rpm x 50, 150, 450 N m x 25, 50, 75 degC).
+//!   Criterion: zeta's mean, a1..a3 and max within 0.5% (a quarter of issue
+//!   5's 2%, which the whole numerical error must meet).
 
 use gearpair::ehl::EhlOptions;
 use gearpair::gear::{self, GearPair};
@@ -50,12 +59,16 @@ fn run_at(speed_rpm: f64, oil_temp_c: f64, nodes: usize, (courant, coarse): (f64
     let mut model = gear::mesh_model_from_gear(&params).unwrap();
     let lub = Lubricant::from_params(&params).unwrap();
     let options = PassOptions {
-        ehl: EhlOptions {
-            nodes,
-            ..EhlOptions::default()
-        },
+        ehl: PassOptions::ehl_options(nodes),
         courant_number: courant,
         coarse_courant_number: coarse,
+        // The far cap scales with the coarse one (halved with it); uniform
+        // steps (coarse = fine) stay uniform.
+        far_courant_number: if coarse > courant {
+            coarse * damping::DEFAULT_FAR_COURANT_NUMBER / damping::DEFAULT_COARSE_COURANT_NUMBER
+        } else {
+            coarse
+        },
     };
     let t0 = std::time::Instant::now();
     let pass = damping::tooth_pass(
@@ -217,5 +230,109 @@ fn convergence_cold_oil() {
         let row = run_at(2000.0, 25.0, nodes, (courant, coarse));
         print_row(2000.0, &row, &reference);
         assert_within_two_percent("25 degC, 2000 rpm", &row, &reference);
+    }
+}
+
+/// The 27 operating points of `pass_cost_settings_move_zeta_by_less_than_half_a_percent`.
+fn map_corner_points() -> Vec<(f64, f64, f64)> {
+    let mut points = Vec::new();
+    for rpm in [500.0, 1414.0, 4000.0] {
+        for torque in [50.0, 150.0, 450.0] {
+            for oil in [25.0, 50.0, 75.0] {
+                points.push((rpm, torque, oil));
+            }
+        }
+    }
+    points
+}
+
+/// Zeta's statistics (EhlFull) of one pass at (rpm, N m, degC) with `options`,
+/// and the pass's step and Newton counts.
+fn pass_stats(
+    (rpm, torque, oil): (f64, f64, f64),
+    options: &PassOptions,
+) -> (CycleStats, usize, usize) {
+    let params = ModelParameters {
+        nominal_speed: rpm * std::f64::consts::PI / 30.0,
+        nominal_torque: torque,
+        oil_temperature: oil + 273.15,
+        damping_model: DampingModel::EhlFull,
+        ..ModelParameters::default()
+    };
+    let g = GearPair::new(&params).unwrap();
+    let mut model = gear::mesh_model_from_gear(&params).unwrap();
+    let lub = Lubricant::from_params(&params).unwrap();
+    let pass = damping::tooth_pass(
+        &g,
+        &model.table,
+        &lub,
+        params.nominal_speed,
+        g.normal_load(torque),
+        options,
+        &[],
+    )
+    .expect("tooth pass");
+    damping::fill_table(&mut model.table, &g, &pass);
+    let modal = ModalData::from_model(&model, &params);
+    let stats = damping::cycle_stats(&model.table, |p| modal.zeta(DampingModel::EhlFull, p));
+    (stats, pass.steps, pass.newton_iterations)
+}
+
+/// See the module doc. Prints, per setting undone, the largest change of
+/// each statistic over the 27 points and the steps and Newton iterations
+/// of all passes (the table of docs/damping.md, "Pass time").
+#[test]
+fn pass_cost_settings_move_zeta_by_less_than_half_a_percent() {
+    let default = PassOptions::default();
+    let no_far = PassOptions {
+        far_courant_number: default.coarse_courant_number,
+        ..default
+    };
+    let tight = PassOptions {
+        ehl: EhlOptions {
+            residual_tolerance: EhlOptions::default().residual_tolerance,
+            load_tolerance: EhlOptions::default().load_tolerance,
+            ..default.ehl
+        },
+        ..default
+    };
+    let points = map_corner_points();
+    let base: Vec<_> = points.iter().map(|&p| pass_stats(p, &default)).collect();
+    let total = |rows: &[(CycleStats, usize, usize)]| {
+        rows.iter()
+            .fold((0, 0), |(s, n), r| (s + r.1, n + r.2))
+    };
+    let (steps, newton) = total(&base);
+    println!("| setting | steps | Newton | mean | a1 | a2 | a3 | max [% change, worst of 27] |\n|---|---|---|---|---|---|---|---|");
+    println!("| default | {steps} | {newton} | | | | | |");
+    for (label, options) in [
+        ("no far cap (coarse cap everywhere)", &no_far),
+        ("steady tolerances 1e-6 / 1e-8", &tight),
+    ] {
+        let rows: Vec<_> = points.iter().map(|&p| pass_stats(p, options)).collect();
+        let (steps, newton) = total(&rows);
+        let mut worst = [0.0_f64; 5];
+        for ((a, ..), (b, ..)) in base.iter().zip(&rows) {
+            let va = [a.mean, a.harmonics[0], a.harmonics[1], a.harmonics[2], a.max];
+            let vb = [b.mean, b.harmonics[0], b.harmonics[1], b.harmonics[2], b.max];
+            for k in 0..5 {
+                worst[k] = worst[k].max((vb[k] / va[k] - 1.0).abs());
+            }
+        }
+        println!(
+            "| {label} | {steps} | {newton} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} |",
+            100.0 * worst[0],
+            100.0 * worst[1],
+            100.0 * worst[2],
+            100.0 * worst[3],
+            100.0 * worst[4]
+        );
+        for (k, w) in worst.iter().enumerate() {
+            assert!(
+                *w < 0.005,
+                "{label}: statistic {k} (mean, a1, a2, a3, max) moves {:.3}% (> 0.5%)",
+                100.0 * w
+            );
+        }
     }
 }
