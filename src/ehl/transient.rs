@@ -24,6 +24,20 @@ use crate::lubricant::Lubricant;
 /// mean damping; C = 2 is 3% off in the ripple, C = 4 10%.
 pub const DEFAULT_COURANT: f64 = 1.0;
 
+/// The predictor keeps at least this fraction of a node's current pressure:
+/// near the outlet meniscus, where P falls to zero, the linear extrapolation
+/// of a decaying tail would clip nodes that are pressurised now to P = 0,
+/// and Newton then moves the meniscus back by one node per iteration (a
+/// cavitated node is pressurised only once its upstream neighbour is); a
+/// node kept pressurised but meant to cavitate is zeroed in one iteration
+/// together with all others (the min function of `reynolds`). Over the 27
+/// tooth passes of the map's corners, edge middles and centre (500, 1414,
+/// 4000 rpm x 50, 150, 450 N m x 25, 50, 75 degC) 0.1 took 8.06k Newton
+/// iterations against 8.59k without it (0.01: 8.06k, 0.25: 8.09k, 0.5:
+/// 8.12k, 0.9: 8.26k); in the 0.3 mm after the load breaks 1.85k against
+/// 2.77k. Zeta's statistics unchanged to < 0.005%.
+pub const PREDICTOR_KEEP_FRACTION: f64 = 0.1;
+
 /// Scalar results of one instant of a transient pass (SI, per unit face width).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StepSummary {
@@ -175,8 +189,10 @@ impl TransientSolver {
         if let (Some(dtp), true) = (self.dt_prev, self.predictor) {
             let w = dt / dtp;
             for i in 0..n {
-                self.system.p[i] =
-                    (self.p_saved[i] + w * (self.p_saved[i] - self.p_prev[i])).max(0.0);
+                let extrapolated = self.p_saved[i] + w * (self.p_saved[i] - self.p_prev[i]);
+                self.system.p[i] = extrapolated
+                    .max(PREDICTOR_KEEP_FRACTION * self.p_saved[i])
+                    .max(0.0);
             }
             self.system.h0 = h0_saved + w * (h0_saved - self.h0_prev);
         }
