@@ -72,7 +72,12 @@ fn main() {
     }
     println!("default map:");
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    for threads in [1, 0] {
+    // One build on one thread, then REPEATS on all threads: the wall time of
+    // a build varies by tens of percent on a shared machine, so the minimum
+    // and the median of the repeats are reported.
+    const REPEATS: usize = 5;
+    let mut walls = Vec::new();
+    for (run, threads) in std::iter::once(1).chain(std::iter::repeat_n(0, REPEATS)).enumerate() {
         let options = MapOptions {
             threads,
             ..MapOptions::default()
@@ -82,13 +87,11 @@ fn main() {
         let wall = w0.elapsed().as_secs_f64();
         let cpu = process_cpu() - c0;
         let used = if threads == 0 { cores } else { threads };
+        if threads == 0 {
+            walls.push(wall);
+        }
         println!(
-            "  threads {}: {} x {} x {} = {} passes ({} EHL steps), {} knots, memory {:.2} MB: wall {:.2} s, CPU {:.2} s (CPU / {used} threads = {:.2} s, the idle-machine wall time)",
-            if threads == 0 {
-                "all".to_string()
-            } else {
-                threads.to_string()
-            },
+            "  build {run}, threads {used}: {} x {} x {} = {} passes ({} EHL steps), {} knots, memory {:.2} MB: wall {:.2} s, CPU {:.2} s",
             map.speed.len(),
             map.torque.len(),
             map.temperature.len(),
@@ -98,7 +101,13 @@ fn main() {
             map.memory_bytes() as f64 / 1e6,
             wall,
             cpu,
-            cpu / used as f64
         );
     }
+    walls.sort_by(f64::total_cmp);
+    println!(
+        "  {REPEATS} builds on {cores} threads: wall min {:.2} s, median {:.2} s, max {:.2} s",
+        walls[0],
+        walls[REPEATS / 2],
+        walls[REPEATS - 1]
+    );
 }
