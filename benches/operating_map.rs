@@ -77,7 +77,10 @@ fn main() {
     // and the median of the repeats are reported.
     const REPEATS: usize = 5;
     let mut walls = Vec::new();
-    for (run, threads) in std::iter::once(1).chain(std::iter::repeat_n(0, REPEATS)).enumerate() {
+    for (run, threads) in std::iter::once(1)
+        .chain(std::iter::repeat_n(0, REPEATS))
+        .enumerate()
+    {
         let options = MapOptions {
             threads,
             ..MapOptions::default()

@@ -299,11 +299,12 @@ fn pass_cost_settings_move_zeta_by_less_than_half_a_percent() {
     let points = map_corner_points();
     let base: Vec<_> = points.iter().map(|&p| pass_stats(p, &default)).collect();
     let total = |rows: &[(CycleStats, usize, usize)]| {
-        rows.iter()
-            .fold((0, 0), |(s, n), r| (s + r.1, n + r.2))
+        rows.iter().fold((0, 0), |(s, n), r| (s + r.1, n + r.2))
     };
     let (steps, newton) = total(&base);
-    println!("| setting | steps | Newton | mean | a1 | a2 | a3 | max [% change, worst of 27] |\n|---|---|---|---|---|---|---|---|");
+    println!(
+        "| setting | steps | Newton | mean | a1 | a2 | a3 | max [% change, worst of 27] |\n|---|---|---|---|---|---|---|---|"
+    );
     println!("| default | {steps} | {newton} | | | | | |");
     for (label, options) in [
         ("no far cap (coarse cap everywhere)", &no_far),
@@ -313,8 +314,20 @@ fn pass_cost_settings_move_zeta_by_less_than_half_a_percent() {
         let (steps, newton) = total(&rows);
         let mut worst = [0.0_f64; 5];
         for ((a, ..), (b, ..)) in base.iter().zip(&rows) {
-            let va = [a.mean, a.harmonics[0], a.harmonics[1], a.harmonics[2], a.max];
-            let vb = [b.mean, b.harmonics[0], b.harmonics[1], b.harmonics[2], b.max];
+            let va = [
+                a.mean,
+                a.harmonics[0],
+                a.harmonics[1],
+                a.harmonics[2],
+                a.max,
+            ];
+            let vb = [
+                b.mean,
+                b.harmonics[0],
+                b.harmonics[1],
+                b.harmonics[2],
+                b.max,
+            ];
             for k in 0..5 {
                 worst[k] = worst[k].max((vb[k] / va[k] - 1.0).abs());
             }

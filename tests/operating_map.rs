@@ -14,7 +14,7 @@
 //!   middle of every cell of each axis and of the eight corner cells of the
 //!   map's layout. The former default 3 x 7 x 5 map failed it (zeta max
 //!   4.8% off at 841 rpm, 60 N m, 68.75 degC; docs/damping.md); the default
-//!   4 x 7 x 5 passes (worst 2.77%).
+//!   4 x 7 x 5 passes (worst 2.78%).
 //! - `map_is_bit_identical_for_any_thread_count`: a small map (2 x 2 x 2
 //!   nodes) built with 1 and with 3 worker threads, compared bit for bit.
 //! - `grid_point_equals_direct_pass`: at a map node the map's table gives
@@ -329,7 +329,7 @@ fn interpolation_error_against_direct_passes() {
 /// corner cells of the map's own layout (`cell_points`), the off-grid
 /// points farthest from its nodes. Failed at the former default 3 x 7 x 5
 /// layout (zeta max 4.8% off in the corner cell at 841 rpm, 60 N m, 68.75
-/// degC); passes with the default 4 speed nodes (worst 2.77%);
+/// degC); passes with the default 4 speed nodes (worst 2.78%);
 /// docs/damping.md, "Operating map".
 #[test]
 fn interpolation_error_at_cell_middles() {
