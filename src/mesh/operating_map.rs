@@ -39,11 +39,13 @@
 //! **Threads.** The passes are independent; they run on
 //! `std::thread::scope` workers that take node indices from a shared
 //! counter, and each result is stored at its node's index, so the map is
-//! bit-identical for any number of threads (tests/operating_map.rs).
+//! bit-identical for any number of threads (tests/operating_map.rs). The
+//! load tables of the torque nodes before them and the filling of each
+//! node's table after them run the same way (`parallel_map`).
 
 use crate::gear::GearPair;
 use crate::lubricant::{ATF_TABLE, Lubricant};
-use crate::mesh::damping::{self, DampingError, PassOptions, ToothPass};
+use crate::mesh::damping::{self, DampingError, PassOptions};
 use crate::model::mesh_table::{MAX_PAIRS, MeshPoint, MeshTable, PairPoint};
 use crate::model::params::ModelParameters;
 use crate::numerics::periodic::Knot;
@@ -163,6 +165,53 @@ impl Default for MapOptions {
             pass: PassOptions::default(),
         }
     }
+}
+
+/// f(0), .., f(count - 1) on up to `threads` `std::thread::scope` workers
+/// that take indices from a shared counter; each result is stored at its
+/// index, so the output does not depend on the number of threads. The
+/// first error (by index) is returned.
+fn parallel_map<T: Send>(
+    count: usize,
+    threads: usize,
+    f: impl Fn(usize) -> Result<T, DampingError> + Sync,
+) -> Result<Vec<T>, DampingError> {
+    let next = AtomicUsize::new(0);
+    let results: Mutex<Vec<Option<Result<T, DampingError>>>> =
+        Mutex::new((0..count).map(|_| None).collect());
+    std::thread::scope(|scope| {
+        for _ in 0..threads.clamp(1, count.max(1)) {
+            scope.spawn(|| {
+                loop {
+                    let idx = next.fetch_add(1, Ordering::Relaxed);
+                    if idx >= count {
+                        break;
+                    }
+                    let r = f(idx);
+                    if let Ok(mut v) = results.lock() {
+                        v[idx] = Some(r);
+                    }
+                }
+            });
+        }
+    });
+    let results = results.into_inner().map_err(|_| DampingError::Parameter {
+        field: "operating map",
+        value: 0.0,
+        reason: "a worker thread panicked".into(),
+    })?;
+    results
+        .into_iter()
+        .map(|r| {
+            r.unwrap_or_else(|| {
+                Err(DampingError::Parameter {
+                    field: "operating map",
+                    value: 0.0,
+                    reason: "a map node was not computed".into(),
+                })
+            })
+        })
+        .collect()
 }
 
 /// One axis of the map: node coordinates in the interpolation variable,
@@ -453,20 +502,20 @@ impl OperatingMap {
             reason: e.reason,
         };
         let gear = GearPair::new(params).map_err(gear_err)?;
+        let threads = match options.threads {
+            0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
+            n => n,
+        };
         // Load tables per torque node (k, e, e_hat and loads follow the torque).
-        let load_tables: Vec<MeshTable> = torque
-            .nodes
-            .iter()
-            .map(|&t| {
-                crate::gear::load_distribution::build_mesh_table(
-                    &gear,
-                    params,
-                    t,
-                    params.mesh_samples,
-                )
-                .map_err(gear_err)
-            })
-            .collect::<Result<_, _>>()?;
+        let load_tables: Vec<MeshTable> = parallel_map(torque.len(), threads, |j| {
+            crate::gear::load_distribution::build_mesh_table(
+                &gear,
+                params,
+                torque.nodes[j],
+                params.mesh_samples,
+            )
+            .map_err(gear_err)
+        })?;
         let phases0: Vec<f64> = load_tables[0].knots().map(|(x, _)| x).collect();
         for t in &load_tables[1..] {
             let ph: Vec<f64> = t.knots().map(|(x, _)| x).collect();
@@ -496,15 +545,7 @@ impl OperatingMap {
         let (ni, nj, nk) = (speed.len(), torque.len(), temperature.len());
         let count = ni * nj * nk;
         // The passes, in parallel, each stored at its node index.
-        let threads = match options.threads {
-            0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
-            n => n,
-        }
-        .clamp(1, count.max(1));
-        let next = AtomicUsize::new(0);
-        let results: Mutex<Vec<Option<Result<ToothPass, DampingError>>>> =
-            Mutex::new((0..count).map(|_| None).collect());
-        let run = |idx: usize| {
+        let passes = parallel_map(count, threads, |idx| {
             let (i, rest) = (idx / (nj * nk), idx % (nj * nk));
             let (j, k) = (rest / nk, rest % nk);
             damping::tooth_pass(
@@ -526,42 +567,7 @@ impl OperatingMap {
                     temperature.nodes[k] - 273.15
                 ),
             })
-        };
-        std::thread::scope(|scope| {
-            for _ in 0..threads {
-                scope.spawn(|| {
-                    loop {
-                        let idx = next.fetch_add(1, Ordering::Relaxed);
-                        if idx >= count {
-                            break;
-                        }
-                        let r = run(idx);
-                        if let Ok(mut v) = results.lock() {
-                            v[idx] = Some(r);
-                        }
-                    }
-                });
-            }
-        });
-        let results = results.into_inner().map_err(|_| DampingError::Parameter {
-            field: "operating map",
-            value: 0.0,
-            reason: "a worker thread panicked".into(),
         })?;
-        let mut passes = Vec::with_capacity(count);
-        for r in results {
-            match r {
-                Some(Ok(p)) => passes.push(p),
-                Some(Err(e)) => return Err(e),
-                None => {
-                    return Err(DampingError::Parameter {
-                        field: "operating map",
-                        value: 0.0,
-                        reason: "a map node was not computed".into(),
-                    });
-                }
-            }
-        }
         // Common phase grid: load-table knots plus the pitch cluster.
         let pb = gear.base_pitch;
         let base_spacing = pb / params.mesh_samples as f64;
@@ -596,8 +602,7 @@ impl OperatingMap {
             }
         })?;
         let knots = template.knots().count();
-        let mut raw: Vec<Vec<[f64; FIELDS]>> = Vec::with_capacity(count);
-        for (idx, pass) in passes.iter().enumerate() {
+        let mut raw: Vec<Vec<[f64; FIELDS]>> = parallel_map(count, threads, |idx| {
             let j = (idx % (nj * nk)) / nk;
             let mut table = damping::insert_knots(&load_tables[j], extra.clone()).map_err(|e| {
                 DampingError::Parameter {
@@ -606,9 +611,9 @@ impl OperatingMap {
                     reason: e.to_string(),
                 }
             })?;
-            damping::fill_from_pass(&mut table, &gear, pass);
-            raw.push(table.knots().map(|(_, p)| fields_of(p)).collect());
-        }
+            damping::fill_from_pass(&mut table, &gear, &passes[idx]);
+            Ok(table.knots().map(|(_, p)| fields_of(p)).collect())
+        })?;
         // Log or linear per (knot, field): log if one strict sign at every node.
         let mut log_sign = vec![[0.0; FIELDS]; knots];
         for (kn, ls) in log_sign.iter_mut().enumerate() {
