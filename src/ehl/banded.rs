@@ -203,4 +203,42 @@ mod tests {
         let reference = dense.lu().solve(&b).expect("nonsingular");
         assert!((x - reference).amax() < 1e-12);
     }
+
+    /// The default band of the EHL preconditioner (kl = ku = 4) on a matrix
+    /// that needs pivoting, against the dense LU (oracle: nalgebra, partial
+    /// pivoting; tolerance 1e-12 on the solution and the residual).
+    #[test]
+    fn default_band_matches_the_dense_lu() {
+        let (n, kl, ku) = (40, 4, 4);
+        let entry = |i: usize, j: usize| -> f64 {
+            // A zero diagonal in every third row (so partial pivoting
+            // swaps rows), diagonally dominant otherwise.
+            let base = ((i * 7 + j * 11) % 13) as f64 / 13.0 - 0.45;
+            match (i == j, i % 3) {
+                (true, 0) => 0.0,
+                (true, _) => 4.0 + base,
+                _ => base,
+            }
+        };
+        let band = |i: usize, j: usize| j + kl >= i && j <= i + ku;
+        let mut lu = BandedLu::new(n, kl, ku);
+        for i in 0..n {
+            for j in 0..n {
+                if band(i, j) {
+                    lu.add(i, j, entry(i, j));
+                }
+            }
+        }
+        let dense =
+            nalgebra::DMatrix::from_fn(n, n, |i, j| if band(i, j) { entry(i, j) } else { 0.0 });
+        assert!(lu.factor());
+        assert!(lu.pivots.iter().enumerate().any(|(k, &p)| p != k));
+        let b = nalgebra::DVector::from_fn(n, |i, _| (0.3 * i as f64).sin());
+        let mut x = b.as_slice().to_vec();
+        lu.solve(&mut x);
+        let x = nalgebra::DVector::from_vec(x);
+        assert!((&dense * &x - &b).amax() < 1e-12);
+        let reference = dense.lu().solve(&b).expect("nonsingular");
+        assert!((x - reference).amax() < 1e-12);
+    }
 }
