@@ -30,7 +30,7 @@
 use gearpair::ehl::EhlOptions;
 use gearpair::gear::{self, GearPair};
 use gearpair::lubricant::Lubricant;
-use gearpair::mesh::damping::{self, CycleStats, ModalData, PassOptions};
+use gearpair::mesh::damping::{self, CycleStats, ModalData, PassOptions, ToothPass};
 use gearpair::model::params::{DEFAULT_PASS_NODES, DampingModel, ModelParameters};
 
 struct Row {
@@ -40,6 +40,31 @@ struct Row {
     seconds: f64,
     steps: usize,
     stats: CycleStats,
+}
+
+/// One tooth pass at the start values of `params` with `options`, filled
+/// into the mesh table: zeta's statistics (the damping model of `params`),
+/// the pass (for its counts) and its wall time [s].
+fn filled_pass(params: &ModelParameters, options: &PassOptions) -> (CycleStats, ToothPass, f64) {
+    let g = GearPair::new(params).unwrap();
+    let mut model = gear::mesh_model_from_gear(params).unwrap();
+    let lub = Lubricant::from_params(params).unwrap();
+    let t0 = std::time::Instant::now();
+    let pass = damping::tooth_pass(
+        &g,
+        &model.table,
+        &lub,
+        params.nominal_speed,
+        g.normal_load(params.nominal_torque),
+        options,
+        &[],
+    )
+    .expect("tooth pass");
+    let seconds = t0.elapsed().as_secs_f64();
+    damping::fill_table(&mut model.table, &g, &pass);
+    let modal = ModalData::from_model(&model, params);
+    let stats = damping::cycle_stats(&model.table, |p| modal.zeta(params.damping_model, p));
+    (stats, pass, seconds)
 }
 
 /// Uniform steps at `courant`.
@@ -55,9 +80,6 @@ fn run_at(speed_rpm: f64, oil_temp_c: f64, nodes: usize, (courant, coarse): (f64
         damping_model: DampingModel::EhlPitch,
         ..ModelParameters::default()
     };
-    let g = GearPair::new(&params).unwrap();
-    let mut model = gear::mesh_model_from_gear(&params).unwrap();
-    let lub = Lubricant::from_params(&params).unwrap();
     let options = PassOptions {
         ehl: PassOptions::ehl_options(nodes),
         courant_number: courant,
@@ -70,21 +92,7 @@ fn run_at(speed_rpm: f64, oil_temp_c: f64, nodes: usize, (courant, coarse): (f64
             coarse
         },
     };
-    let t0 = std::time::Instant::now();
-    let pass = damping::tooth_pass(
-        &g,
-        &model.table,
-        &lub,
-        params.nominal_speed,
-        g.normal_load(params.nominal_torque),
-        &options,
-        &[],
-    )
-    .expect("tooth pass");
-    let seconds = t0.elapsed().as_secs_f64();
-    damping::fill_table(&mut model.table, &g, &pass);
-    let modal = ModalData::from_model(&model, &params);
-    let stats = damping::cycle_stats(&model.table, |p| modal.zeta(DampingModel::EhlPitch, p));
+    let (stats, pass, seconds) = filled_pass(&params, &options);
     Row {
         nodes,
         courant,
@@ -259,22 +267,7 @@ fn pass_stats(
         damping_model: DampingModel::EhlFull,
         ..ModelParameters::default()
     };
-    let g = GearPair::new(&params).unwrap();
-    let mut model = gear::mesh_model_from_gear(&params).unwrap();
-    let lub = Lubricant::from_params(&params).unwrap();
-    let pass = damping::tooth_pass(
-        &g,
-        &model.table,
-        &lub,
-        params.nominal_speed,
-        g.normal_load(torque),
-        options,
-        &[],
-    )
-    .expect("tooth pass");
-    damping::fill_table(&mut model.table, &g, &pass);
-    let modal = ModalData::from_model(&model, &params);
-    let stats = damping::cycle_stats(&model.table, |p| modal.zeta(DampingModel::EhlFull, p));
+    let (stats, pass, _) = filled_pass(&params, options);
     (stats, pass.steps, pass.newton_iterations)
 }
 
