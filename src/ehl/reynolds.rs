@@ -199,10 +199,6 @@ pub(crate) struct EhlSystem {
     residual_scale: f64,
     pub squeeze: Option<Squeeze>,
     band: BandedLu,
-    /// Kernel values of the preconditioner's band: entry o (2 m + 1) + t is
-    /// K_(o - 2 + m - t), the kernel between stencil column i + o - 2 and
-    /// band column i - m + t of an interior row i.
-    band_kernel: Vec<f64>,
     band_ok: bool,
     h0_column: Vec<f64>,
     h0_column_solved: Vec<f64>,
@@ -223,11 +219,6 @@ impl EhlSystem {
         let n = opts.nodes;
         let grid = Grid::new(n, opts.inlet, opts.outlet);
         let deformation = Deformation::new(n, grid.dx);
-        let m_band = opts.preconditioner_half_band.min(n - 1);
-        let band_kernel: Vec<f64> = (0..4)
-            .flat_map(|o| (0..=2 * m_band).map(move |t| (o, t)))
-            .map(|(o, t)| deformation.kernel(o as isize - 2 + m_band as isize - t as isize))
-            .collect();
         let m = opts.preconditioner_half_band.min(n - 1);
         let inst = Instant {
             geometry: 1.0,
@@ -264,7 +255,6 @@ impl EhlSystem {
             residual_scale: 1.0,
             squeeze: None,
             band: BandedLu::new(n, m, m),
-            band_kernel,
             band_ok: false,
             h0_column: vec![0.0; n],
             h0_column_solved: vec![0.0; n],
@@ -492,27 +482,6 @@ impl EhlSystem {
             let at = |j: usize| (j as isize - first) as usize;
             row[at(i)] += d * self.phi_da[i];
             let mut col = 0.0;
-            if i >= m.max(2) && i + m < n {
-                // Interior row: the whole window i - m ..= i + m and all four
-                // stencil columns exist; the kernel values of each stencil
-                // column over the window are `band_kernel` (same sums, same
-                // order as the general loop below).
-                let width = 2 * m + 1;
-                let window = &mut row[at(i - m)..at(i - m) + width];
-                for (o, (&lo, &bo)) in l.iter().zip(b.iter()).enumerate() {
-                    window[m + o - 2] -= ss * lo;
-                    col += bo;
-                    if kappa != 0.0 && bo != 0.0 {
-                        let c = -ss * kappa * bo;
-                        let kernel = &self.band_kernel[o * width..(o + 1) * width];
-                        for (w, kv) in window.iter_mut().zip(kernel) {
-                            *w += c * kv;
-                        }
-                    }
-                }
-                self.h0_column[i] = -ss * col;
-                continue;
-            }
             for (o, (&lo, &bo)) in l.iter().zip(b.iter()).enumerate() {
                 let k = i + o;
                 if k < 2 || k - 2 >= n {

@@ -594,23 +594,21 @@ impl OperatingMap {
                 }
             }
         }
-        let template = damping::insert_knots(&load_tables[0], extra.clone()).map_err(|e| {
-            DampingError::Parameter {
-                field: "operating map",
-                value: 0.0,
-                reason: e.to_string(),
-            }
-        })?;
-        let knots = template.knots().count();
-        let mut raw: Vec<Vec<[f64; FIELDS]>> = parallel_map(count, threads, |idx| {
-            let j = (idx % (nj * nk)) / nk;
-            let mut table = damping::insert_knots(&load_tables[j], extra.clone()).map_err(|e| {
+        // The common phase grid on each torque node's load table (once per
+        // torque; every node of that torque fills a copy).
+        let grids: Vec<MeshTable> = parallel_map(nj, threads, |j| {
+            damping::insert_knots(&load_tables[j], extra.clone()).map_err(|e| {
                 DampingError::Parameter {
                     field: "operating map",
                     value: 0.0,
                     reason: e.to_string(),
                 }
-            })?;
+            })
+        })?;
+        let template = grids[0].clone();
+        let knots = template.knots().count();
+        let mut raw: Vec<Vec<[f64; FIELDS]>> = parallel_map(count, threads, |idx| {
+            let mut table = grids[(idx % (nj * nk)) / nk].clone();
             damping::fill_from_pass(&mut table, &gear, &passes[idx]);
             Ok(table.knots().map(|(_, p)| fields_of(p)).collect())
         })?;
