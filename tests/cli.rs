@@ -9,26 +9,8 @@ use gearpair::model::params::ModelParameters;
 use std::io::Read;
 use std::process::{Command, Output, Stdio};
 
-fn gearpair(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_gearpair"))
-        .args(args)
-        .output()
-        .expect("run gearpair")
-}
-
-fn stdout(out: &Output) -> String {
-    assert!(
-        out.status.success(),
-        "exit {:?}: {}",
-        out.status.code(),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout.clone()).expect("UTF-8")
-}
-
-fn json(args: &[&str]) -> serde_json::Value {
-    serde_json::from_str(&stdout(&gearpair(args))).expect("one JSON object")
-}
+mod cli_common;
+use cli_common::{gearpair, json, stdout};
 
 /// The commands that `gearpair --help` lists (so a command added later is
 /// covered by the tests below with no change here).

@@ -12,6 +12,8 @@ use gearpair::model::params::{
     DampingModel, DriveMode, EyringStressLaw, MapParameters, ModelParameters, SurfaceParams,
 };
 
+mod cli_common;
+
 fn at(speed_rpm: f64, rq: f64, law: EyringStressLaw) -> ModelParameters {
     let mut p = ModelParameters {
         surface: SurfaceParams {
@@ -315,14 +317,17 @@ fn friction_against_published_formulas() {
 /// message naming it.
 #[test]
 fn command_line() {
-    use std::process::Command;
     let run = |args: &[&str]| {
-        Command::new(env!("CARGO_BIN_EXE_gearpair"))
-            .arg("efficiency")
-            .args(["--speed-rpm", "2000", "--torque", "300", "--oil-temp", "50"])
-            .args(args)
-            .output()
-            .expect("run gearpair")
+        let point = [
+            "efficiency",
+            "--speed-rpm",
+            "2000",
+            "--torque",
+            "300",
+            "--oil-temp",
+            "50",
+        ];
+        cli_common::gearpair(&[&point[..], args].concat())
     };
     let out = run(&[
         "--set",
@@ -331,12 +336,7 @@ fn command_line() {
         "roughness2=3e-7",
         "--json",
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&cli_common::stdout(&out)).unwrap();
     let lib = report(2000.0, 0.3e-6, EyringStressLaw::Constant);
     assert_eq!(v["power_loss"].as_f64().unwrap(), lib.power_loss);
     assert_eq!(v["conditions"]["roughness1"].as_f64().unwrap(), 3e-7);

@@ -1,13 +1,7 @@
 //! The `gearpair ehl` command of docs/fmu.md: its JSON keys, and bad arguments.
 
-use std::process::Command;
-
-fn gearpair(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_gearpair"))
-        .args(args)
-        .output()
-        .unwrap()
-}
+mod cli_common;
+use cli_common::gearpair;
 
 /// docs/fmu.md: one JSON object with exactly these keys; the pitch-point film lies in the
 /// 0.18-0.22 um band of docs/validation.md sec. 3.

@@ -4,25 +4,8 @@
 //! same pair given by its explicit ISO 21771 dimensions (tests/cli.rs's
 //! PAIR_23_47), and a module in mm is refused with the unit hint.
 
-use std::process::{Command, Output};
-
-fn gearpair(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_gearpair"))
-        .args(args)
-        .output()
-        .expect("run gearpair")
-}
-
-fn json(args: &[&str]) -> serde_json::Value {
-    let out = gearpair(args);
-    assert!(
-        out.status.success(),
-        "exit {:?}: {}",
-        out.status.code(),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("one JSON object")
-}
+mod cli_common;
+use cli_common::{gearpair, json};
 
 const POINT: [&str; 7] = [
     "study",

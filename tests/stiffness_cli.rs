@@ -2,24 +2,8 @@
 //! command"): one JSON object with the contract's sections, the labelled
 //! points, structural = body + beam, and bad arguments exit 2.
 
-use std::process::Command;
-
-fn gearpair(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_gearpair"))
-        .args(args)
-        .output()
-        .expect("run gearpair")
-}
-
-fn json(args: &[&str]) -> serde_json::Value {
-    let out = gearpair(args);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("one JSON object")
-}
+mod cli_common;
+use cli_common::{gearpair, json};
 
 /// The contract: conditions echo the arguments; positions hold SAP, LPSTC,
 /// pitch, HPSTC, tip in order along the LOA; each tooth has structural =

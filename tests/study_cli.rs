@@ -2,14 +2,8 @@
 //! damping study command"): one JSON object on stdout, and bad arguments
 //! exit non-zero with a message on stderr.
 
-use std::process::Command;
-
-fn gearpair(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_gearpair"))
-        .args(args)
-        .output()
-        .expect("run gearpair")
-}
+mod cli_common;
+use cli_common::gearpair;
 
 /// docs/fmu.md: `gearpair study --speed-rpm 500 --torque 300 --oil-temp 50
 /// --model full --json` prints one JSON object with the contract's

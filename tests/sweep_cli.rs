@@ -5,22 +5,15 @@
 
 use std::process::Command;
 
+mod cli_common;
+
+/// `gearpair sweep ARGS...`.
 fn gearpair(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_gearpair"))
-        .arg("sweep")
-        .args(args)
-        .output()
-        .expect("run gearpair")
+    cli_common::gearpair(&[&["sweep"], args].concat())
 }
 
 fn json(args: &[&str]) -> serde_json::Value {
-    let out = gearpair(args);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("one JSON object")
+    serde_json::from_str(&cli_common::stdout(&gearpair(args))).expect("one JSON object")
 }
 
 fn num(v: &serde_json::Value) -> f64 {
