@@ -542,6 +542,15 @@ fn build_gear(
     Ok(g)
 }
 
+/// Whether a tip and the mating flank it meets (that gear's root and
+/// thickness) all come from the basic rack: then an interference between
+/// them is the rack's or the shifts' doing, and the error names those.
+fn tip_and_flank_derived(tip: &GearDimensions, other: &GearDimensions) -> bool {
+    tip.tip == Source::Derived
+        && other.root == Source::Derived
+        && other.thickness == Source::Derived
+}
+
 /// The field and value an interference error between the tip of one gear
 /// (`tip_index`, `tip`) and the flank of the other (`other`) names: the
 /// other gear's profile shift when the tip and that flank's root and
@@ -553,10 +562,7 @@ fn tip_or_shift(
     other_index: usize,
     other: &GearDimensions,
 ) -> (&'static str, f64) {
-    let all_derived = tip.tip == Source::Derived
-        && other.root == Source::Derived
-        && other.thickness == Source::Derived;
-    if all_derived {
+    if tip_and_flank_derived(tip, other) {
         (NAMES[other_index].shift, other.profile_shift)
     } else {
         (NAMES[tip_index].outside, tip.tip_diameter)
@@ -573,10 +579,7 @@ fn trochoid_field(
     tip: &GearDimensions,
     other: &GearDimensions,
 ) -> (&'static str, f64) {
-    let all_derived = tip.tip == Source::Derived
-        && other.root == Source::Derived
-        && other.thickness == Source::Derived;
-    if all_derived {
+    if tip_and_flank_derived(tip, other) {
         ("addendumCoefficient", p.addendum_coefficient)
     } else {
         (NAMES[tip_index].outside, tip.tip_diameter)
