@@ -115,3 +115,27 @@ fn phase_wraps_without_changing_the_travel_and_rhs_is_periodic() {
     let b = d.derivatives(&st.y, Contact::Drive, 0, &inputs, None).dy;
     assert_eq!(a, b);
 }
+
+/// A pair at rest at the period boundary: a phase a round-off below 0
+/// (1e-20 m, far below the ulp of p_b) wraps into the last segment strictly
+/// below p_b, so the next step does not count it as crossed forward again.
+/// Before, phase + p_b rounded to exactly p_b and a start from standstill
+/// stopped on "more than N contact/mesh events in one step (chattering)";
+/// tests/start_up.rs runs that start.
+#[test]
+fn backward_wrap_within_round_off_stays_inside_the_last_segment() {
+    let d = dense();
+    let mut st = state(&d, 1e-4, 0.0, 200.0);
+    st.y[PHASE] = -1e-20;
+    st.segment = 0;
+    d.cross_boundary(&mut st, false);
+    let last = d.segment_count() - 1;
+    assert_eq!((st.segment, st.cycles), (last, -1));
+    let (lo, hi) = d.segment_bounds(last);
+    assert!(
+        st.y[PHASE] < hi && st.y[PHASE] >= lo,
+        "phase {} in [{lo}, {hi})",
+        st.y[PHASE]
+    );
+    assert_eq!(st.y[PHASE], BASE_PITCH.next_down());
+}

@@ -823,7 +823,14 @@ impl Dynamics {
             }
         } else if state.segment == 0 {
             state.segment = n - 1;
-            state.y[PHASE] += self.mesh.base_pitch;
+            // A phase within round-off below 0 (a pair at rest at the
+            // period boundary, w1 ~ 1e-14 rad/s) would round to exactly
+            // p_b, which the last segment counts as crossed forward: the
+            // next step would wrap it back, and so on at every substep
+            // (the "chattering" abort of a start from standstill). It is
+            // kept inside the segment, at most one ulp from p_b.
+            state.y[PHASE] =
+                (state.y[PHASE] + self.mesh.base_pitch).min(self.clamp_bounds[n - 1].1);
             state.cycles -= 1;
         } else {
             state.segment -= 1;
