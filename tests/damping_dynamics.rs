@@ -16,7 +16,9 @@
 //! Couette (sliding) shear loss, F_rn (U1 + U2) the Poiseuille (rolling)
 //! loss. The dynamics' meshPowerLoss (src/dynamics/mod.rs module doc) is
 //! -(w1 (tau1_d + tau1_f) + w2 (tau2_d + tau2_f)); with the actual radii
-//! (dampingModel 2) and no vibration it is sum_n P_n.
+//! (dampingModel 2) and no vibration it is sum_n D_n (U2 - U1)^2 + F_rn
+//! (U1 + U2): the Couette shear of the film is D_n times the sliding speed,
+//! which is sum_n P_n where the table's F_sn = D_n (U2 - U1).
 
 use gearpair::dynamics::integrator::{self, Settings, Statistics};
 use gearpair::dynamics::{Contact, DTE, DTE_RATE, Dynamics, OMEGA1, WORK_LOSS};
@@ -38,6 +40,21 @@ fn pass_power(p: &MeshPoint, w1: f64, w2: f64) -> f64 {
         .sum()
 }
 
+/// The film's power at a table point at pinion speed w1 without vibration,
+/// as the dynamics take it: the Couette shear D_n (U2 - U1) on the sliding
+/// speed and the rolling traction on the entrainment, sum_n D_n (U2 -
+/// U1)^2 + F_rn (U1 + U2).
+fn film_power(p: &MeshPoint, w1: f64, w2: f64) -> f64 {
+    p.pairs
+        .iter()
+        .filter(|q| q.in_contact)
+        .map(|q| {
+            let (u1, u2) = (q.radius1 * w1, q.radius2 * w2);
+            q.damping * (u2 - u1).powi(2) + q.rolling_traction * (u1 + u2)
+        })
+        .sum()
+}
+
 /// Inertia scale of the time-integrated check: with J x 1000 the natural
 /// frequency sqrt(k_m/m_e)/(2 pi) drops from ~2.9 kHz to ~91 Hz, far below
 /// the 1.67 kHz mesh frequency, so the vibration velocity (and with it the
@@ -50,12 +67,17 @@ const HEAVY: f64 = 1000.0;
 /// meshPowerLoss = friction power of the pass (issue 5, "meshPowerLoss
 /// matches the friction work over a cycle").
 /// 1. Pointwise, no vibration (w1 = Omega1, DTE rate 0), dampingModel 2: the
-///    dynamics' power loss at every table knot equals sum_n P_n, tolerance
-///    1e-12 relative (the same products, tabulated).
+///    dynamics' power loss at every table knot equals sum_n D_n (U2 -
+///    U1)^2 + F_rn (U1 + U2), tolerance 1e-12 relative (the same products);
+///    the table's sum_n P_n with its own F_sn agrees within 0.5% (F_sn and
+///    D_n are interpolated separately between pass knots, and the right
+///    limit of a load break is the first step after it, O(ds): measured
+///    value printed).
 /// 2. Over 40 mesh cycles of integration (J x HEAVY, T2 set so the mean
 ///    friction torque does not decelerate the pair): the dissipated energy
-///    W_loss / time equals the cycle mean of sum_n P_n, tolerance 0.1% (the
-///    vibration terms estimated at ~0.1% above, measured value printed).
+///    W_loss / time equals the cycle mean of that film power, tolerance 0.1%
+///    (the vibration terms estimated at ~0.1% above, measured value
+///    printed).
 #[test]
 fn mesh_power_loss_matches_the_pass_friction_power() {
     let base = ModelParameters::default();
@@ -82,6 +104,7 @@ fn mesh_power_loss_matches_the_pass_friction_power() {
         0.0,
     );
     let phases: Vec<f64> = mesh.table.knots().map(|(s, _)| s).collect();
+    let mut worst_table = 0.0f64;
     for (i, (phase, point)) in mesh.table.knots().enumerate() {
         let forward = !(i + 1 < phases.len() && phases[i + 1] == phase || i + 1 == phases.len());
         let seg = dynamics.segment_of(phase, forward);
@@ -91,14 +114,29 @@ fn mesh_power_loss_matches_the_pass_friction_power() {
         y[DTE_RATE] = 0.0;
         let f = dynamics.forces(&y, Contact::Drive, seg);
         let p_dyn = dynamics.power_loss(&y, &f);
-        let p_pass = pass_power(point, w1, w2);
+        let p_film = film_power(point, w1, w2);
         assert!(
-            (p_dyn - p_pass).abs() <= 1e-12 * p_pass.abs().max(1.0),
-            "phase {phase}: dynamics {p_dyn} W vs pass {p_pass} W"
+            (p_dyn - p_film).abs() <= 1e-12 * p_film.abs().max(1.0),
+            "phase {phase}: dynamics {p_dyn} W vs the film {p_film} W"
         );
+        // The table's own F_sn is D_n (U2 - U1) where the table takes a
+        // pass knot; elsewhere both are interpolated separately, and the
+        // right limit of a load break is the first step after it.
+        let p_pass = pass_power(point, w1, w2);
+        worst_table = worst_table.max((p_pass / p_film - 1.0).abs());
     }
+    println!(
+        "the table's F_sn (U2 - U1) + F_rn (U1 + U2) vs D_n (U2 - U1)^2 + F_rn (U1 + U2): {:.2e} relative at worst",
+        worst_table
+    );
+    assert!(worst_table < 5e-3, "{worst_table}");
     // 2. time-integrated
-    let mean_power = mesh.table.period_mean(|p| pass_power(p, w1, w2));
+    let mean_power = mesh.table.period_mean(|p| film_power(p, w1, w2));
+    let mean_table = mesh.table.period_mean(|p| pass_power(p, w1, w2));
+    println!(
+        "cycle mean of the film power {mean_power:.4} W, of the table's P_n {mean_table:.4} W ({:+.3e})",
+        mean_table / mean_power - 1.0
+    );
     let inputs = Inputs {
         t1: params.nominal_torque,
         // T1 w1 - T2 w2 = P: no mean rigid-body acceleration.

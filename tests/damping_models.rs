@@ -117,7 +117,7 @@ fn unity_ratio_models_share_the_mesh_mode_and_differ_in_the_matrix() {
     let (mut c11_full, mut c11_pitch, mut rigid_sum, mut n) = (0.0, 0.0, 0.0, 0.0);
     for (phase, seg) in knots_with_segments(&dynamics, model) {
         let (c, _) = dynamics.coefficients(phase, seg, None);
-        if c.damping_sum == 0.0 {
+        if c.damping_sum() == 0.0 {
             continue;
         }
         let mode = dissipation(&c, mesh_mode);
@@ -126,10 +126,10 @@ fn unity_ratio_models_share_the_mesh_mode_and_differ_in_the_matrix() {
             "phase {phase}: mesh-mode {mode} vs tan^2 sum D {}",
             c.pitch_damping
         );
-        let ratio = c.c11 / (c.pitch_damping * r1 * r1);
+        let ratio = c.c11() / (c.pitch_damping * r1 * r1);
         lo = lo.min(ratio);
         hi = hi.max(ratio);
-        c11_full += c.c11;
+        c11_full += c.c11();
         c11_pitch += c.pitch_damping * r1 * r1;
         rigid_sum += dissipation(&c, rigid);
         n += 1.0;
@@ -158,13 +158,13 @@ fn unity_ratio_models_share_the_mesh_mode_and_differ_in_the_matrix() {
         let (c, _) = dynamics.coefficients(phase, seg, None);
         let s = point.pairs[0].position;
         let expect = (s / (r1 * tan)).powi(2);
-        let ratio = c.c11 / (c.pitch_damping * r1 * r1);
+        let ratio = c.c11() / (c.pitch_damping * r1 * r1);
         assert!(
             (ratio - expect).abs() <= 1e-12 * expect,
             "s = {s}: {ratio} vs {expect}"
         );
         let expect22 = ((g.line_of_action_length - s) / (r2 * tan)).powi(2);
-        let ratio22 = c.c22 / (c.pitch_damping * r2 * r2);
+        let ratio22 = c.c22() / (c.pitch_damping * r2 * r2);
         assert!((ratio22 - expect22).abs() <= 1e-12 * expect22);
         if (s - s_p).abs() < nearest.0 {
             nearest = ((s - s_p).abs(), ratio);

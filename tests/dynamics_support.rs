@@ -61,6 +61,9 @@ pub fn mesh_model(
     MeshModel {
         mean_stiffness: table.period_mean(|p| p.stiffness),
         table,
+        // A table by hand: the classical one-table backlash model.
+        reverse_table: None,
+        back_flank_phase: None,
         base_radius1: r,
         base_radius2: r,
         operating_pressure_angle: phi,

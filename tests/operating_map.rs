@@ -424,7 +424,7 @@ fn tracker_refreshes_reports_excursions_once_and_holds_at_standstill() {
     };
     let (mut tr, lookup) = MapTracker::new(&map, &inside);
     let mut table = map.template().clone();
-    map.fill_at(&lookup, &mut table);
+    map.fill_at(&lookup, &mut table, None);
     // A change below the tolerance keeps the table; above it refreshes.
     let tiny = OperatingPoint {
         speed: inside.speed * (1.0 + 0.5 * TRACK_LOG_TOLERANCE),
@@ -438,7 +438,11 @@ fn tracker_refreshes_reports_excursions_once_and_holds_at_standstill() {
     };
     let u = tr.update(&map, &moved);
     assert!(u.excursion.is_none());
-    map.fill_at(&u.refresh.expect("moved by 10%: a refresh"), &mut table);
+    map.fill_at(
+        &u.refresh.expect("moved by 10%: a refresh"),
+        &mut table,
+        None,
+    );
     assert_eq!(table, map.table_at(&moved).0);
     // Standstill: an excursion in speed, reported once, with the value.
     let still = OperatingPoint {
@@ -451,7 +455,11 @@ fn tracker_refreshes_reports_excursions_once_and_holds_at_standstill() {
         msg.contains("pinion speed") && msg.contains("speedMin"),
         "{msg}"
     );
-    map.fill_at(&u.refresh.expect("to the edge: a refresh"), &mut table);
+    map.fill_at(
+        &u.refresh.expect("to the edge: a refresh"),
+        &mut table,
+        None,
+    );
     let edge = OperatingPoint {
         speed: map.range.speed.0,
         ..inside
@@ -465,13 +473,31 @@ fn tracker_refreshes_reports_excursions_once_and_holds_at_standstill() {
                 .all(|q| q.reals().iter().all(|v| v.is_finite()))
         );
     }
-    // Still outside (reverse rotation): no second report, the edge held.
+    // Still outside (reverse rotation): no second report; the edge is held
+    // at the reverse rotation's film (a refresh to -speedMin: the tables
+    // follow the direction, docs/damping.md "Four quadrants").
     let reverse = OperatingPoint {
         speed: -10.0,
         ..inside
     };
     let u = tr.update(&map, &reverse);
-    assert!(u.excursion.is_none() && u.refresh.is_none());
+    assert!(u.excursion.is_none() && u.refresh.is_some());
+    assert!(tr.reverse() && tr.operating_point().speed == -map.range.speed.0);
+    // Within the hysteresis band about zero the direction is kept (no
+    // refresh for a speed dithering about standstill); beyond it, back.
+    let band = TRACK_LOG_TOLERANCE * map.range.speed.0;
+    for speed in [0.5 * band, -0.5 * band, 0.0] {
+        let u = tr.update(&map, &OperatingPoint { speed, ..inside });
+        assert!(u.refresh.is_none() && tr.reverse(), "{speed}");
+    }
+    let u = tr.update(
+        &map,
+        &OperatingPoint {
+            speed: 2.0 * band,
+            ..inside
+        },
+    );
+    assert!(u.refresh.is_some() && !tr.reverse());
     // Back inside, then out again in temperature: a new excursion.
     assert!(tr.update(&map, &inside).excursion.is_none());
     let hot = OperatingPoint {

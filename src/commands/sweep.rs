@@ -613,8 +613,7 @@ pub fn carry_state(prev: &DynState, next: &Dynamics) -> DynState {
     let w2 = (r1 * w1 - s.y[DTE_RATE]) / r2;
     s.y[OMEGA1] = omega + (w1 - next.drive().rigid_body_speed(w1, w2));
     s.segment = next.segment_of(s.y[PHASE], omega >= 0.0);
-    let x = next.relative_displacement(&s.y, s.segment);
-    s.contact = Contact::classify(x, next.half_backlash());
+    s.contact = next.classify(&s.y, s.segment);
     s
 }
 
@@ -964,9 +963,10 @@ pub fn map_mesh_model(
         oil_temperature: c.oil_temp_c + CELSIUS_OFFSET,
     };
     // The range is the sweep's own: no speed of the sweep is clamped.
-    let (table, _) = map.table_at(&op);
+    let (table, reverse, _) = map.tables_at(&op);
     MeshModel {
         table,
+        reverse_table: Some(reverse),
         ..base.clone()
     }
 }

@@ -143,9 +143,9 @@ pub struct Rk4Step {
     pub y: StateVector,
     /// Mesh force at the start of the step \[N\] (from the first stage).
     pub start_force: f64,
-    /// The ste e \[m\] of the last stage (whose phase differs from the end
-    /// state's by O(h^2)).
-    pub end_ste: f64,
+    /// The unloaded separations (e_A, e_B) \[m\] of the last stage (whose
+    /// phase differs from the end state's by O(h^2)).
+    pub end_ste: (f64, f64),
     /// Knot interval of the last stage: the next step's hint.
     pub interval: usize,
 }
@@ -194,19 +194,25 @@ enum Event {
 
 fn event_function(dynamics: &Dynamics, state: &DynState, y: &StateVector, event: Event) -> f64 {
     let ste = match event {
-        Event::Corner { .. } => dynamics.coefficients(y[PHASE], state.segment, None).0.ste,
-        Event::Phase { .. } => 0.0,
+        Event::Corner { .. } => {
+            dynamics
+                .flank_coefficients(y[PHASE], state.segment, None, Contact::Separated)
+                .1
+        }
+        Event::Phase { .. } => (0.0, 0.0),
     };
     event_function_with_ste(dynamics, state, y, event, ste)
 }
 
-/// `event_function` with a given ste e \[m\] for the corner functions.
+/// `event_function` with given unloaded separations (e_A, e_B) \[m\] of the
+/// drive and back flanks for the corner functions (`Dynamics::classify`:
+/// drive side q - e_A > b, back side q + e_B < -b).
 fn event_function_with_ste(
     dynamics: &Dynamics,
     state: &DynState,
     y: &StateVector,
     event: Event,
-    ste: f64,
+    (e_drive, e_back): (f64, f64),
 ) -> f64 {
     match event {
         Event::Phase { forward } => {
@@ -218,14 +224,14 @@ fn event_function_with_ste(
             }
         }
         Event::Corner { upper } => {
-            let x = y[DTE] - ste;
+            let q = y[DTE];
             let b = dynamics.half_backlash();
             // Inside the current regime the value is < 0.
             match (state.contact, upper) {
-                (Contact::Drive, _) => b - x,
-                (Contact::Back, _) => x + b,
-                (Contact::Separated, true) => x - b,
-                (Contact::Separated, false) => -b - x,
+                (Contact::Drive, _) => b - (q - e_drive),
+                (Contact::Back, _) => (q + e_back) + b,
+                (Contact::Separated, true) => (q - e_drive) - b,
+                (Contact::Separated, false) => -b - (q + e_back),
             }
         }
     }
@@ -253,7 +259,12 @@ fn crossed_value(state: &DynState, event: Event, g: f64) -> bool {
 /// the last RK4 stage (no extra table look-up; a crossing missed because of
 /// its O(h^2) phase offset is caught at the start of the next step, where
 /// `locate` finds the state already across and switches at once).
-fn detect(dynamics: &Dynamics, state: &DynState, y: &StateVector, ste: f64) -> [Option<Event>; 2] {
+fn detect(
+    dynamics: &Dynamics,
+    state: &DynState,
+    y: &StateVector,
+    ste: (f64, f64),
+) -> [Option<Event>; 2] {
     let hit = |e: Event| {
         crossed_value(
             state,
@@ -448,8 +459,7 @@ pub fn advance(
             } else if backward_crossed {
                 dynamics.cross_boundary(state, false);
             }
-            let x = dynamics.relative_displacement(&state.y, state.segment);
-            state.contact = Contact::classify(x, dynamics.half_backlash());
+            state.contact = dynamics.classify(&state.y, state.segment);
             pieces = 0.0; // a new substep after an event
             elapsed = if tc >= remaining {
                 duration

@@ -170,6 +170,7 @@
 
 pub mod drive;
 pub mod flange;
+pub mod flanks;
 pub mod integrator;
 
 use crate::mesh::damping::ModalData;
@@ -177,12 +178,13 @@ use crate::mesh::operating_map::{Lookup, OperatingMap, OperatingPoint};
 use crate::model::error::{ModelError, ParamError, TableError};
 use crate::model::io::{Inputs, Outputs};
 use crate::model::mesh_model::MeshModel;
-use crate::model::mesh_table::MeshPoint;
+use crate::model::mesh_table::{MAX_PAIRS, MeshPoint, MeshTable};
 use crate::model::params::{DampingLoad, DampingModel, LoadMode, ModelParameters};
 use crate::numerics::periodic::{KnotError, PeriodicTable};
 use drive::Drive;
 use flange::Flange;
-use nalgebra::{Matrix2, Vector2};
+use flanks::{Merge, Mirror, planned_point};
+use nalgebra::Matrix2;
 use std::f64::consts::PI;
 use std::sync::Arc;
 
@@ -275,7 +277,9 @@ pub struct DynState {
 pub struct MeshForces {
     /// The interpolated coefficients at the clamped phase.
     pub coefficients: Coefficients,
-    /// x = q - e \[m\].
+    /// x of eq. (2) \[m\]: q - e_A (drive flanks; also while separated) or
+    /// q + e_B (back flanks: delta = x + b), e_A, e_B the two flanks'
+    /// unloaded separations (module docs, "Four quadrants").
     pub relative_displacement: f64,
     /// delta of eq. (2) \[m\].
     pub deflection: f64,
@@ -291,8 +295,13 @@ pub struct MeshForces {
     pub traction_torque2: f64,
     /// sum_n D_n of the pairs whose film acts \[N s/m\] (0 when separated for EHL models).
     pub acting_damping: f64,
-    /// sum_n F_sn of the acting pairs \[N\].
+    /// sum_n F_sn of the acting pairs \[N\]: eq. (9) at the rigid-body
+    /// speed, D_n (U2 - U1) with U1 = R1n W, U2 = R2n W r1/r2.
     pub friction_force: f64,
+    /// Power taken by the damper and the tractions \[W\] (module docs,
+    /// "Mesh power loss"): for ConstantZeta and EhlFull a sum of terms each
+    /// >= 0 in floating point.
+    pub power_loss: f64,
 }
 
 /// The right-hand side at one state (`Dynamics::derivatives`).
@@ -302,131 +311,170 @@ pub struct Rhs {
     pub dy: StateVector,
     /// Mesh force along the LOA, `Dynamics::mesh_force` \[N\].
     pub mesh_force: f64,
-    /// The ste e(s) used \[m\].
-    pub ste: f64,
+    /// The unloaded separations (e_A, e_B) of the drive and back flanks at
+    /// the phase \[m\] (`Dynamics::flank_coefficients`).
+    pub ste: (f64, f64),
     /// The knot interval used: the hint of a nearby evaluation.
     pub interval: usize,
 }
 
-/// Number of interpolated coefficients per knot (`Coefficients`).
-const N_COEF: usize = 10;
+/// Reals per pair slot in `Coefficients`.
+const PAIR_COEF: usize = 5;
 
-/// What the right-hand side needs from the mesh table at one phase, summed
-/// over the pairs in contact (SI units). Tabulated once per knot from the
-/// `MeshTable` and interpolated linearly between knots like the table
-/// itself (products such as D_n R1n^2 are tabulated, then interpolated:
-/// the same O(ds^2) accuracy as the table, and 10 numbers instead of 33).
+/// Number of interpolated coefficients of one flank per knot (`Coefficients`).
+const N_COEF: usize = 4 + PAIR_COEF * MAX_PAIRS;
+
+/// One pair's part of the right-hand side (SI units), at one phase.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PairCoefficients {
+    /// D_n >= 0 (eq. 8; clamped at 0: an interpolated table may undershoot) \[N s/m\].
+    pub damping: f64,
+    /// R1n, R2n \[m\].
+    pub radius1: f64,
+    pub radius2: f64,
+    /// F_rn >= 0 in the direction of entrainment \[N\] (eq. 9; module docs,
+    /// "Mesh power loss", for the clamp).
+    pub rolling_traction: f64,
+    /// 1/u_ref = 1 / ((R1n + R2n r1/r2) w_ref), u_ref the sum of the
+    /// surface speeds u1 + u2 of the pair at the reference speed w_ref: the
+    /// rolling traction scales with the pair's entrainment speed below it
+    /// (module docs, "Near standstill") \[s/m\].
+    pub inverse_entrainment: f64,
+}
+
+/// What the right-hand side needs from the table of one flank at one phase
+/// (SI units). Tabulated once per knot from the `MeshTable` and
+/// interpolated linearly between knots like the table itself (every field
+/// but `inverse_entrainment` is a linear field of the table, so the blend
+/// is the table's own).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Coefficients {
     /// k \[N/m\].
     pub stiffness: f64,
-    /// e \[m\].
+    /// e of the flank (e_A, or e_B of the back flanks) \[m\].
     pub ste: f64,
     /// tan^2(phi) sum D_n, LOA damping of eq. (11c) \[N s/m\].
     pub pitch_damping: f64,
-    /// C_mesh of eq. (10c): sum D_n R1n^2, sum D_n R1n R2n, sum D_n R2n^2 \[N m s\].
-    pub c11: f64,
-    pub c12: f64,
-    pub c22: f64,
-    /// Traction torques at drive-side contact \[N m\]: sum R1 (F_s - F_r), -sum R2 (F_s + F_r)
-    /// (EhlPitch: pitch radii; EhlFull: pair radii).
-    pub traction_torque1: f64,
-    pub traction_torque2: f64,
-    /// sum D_n \[N s/m\] and sum F_sn \[N\].
-    pub damping_sum: f64,
-    pub sliding_traction_sum: f64,
+    /// sum_n F_sn of the table (eq. 9 at the table's speed and direction),
+    /// the sliding traction of eq. (12a) (EhlPitch) \[N\].
+    pub sliding_traction: f64,
+    pub pairs: [PairCoefficients; MAX_PAIRS],
 }
 
 impl Coefficients {
-    /// C_mesh of eq. (10c), [c11, -c12; -c12, c22] \[N m s\].
-    #[inline(always)]
+    /// sum_n D_n \[N s/m\].
+    pub fn damping_sum(&self) -> f64 {
+        self.pairs.iter().map(|p| p.damping).sum()
+    }
+
+    /// The entries of C_mesh of eq. (10c): sum D_n R1n^2, sum D_n R1n R2n,
+    /// sum D_n R2n^2 \[N m s\].
+    pub fn c11(&self) -> f64 {
+        self.pairs
+            .iter()
+            .map(|p| p.damping * p.radius1 * p.radius1)
+            .sum()
+    }
+    pub fn c12(&self) -> f64 {
+        self.pairs
+            .iter()
+            .map(|p| p.damping * p.radius1 * p.radius2)
+            .sum()
+    }
+    pub fn c22(&self) -> f64 {
+        self.pairs
+            .iter()
+            .map(|p| p.damping * p.radius2 * p.radius2)
+            .sum()
+    }
+
+    /// C_mesh of eq. (10c), [c11, -c12; -c12, c22] \[N m s\]: symmetric
+    /// positive semi-definite, sum_n D_n a_n a_n^T with a_n = (R1n, -R2n).
     pub fn c_mesh(&self) -> Matrix2<f64> {
-        Matrix2::new(self.c11, -self.c12, -self.c12, self.c22)
+        Matrix2::new(self.c11(), -self.c12(), -self.c12(), self.c22())
     }
 
     fn to_array(self) -> [f64; N_COEF] {
-        [
-            self.stiffness,
-            self.ste,
-            self.pitch_damping,
-            self.c11,
-            self.c12,
-            self.c22,
-            self.traction_torque1,
-            self.traction_torque2,
-            self.damping_sum,
-            self.sliding_traction_sum,
-        ]
+        let mut a = [0.0; N_COEF];
+        a[0] = self.stiffness;
+        a[1] = self.ste;
+        a[2] = self.pitch_damping;
+        a[3] = self.sliding_traction;
+        for (j, p) in self.pairs.iter().enumerate() {
+            let o = 4 + PAIR_COEF * j;
+            a[o] = p.damping;
+            a[o + 1] = p.radius1;
+            a[o + 2] = p.radius2;
+            a[o + 3] = p.rolling_traction;
+            a[o + 4] = p.inverse_entrainment;
+        }
+        a
     }
 
-    fn from_array(a: [f64; N_COEF]) -> Coefficients {
-        Coefficients {
+    #[inline(always)]
+    fn from_slice(a: &[f64]) -> Coefficients {
+        let mut c = Coefficients {
             stiffness: a[0],
             ste: a[1],
             pitch_damping: a[2],
-            c11: a[3],
-            c12: a[4],
-            c22: a[5],
-            traction_torque1: a[6],
-            traction_torque2: a[7],
-            damping_sum: a[8],
-            sliding_traction_sum: a[9],
+            sliding_traction: a[3],
+            ..Default::default()
+        };
+        for (j, p) in c.pairs.iter_mut().enumerate() {
+            let o = 4 + PAIR_COEF * j;
+            *p = PairCoefficients {
+                damping: a[o],
+                radius1: a[o + 1],
+                radius2: a[o + 2],
+                rolling_traction: a[o + 3],
+                inverse_entrainment: a[o + 4],
+            };
         }
+        c
     }
 }
 
-/// The knots of `Coefficients` (as arrays), periodic and bucket-indexed like
-/// the `MeshTable` they come from.
-type CoefficientTable = PeriodicTable<[f64; N_COEF]>;
+/// The knots of both flanks' `Coefficients` (drive, then back), on the
+/// union of both tables' knots (`flanks::Merge`).
+type CoefficientTable = PeriodicTable<[f64; 2 * N_COEF]>;
 
 /// The right-hand-side coefficients of one mesh-table point for `model`
-/// (sums over the pairs in contact).
+/// (the pairs in contact), with the rolling traction's reference speed
+/// `reference_speed` (`PairCoefficients::inverse_entrainment`) and the
+/// speed ratio r1/r2.
 fn point_coefficients(
     p: &MeshPoint,
-    model: DampingModel,
     tan2_phi: f64,
-    pitch_radii: (f64, f64),
+    reference_speed: f64,
+    speed_ratio: f64,
 ) -> Coefficients {
     let mut c = Coefficients {
         stiffness: p.stiffness,
         ste: p.ste,
         ..Default::default()
     };
-    for q in p.pairs.iter().filter(|q| q.in_contact) {
-        c.damping_sum += q.damping;
-        c.sliding_traction_sum += q.sliding_traction;
-        c.c11 += q.damping * q.radius1 * q.radius1;
-        c.c12 += q.damping * q.radius1 * q.radius2;
-        c.c22 += q.damping * q.radius2 * q.radius2;
-        let (ra, rb) = match model {
-            DampingModel::EhlPitch => pitch_radii,
-            _ => (q.radius1, q.radius2),
+    let mut sum = 0.0;
+    for (q, out) in p.pairs.iter().zip(c.pairs.iter_mut()) {
+        if !q.in_contact {
+            continue;
+        }
+        let entrainment = (q.radius1 + q.radius2 * speed_ratio) * reference_speed;
+        *out = PairCoefficients {
+            damping: q.damping.max(0.0),
+            radius1: q.radius1,
+            radius2: q.radius2,
+            rolling_traction: q.rolling_traction.max(0.0),
+            inverse_entrainment: if entrainment > 0.0 {
+                1.0 / entrainment
+            } else {
+                f64::MAX
+            },
         };
-        c.traction_torque1 += ra * (q.sliding_traction - q.rolling_traction);
-        c.traction_torque2 -= rb * (q.sliding_traction + q.rolling_traction);
+        sum += out.damping;
+        c.sliding_traction += q.sliding_traction;
     }
-    c.pitch_damping = tan2_phi * c.damping_sum;
+    c.pitch_damping = tan2_phi * sum;
     c
-}
-
-/// The coefficient table of `mesh` for `model` (one knot per table knot).
-fn coefficient_table(
-    mesh: &MeshModel,
-    model: DampingModel,
-    tan2_phi: f64,
-    pitch_radii: (f64, f64),
-) -> Result<CoefficientTable, KnotError> {
-    let knots = mesh
-        .table
-        .knots()
-        .map(|(phase, p)| {
-            (
-                phase,
-                point_coefficients(p, model, tan2_phi, pitch_radii).to_array(),
-            )
-        })
-        .collect();
-    PeriodicTable::new(mesh.table.period(), knots)
 }
 
 /// The gear-pair dynamics: constants, the mesh model and the segment map.
@@ -462,7 +510,25 @@ pub struct Dynamics {
     clamp_bounds: Vec<(f64, f64)>,
     /// Per segment: first and last knot-interval index inside it.
     segment_intervals: Vec<(usize, usize)>,
+    /// Both flanks' coefficients on the union of their knots (`flanks`).
     coefficients: CoefficientTable,
+    /// The back flanks' table for the current direction of rotation
+    /// (module docs, "Four quadrants"), from `mirror`.
+    back_table: MeshTable,
+    mirror: Mirror,
+    merge: Merge,
+    /// The tables' film is that of reverse rotation (the tracked rigid-body
+    /// speed is negative): the drive flanks take `MeshModel::reverse_table`,
+    /// the back flanks `MeshModel::table`.
+    reverse: bool,
+    /// The start value of T1 is negative: the back flanks carry the start
+    /// load (`zeta_statistics`).
+    start_on_back: bool,
+    /// W = rigid_weights.0 w1 + rigid_weights.1 w2, the rigid-body speed
+    /// (`drive`, D3) \[-\].
+    rigid_weights: (f64, f64),
+    /// r1/r2 \[-\].
+    speed_ratio: f64,
     /// The pinion drive (`drive`).
     drive: Drive,
     /// The gear's load (`flange`).
@@ -483,8 +549,9 @@ pub struct Dynamics {
     /// The operating map the table follows (module docs, "Operating map");
     /// `None`: the single-point table of initialization.
     map: Option<Arc<OperatingMap>>,
-    /// speedMin of the map: the tractions scale with w1/speedMin below it
-    /// \[rad/s\] (0 without a map).
+    /// The reference speed of the rolling traction w_ref (module docs,
+    /// "Near standstill"): speedMin of the map, or abs(nominalSpeed) of a
+    /// table without one \[rad/s\].
     traction_speed: f64,
     damping_load: DampingLoad,
     /// Speed and oil temperature of the current table (for the dynamic-load
@@ -492,6 +559,11 @@ pub struct Dynamics {
     table_speed: f64,
     table_temperature: f64,
 }
+
+/// An existing drive-table knot within this fraction of p_b of c_B is
+/// taken as the start of the back flanks' table (`gear::flanks` F1); a
+/// shift of ~1e-11 m, far below any table spacing.
+const BACK_PHASE_SNAP: f64 = 1.0e-9;
 
 fn range_error(field: &'static str, value: f64, allowed: &str) -> ModelError {
     ParamError {
@@ -552,9 +624,7 @@ impl Dynamics {
             }
             .into());
         }
-        let mut max_stiffness: f64 = 0.0;
-        let mut boundaries = vec![0.0];
-        let mut previous: Option<f64> = None;
+        let mut mesh = mesh;
         for (phase, point) in mesh.table.knots() {
             if !(point.stiffness >= 0.0) {
                 return Err(TableError::NegativeStiffness {
@@ -563,25 +633,66 @@ impl Dynamics {
                 }
                 .into());
             }
-            max_stiffness = max_stiffness.max(point.stiffness);
-            if previous == Some(phase) && phase > 0.0 && phase < mesh.base_pitch {
-                boundaries.push(phase);
-            }
-            previous = Some(phase);
         }
+        if let Some(r) = &mesh.reverse_table
+            && !r.phases().iter().eq(mesh.table.phases().iter())
+        {
+            return Err(TableError::Knots(KnotError::Ends).into());
+        }
+        // The back flanks' table starts at c_B (`gear::flanks` F1): a knot
+        // of the drive table (an existing one within round-off, else one
+        // inserted there; the map's tables have it).
+        let back_phase = match mesh.back_flank_phase {
+            Some(c) => {
+                let pb = mesh.base_pitch;
+                let c = crate::gear::flanks::wrap_phase(c, pb);
+                let tol = BACK_PHASE_SNAP * pb;
+                let near = mesh
+                    .table
+                    .phases()
+                    .iter()
+                    .copied()
+                    .find(|x| (x - c).abs() <= tol);
+                if near.is_none() {
+                    mesh.table = crate::mesh::damping::insert_knots(&mesh.table, vec![c])?;
+                    if let Some(r) = &mesh.reverse_table {
+                        mesh.reverse_table = Some(crate::mesh::damping::insert_knots(r, vec![c])?);
+                    }
+                }
+                Some(near.unwrap_or(c).min(pb.next_down()))
+            }
+            None => None,
+        };
+        let mirror = Mirror::new(mesh.table.phases(), back_phase)?;
+        let reverse = params.nominal_speed < 0.0;
+        let back_source = if reverse {
+            &mesh.table
+        } else {
+            mesh.reverse_table.as_ref().unwrap_or(&mesh.table)
+        };
+        let back_table = mirror.table(back_source)?;
+        let merge = Merge::new(mesh.table.phases(), back_table.phases());
+        let mut boundaries = vec![0.0];
+        boundaries.extend(merge.jumps());
         boundaries.push(mesh.table.period());
         let (r1, r2) = (mesh.base_radius1, mesh.base_radius2);
         let ratio = r1 / r2;
         let j_eff = j1 + j2 * ratio * ratio;
         let mode_shape = (j2 * ratio / (r2 * j_eff), -j1 / (r2 * j_eff));
+        let rigid_weights = (j1 / j_eff, j2 * ratio / j_eff);
         let critical_scale = (mesh.mean_stiffness * mesh.equivalent_mass).sqrt();
         let tan2_phi = phi.tan().powi(2);
         let pitch_radii = (r1 * phi.tan(), r2 * phi.tan());
-        let coefficients = coefficient_table(&mesh, params.damping_model, tan2_phi, pitch_radii)?;
+        let coefficients = CoefficientTable::new(
+            mesh.table.period(),
+            merge
+                .phases
+                .iter()
+                .map(|&x| (x, [0.0; 2 * N_COEF]))
+                .collect(),
+        )?;
         let drive = Drive::new(&params.drive, j1, j2, r1, r2)?;
         let flange = Flange::new(&params.load)?;
-        let shortest_natural_period =
-            2.0 * PI * (mesh.equivalent_mass / max_stiffness.max(f64::MIN_POSITIVE)).sqrt();
         let clamp_bounds = boundaries
             .windows(2)
             .map(|w| (w[0], w[1].next_down()))
@@ -602,11 +713,18 @@ impl Dynamics {
                 )
             })
             .collect();
-        Ok(Dynamics {
+        let mut dynamics = Dynamics {
             clamp_bounds,
             segment_intervals,
-            shortest_natural_period,
+            shortest_natural_period: 0.0,
             coefficients,
+            back_table,
+            mirror,
+            merge,
+            reverse,
+            start_on_back: params.nominal_torque < 0.0,
+            rigid_weights,
+            speed_ratio: ratio,
             drive,
             flange,
             inv_j1: 1.0 / j1,
@@ -617,9 +735,9 @@ impl Dynamics {
             additional_damping: 2.0 * params.zeta_additional * critical_scale,
             zeta_additional: params.zeta_additional,
             map: None,
-            traction_speed: 0.0,
+            traction_speed: params.nominal_speed.abs(),
             damping_load: params.damping_load,
-            table_speed: params.nominal_speed,
+            table_speed: params.nominal_speed.abs(),
             table_temperature: params.oil_temperature,
             model: params.damping_model,
             modal: ModalData::from_model(&mesh, params),
@@ -636,7 +754,12 @@ impl Dynamics {
             constant_damping: 2.0 * params.zeta_constant * critical_scale,
             boundaries,
             mesh,
-        })
+        };
+        dynamics.derive_from_table();
+        // k_m of zeta stays the mesh model's (derive_from_table takes the
+        // table's, which is the same number for the model's own table).
+        dynamics.modal.mean_stiffness = dynamics.mesh.mean_stiffness;
+        Ok(dynamics)
     }
 
     pub fn mesh(&self) -> &MeshModel {
@@ -644,15 +767,17 @@ impl Dynamics {
     }
 
     /// Attaches the operating map (module docs, "Operating map") to
-    /// dynamics whose table is the map's table at `at` (built by
-    /// `pipeline::initialize_mapped`, or restored from an FMU state), and
-    /// derives the table's modal data. Nothing is re-interpolated, so a
+    /// dynamics whose tables are the map's tables at `at` (built by
+    /// `pipeline::initialize_mapped`, or restored from an FMU state; the
+    /// sign of `at.speed` is the direction of rotation the tables are for),
+    /// and derives the tables' modal data. Nothing is re-interpolated, so a
     /// restored table continues bit-identically.
     pub fn attach_map(&mut self, map: Arc<OperatingMap>, at: &OperatingPoint) {
         self.traction_speed = map.range.speed.0;
         self.map = Some(map);
-        self.table_speed = at.speed;
+        self.table_speed = at.speed.abs();
         self.table_temperature = at.oil_temperature;
+        self.reverse = at.speed < 0.0;
         self.derive_from_table();
     }
 
@@ -661,33 +786,81 @@ impl Dynamics {
         self.map.as_ref()
     }
 
-    /// Re-interpolates the table at `lookup` (the clamped point `at`) in
-    /// place, with its coefficients and modal data. No allocation.
+    /// Re-interpolates the tables at `lookup` (the clamped point `at`,
+    /// whose sign of speed is the direction of rotation) in place, with
+    /// their coefficients and modal data. No allocation.
     pub fn refill(&mut self, lookup: &Lookup, at: &OperatingPoint) {
         let Some(map) = self.map.clone() else {
             return;
         };
-        map.fill_at(lookup, &mut self.mesh.table);
-        self.table_speed = at.speed;
+        map.fill_at(
+            lookup,
+            &mut self.mesh.table,
+            self.mesh.reverse_table.as_mut(),
+        );
+        self.table_speed = at.speed.abs();
         self.table_temperature = at.oil_temperature;
+        self.reverse = at.speed < 0.0;
         self.derive_from_table();
     }
 
-    /// The coefficient table, the modal k_m and the shortest natural period
-    /// from the current mesh table (the same function of the table at
-    /// initialization, after a refill and after a restore).
-    fn derive_from_table(&mut self) {
-        let (model, tan2, radii) = (self.model, self.tan2_phi, self.pitch_radii);
-        let mut max_stiffness: f64 = 0.0;
-        for (c, (_, p)) in self
-            .coefficients
-            .points_mut()
-            .iter_mut()
-            .zip(self.mesh.table.knots())
-        {
-            *c = point_coefficients(p, model, tan2, radii).to_array();
-            max_stiffness = max_stiffness.max(p.stiffness);
+    /// Is the film that of reverse rotation (module docs, "Four quadrants")?
+    pub fn reverse(&self) -> bool {
+        self.reverse
+    }
+
+    /// Sets the direction of rotation of the film (reverse: the drive
+    /// flanks take the gear-driven film, the back flanks the pinion-driven
+    /// one) without a map (the slave's tracker sets it with the map, at a
+    /// refill). No allocation.
+    pub fn set_reverse(&mut self, reverse: bool) {
+        if reverse != self.reverse {
+            self.reverse = reverse;
+            self.derive_from_table();
         }
+    }
+
+    /// The drive flanks' table of the current direction.
+    pub fn drive_table(&self) -> &MeshTable {
+        match (&self.mesh.reverse_table, self.reverse) {
+            (Some(r), true) => r,
+            _ => &self.mesh.table,
+        }
+    }
+
+    /// The back flanks' table of the current direction (module docs,
+    /// "Four quadrants").
+    pub fn back_table(&self) -> &MeshTable {
+        &self.back_table
+    }
+
+    /// The back table, both flanks' coefficient tables, the modal k_m and
+    /// the shortest natural period from the current mesh tables and
+    /// direction (the same function of the tables at initialization, after
+    /// a refill, a change of direction and a restore). No allocation.
+    fn derive_from_table(&mut self) {
+        let source = match (&self.mesh.reverse_table, self.reverse) {
+            (Some(r), false) => r,
+            _ => &self.mesh.table,
+        };
+        self.mirror.fill(source, &mut self.back_table);
+        let (tan2, speed, ratio) = (self.tan2_phi, self.traction_speed, self.speed_ratio);
+        let drive = match (&self.mesh.reverse_table, self.reverse) {
+            (Some(r), true) => r,
+            _ => &self.mesh.table,
+        };
+        for (i, c) in self.coefficients.points_mut().iter_mut().enumerate() {
+            let a = planned_point(drive, self.merge.drive[i]);
+            let b = planned_point(&self.back_table, self.merge.back[i]);
+            c[..N_COEF].copy_from_slice(&point_coefficients(&a, tan2, speed, ratio).to_array());
+            c[N_COEF..].copy_from_slice(&point_coefficients(&b, tan2, speed, ratio).to_array());
+        }
+        let max_stiffness = self
+            .mesh
+            .table
+            .knots()
+            .map(|(_, p)| p.stiffness)
+            .fold(0.0, f64::max);
         self.modal.mean_stiffness = crate::gear::mean_mesh_stiffness(&self.mesh.table);
         self.shortest_natural_period =
             2.0 * PI * (self.mesh.equivalent_mass / max_stiffness.max(f64::MIN_POSITIVE)).sqrt();
@@ -845,13 +1018,24 @@ impl Dynamics {
         phase.max(lo).min(hi)
     }
 
-    /// The full table point at `phase` in `segment` (outputs only).
+    /// The full drive-flank table point at `phase` in `segment` (outputs
+    /// only; the table of the current direction).
     pub fn mesh_point(&self, phase: f64, segment: usize) -> MeshPoint {
-        self.mesh.table.eval(self.clamp_phase(phase, segment))
+        self.drive_table().eval(self.clamp_phase(phase, segment))
     }
 
-    /// The right-hand-side coefficients at `phase` in `segment`, and the
-    /// knot interval they come from.
+    /// The full table point of the flank of `contact` (the back flanks for
+    /// `Contact::Back`, the drive flanks otherwise) at `phase` in `segment`.
+    pub fn flank_point(&self, phase: f64, segment: usize, contact: Contact) -> MeshPoint {
+        let phase = self.clamp_phase(phase, segment);
+        match contact {
+            Contact::Back => self.back_table.eval(phase),
+            _ => self.drive_table().eval(phase),
+        }
+    }
+
+    /// The knot interval of the coefficient table holding `phase` in
+    /// `segment`, and the phase to evaluate it at.
     ///
     /// `hint` is the knot interval found for a nearby phase (e.g. the
     /// previous RK4 stage), or `None`. If that interval or a neighbour holds
@@ -860,12 +1044,7 @@ impl Dynamics {
     /// full look-up); otherwise the full look-up of the phase clamped into
     /// the segment runs.
     #[inline(always)]
-    pub fn coefficients(
-        &self,
-        phase: f64,
-        segment: usize,
-        hint: Option<usize>,
-    ) -> (Coefficients, usize) {
+    fn interval(&self, phase: f64, segment: usize, hint: Option<usize>) -> (usize, f64) {
         // Only intervals of this segment qualify (a stage may overshoot the
         // segment; the full look-up then clamps).
         let t = &self.coefficients;
@@ -876,69 +1055,143 @@ impl Dynamics {
         {
             for k in [hint, hint + 1, hint.wrapping_sub(1)] {
                 if k >= first && k <= last && t.holds(k, phase) {
-                    return (Coefficients::from_array(t.eval_at(k, phase)), k);
+                    return (k, phase);
                 }
             }
         }
         let clamped = self.clamp_phase(phase, segment);
-        let k = t.interval(clamped);
-        (Coefficients::from_array(t.eval_at(k, clamped)), k)
+        (t.interval(clamped), clamped)
     }
 
-    /// x = q - e(s) \[m\] in the given segment.
+    /// The drive flanks' right-hand-side coefficients at `phase` in
+    /// `segment`, and the knot interval they come from (`interval`).
+    #[inline(always)]
+    pub fn coefficients(
+        &self,
+        phase: f64,
+        segment: usize,
+        hint: Option<usize>,
+    ) -> (Coefficients, usize) {
+        let (c, _, k) = self.flank_coefficients(phase, segment, hint, Contact::Drive);
+        (c, k)
+    }
+
+    /// The right-hand-side coefficients of the flank of `contact` (the back
+    /// flanks for `Contact::Back`, the drive flanks otherwise) at `phase` in
+    /// `segment`, both flanks' unloaded separations (e_A, e_B) there, and
+    /// the knot interval (`interval`; the blend is the table's `eval_at`).
+    #[inline(always)]
+    pub fn flank_coefficients(
+        &self,
+        phase: f64,
+        segment: usize,
+        hint: Option<usize>,
+        contact: Contact,
+    ) -> (Coefficients, (f64, f64), usize) {
+        let (k, phase) = self.interval(phase, segment, hint);
+        let t = &self.coefficients;
+        let f = t.weight(k, phase);
+        let (a, b) = (t.point(k), t.point(k + 1));
+        let offset = if contact == Contact::Back { N_COEF } else { 0 };
+        let mut blend = [0.0; N_COEF];
+        for (i, out) in blend.iter_mut().enumerate() {
+            let (x, y) = (a[offset + i], b[offset + i]);
+            *out = x + f * (y - x);
+        }
+        let ste = |i: usize| a[i] + f * (b[i] - a[i]);
+        (
+            Coefficients::from_slice(&blend),
+            (ste(1), ste(N_COEF + 1)),
+            k,
+        )
+    }
+
+    /// x = q - e(s) \[m\] of the drive flanks in the given segment.
     #[inline]
     pub fn relative_displacement(&self, y: &StateVector, segment: usize) -> f64 {
-        y[DTE] - self.coefficients(y[PHASE], segment, None).0.ste
+        y[DTE]
+            - self
+                .flank_coefficients(y[PHASE], segment, None, Contact::Drive)
+                .1
+                .0
+    }
+
+    /// The regime of eq. (2) at state `y` in `segment`, with each flank's
+    /// own unloaded separation (module docs, "Four quadrants"): drive side
+    /// if q - e_A > b, back side if q + e_B < -b, separated otherwise (for
+    /// a table without back flanks, e_B = -e_A: `Contact::classify` of x =
+    /// q - e).
+    pub fn classify(&self, y: &StateVector, segment: usize) -> Contact {
+        let (_, (e_a, e_b), _) = self.flank_coefficients(y[PHASE], segment, None, Contact::Drive);
+        let b = self.half_backlash;
+        if y[DTE] - e_a > b {
+            Contact::Drive
+        } else if y[DTE] + e_b < -b {
+            Contact::Back
+        } else {
+            Contact::Separated
+        }
     }
 
     /// All mesh forces at state `y`, with the force law of `contact` (eq. 2,
     /// applied without re-checking |x| vs b) and the table segment `segment`.
     #[inline(always)]
     pub fn forces(&self, y: &StateVector, contact: Contact, segment: usize) -> MeshForces {
-        self.forces_with(
-            y,
-            contact,
-            segment,
-            self.coefficients(y[PHASE], segment, None).0,
-        )
+        let (c, stes, _) = self.flank_coefficients(y[PHASE], segment, None, contact);
+        self.forces_with(y, contact, segment, c, stes)
     }
 
-    /// The mesh-table point whose film acts at state `y`: the table's at
-    /// the phase, or with `DampingLoad::Dynamic` the map's at the dynamic
-    /// load of `spring_force` (module docs, "Dynamic load").
-    pub fn acting_point(&self, y: &StateVector, segment: usize, spring_force: f64) -> MeshPoint {
-        let phase = self.clamp_phase(y[PHASE], segment);
+    /// The mesh-table point whose film acts at state `y` in `contact`: the
+    /// flank's table at the phase, or with `DampingLoad::Dynamic` the map's
+    /// at the dynamic load of `spring_force` (module docs, "Dynamic load").
+    pub fn acting_point(
+        &self,
+        y: &StateVector,
+        segment: usize,
+        contact: Contact,
+        spring_force: f64,
+    ) -> MeshPoint {
         match (&self.map, self.damping_load) {
             (Some(map), DampingLoad::Dynamic) => {
-                map.eval_point(&self.dynamic_lookup(map, spring_force), phase)
+                self.dynamic_point(map, y[PHASE], segment, contact, spring_force)
             }
-            _ => self.mesh.table.eval(phase),
+            _ => self.flank_point(y[PHASE], segment, contact),
         }
     }
 
-    /// The map look-up at the current table's speed and oil temperature and
-    /// the torque T_eq = r1 abs(k delta) of the dynamic load.
+    /// The map's point at the dynamic load of `spring_force` on the flank
+    /// of `contact`, at the current table's speed, oil temperature and
+    /// direction (module docs, "Dynamic load"). No allocation.
     #[inline]
-    fn dynamic_lookup(&self, map: &OperatingMap, spring_force: f64) -> Lookup {
-        map.lookup(&OperatingPoint {
+    fn dynamic_point(
+        &self,
+        map: &OperatingMap,
+        phase: f64,
+        segment: usize,
+        contact: Contact,
+        spring_force: f64,
+    ) -> MeshPoint {
+        let lookup = map.lookup(&OperatingPoint {
             speed: self.table_speed,
             torque: self.r1 * spring_force.abs(),
             oil_temperature: self.table_temperature,
-        })
-    }
-
-    /// The traction factor of the map below speedMin: w1 / speedMin in
-    /// [-1, 1] (module docs, "Near standstill"); 1 without a map.
-    #[inline(always)]
-    fn traction_factor(&self, w1: f64) -> f64 {
-        if self.traction_speed > 0.0 {
-            (w1 / self.traction_speed).clamp(-1.0, 1.0)
+        });
+        let phase = self.clamp_phase(phase, segment);
+        if contact == Contact::Back {
+            // The back table's knots are drive knots (`flanks::Mirror`).
+            let t = &self.back_table;
+            let k = t.interval(phase);
+            let (ka, kb) = (self.mirror.source(k), self.mirror.source(k + 1));
+            map.eval_pair(&lookup, ka, kb, t.weight(k, phase), !self.reverse)
         } else {
-            1.0
+            let t = &self.mesh.table;
+            let k = t.interval(phase);
+            map.eval_pair(&lookup, k, k + 1, t.weight(k, phase), self.reverse)
         }
     }
 
-    /// `forces` with the table coefficients already evaluated.
+    /// `forces` with the flank's table coefficients `c` and the flanks'
+    /// unloaded separations `stes` already evaluated.
     #[inline(always)]
     fn forces_with(
         &self,
@@ -946,25 +1199,27 @@ impl Dynamics {
         contact: Contact,
         segment: usize,
         mut c: Coefficients,
+        stes: (f64, f64),
     ) -> MeshForces {
         let b = self.half_backlash;
-        let x = y[DTE] - c.ste;
-        let deflection = match contact {
-            Contact::Drive => x - b,
-            Contact::Separated => 0.0,
-            Contact::Back => x + b,
+        let q = y[DTE];
+        let (x, deflection) = match contact {
+            Contact::Drive => (q - c.ste, q - c.ste - b),
+            Contact::Separated => (q - stes.0, 0.0),
+            Contact::Back => (q + c.ste, q + c.ste + b),
         };
         let spring_force = c.stiffness * deflection;
         let w1 = y[OMEGA1];
+        let in_contact = contact != Contact::Separated;
         if self.damping_load == DampingLoad::Dynamic
-            && contact != Contact::Separated
+            && in_contact
             && let Some(map) = &self.map
         {
             // The film's fields at the dynamic load; k and e stay the
             // quasi-static table's (module docs, "Dynamic load").
-            let phase = self.clamp_phase(y[PHASE], segment);
-            let point = map.eval_point(&self.dynamic_lookup(map, spring_force), phase);
-            let d = point_coefficients(&point, self.model, self.tan2_phi, self.pitch_radii);
+            let point = self.dynamic_point(map, y[PHASE], segment, contact, spring_force);
+            let d =
+                point_coefficients(&point, self.tan2_phi, self.traction_speed, self.speed_ratio);
             c = Coefficients {
                 stiffness: c.stiffness,
                 ste: c.ste,
@@ -973,33 +1228,60 @@ impl Dynamics {
         }
         let v = y[DTE_RATE];
         let omega2 = (self.r1 * w1 - v) * self.inv_r2;
-        let in_contact = contact != Contact::Separated;
-        let drive = contact == Contact::Drive;
         let (mut damping_torque1, mut damping_torque2) = (0.0, 0.0);
         let (mut traction_torque1, mut traction_torque2) = (0.0, 0.0);
-        let (mut acting_damping, mut friction_force) = (0.0, 0.0);
+        let (mut acting_damping, mut friction_force, mut power_loss) = (0.0, 0.0, 0.0);
         match self.model {
             DampingModel::ConstantZeta => {
                 let f = self.constant_damping * v;
                 damping_torque1 = -self.r1 * f;
                 damping_torque2 = self.r2 * f;
+                power_loss = f * v;
             }
             DampingModel::EhlPitch if in_contact => {
+                // Eq. (11c) on the LOA velocity, the tractions of eq. (12a)
+                // at the pitch radii (module docs).
                 let f = c.pitch_damping * v;
                 damping_torque1 = -self.r1 * f;
                 damping_torque2 = self.r2 * f;
-                acting_damping = c.damping_sum;
+                let w = self.rigid_weights.0 * w1 + self.rigid_weights.1 * omega2;
+                // The table's F_sn at the rigid-body speed (linear in it,
+                // F_sn = D_n (U2 - U1)); the rolling traction with the sign
+                // of the entrainment at the pitch radii.
+                let sliding = c.sliding_traction * self.sliding_scale(w);
+                let rolling: f64 = c.pairs.iter().map(|p| p.rolling_traction).sum();
+                let z = (self.r1 * w1 + self.r2 * omega2) * self.pitch_inverse_entrainment();
+                let rolling = rolling * z.clamp(-1.0, 1.0);
+                let (p1, p2) = self.pitch_radii;
+                traction_torque1 = p1 * (sliding - rolling);
+                traction_torque2 = -p2 * (sliding + rolling);
+                acting_damping = c.damping_sum();
+                friction_force = sliding;
+                power_loss = f * v - (w1 * traction_torque1 + omega2 * traction_torque2);
             }
             DampingModel::EhlFull if in_contact => {
-                // th1', th2' of the mesh mode, from the rigid-body rotation
-                // (module docs, "Full EHL damping").
-                let th1_rate = self.mode_shape.0 * v;
-                let th2_rate = self.mode_shape.1 * v;
-                // tau_d = -C_mesh (th1', th2') (eq. 10a,b with 10c).
-                let tau = -(c.c_mesh() * Vector2::new(th1_rate, th2_rate));
-                damping_torque1 = tau.x;
-                damping_torque2 = tau.y;
-                acting_damping = c.damping_sum;
+                // Each pair's Couette shear D_n (u2 - u1) on its actual
+                // sliding velocity (eqs. 7-9, 10c on the absolute speeds)
+                // and its rolling traction with the sign of its entrainment
+                // (module docs, "Full EHL damping"); split for the outputs
+                // into the part of the rigid-body rotation W (the sliding
+                // traction) and the rest (the damper).
+                let w = self.rigid_weights.0 * w1 + self.rigid_weights.1 * omega2;
+                for p in &c.pairs {
+                    let (a, bb) = (p.radius1 * w1, p.radius2 * omega2);
+                    let (g, u) = (a - bb, a + bb);
+                    let rigid = (p.radius1 - p.radius2 * self.speed_ratio) * w;
+                    let rolling = p.rolling_traction * (u * p.inverse_entrainment).clamp(-1.0, 1.0);
+                    let shear = p.damping * rigid;
+                    let vibration = p.damping * (g - rigid);
+                    traction_torque1 -= p.radius1 * (shear + rolling);
+                    traction_torque2 += p.radius2 * (shear - rolling);
+                    damping_torque1 -= p.radius1 * vibration;
+                    damping_torque2 += p.radius2 * vibration;
+                    power_loss += p.damping * g * g + rolling * u;
+                    friction_force -= shear;
+                    acting_damping += p.damping;
+                }
             }
             _ => {}
         }
@@ -1008,12 +1290,7 @@ impl Dynamics {
             let f = self.additional_damping * v;
             damping_torque1 -= self.r1 * f;
             damping_torque2 += self.r2 * f;
-        }
-        if drive && self.model != DampingModel::ConstantZeta {
-            let s = self.traction_factor(w1);
-            traction_torque1 = s * c.traction_torque1;
-            traction_torque2 = s * c.traction_torque2;
-            friction_force = s * c.sliding_traction_sum;
+            power_loss += f * v;
         }
         MeshForces {
             coefficients: c,
@@ -1027,7 +1304,30 @@ impl Dynamics {
             traction_torque2,
             acting_damping,
             friction_force,
+            power_loss,
         }
+    }
+
+    /// The factor from the table's sliding traction to that at the
+    /// rigid-body speed `w`: w / w_table in the table's direction (F_sn is
+    /// linear in the speed), 1 for a table without a speed.
+    #[inline(always)]
+    fn sliding_scale(&self, w: f64) -> f64 {
+        if self.table_speed > 0.0 {
+            let w = if self.reverse { -w } else { w };
+            w / self.table_speed
+        } else {
+            1.0
+        }
+    }
+
+    /// 1/u_ref of the rolling traction at the pitch radii (EhlPitch):
+    /// 1 / ((r1 w1 + r2 w2) at w_ref) = 1/(2 r1 w_ref) (module docs, "Near
+    /// standstill"); f64::MAX without a reference speed.
+    #[inline(always)]
+    fn pitch_inverse_entrainment(&self) -> f64 {
+        let u = 2.0 * self.r1 * self.traction_speed;
+        if u > 0.0 { 1.0 / u } else { f64::MAX }
     }
 
     /// The right-hand side dy/dt of eqs. (10a,b) in the state of the module
@@ -1045,8 +1345,8 @@ impl Dynamics {
         inputs: &Inputs,
         hint: Option<usize>,
     ) -> Rhs {
-        let (c, k) = self.coefficients(y[PHASE], segment, hint);
-        let f = self.forces_with(y, contact, segment, c);
+        let (c, stes, k) = self.flank_coefficients(y[PHASE], segment, hint, contact);
+        let f = self.forces_with(y, contact, segment, c, stes);
         let w1 = y[OMEGA1];
         let w2 = f.omega2;
         let tau1 = f.damping_torque1 + f.traction_torque1;
@@ -1065,7 +1365,7 @@ impl Dynamics {
             self.r1 * w1,
             w1_dot,
             tp * w1 - tl * w2,
-            -(w1 * tau1 + w2 * tau2),
+            f.power_loss,
             twist_rate,
             shaft_rate,
             tl * w2,
@@ -1073,7 +1373,7 @@ impl Dynamics {
         Rhs {
             dy,
             mesh_force: self.mesh_force(&f),
-            ste: f.coefficients.ste,
+            ste: stes,
             interval: k,
         }
     }
@@ -1085,10 +1385,11 @@ impl Dynamics {
         f.spring_force - f.damping_torque1 / self.r1
     }
 
-    /// Mesh power loss \[W\] (module docs).
-    pub fn power_loss(&self, y: &StateVector, f: &MeshForces) -> f64 {
-        -(y[OMEGA1] * (f.damping_torque1 + f.traction_torque1)
-            + f.omega2 * (f.damping_torque2 + f.traction_torque2))
+    /// Mesh power loss \[W\] (module docs): `MeshForces::power_loss`,
+    /// which equals -(w1 (tau1_d + tau1_f) + w2 (tau2_d + tau2_f)) up to
+    /// round-off.
+    pub fn power_loss(&self, _y: &StateVector, f: &MeshForces) -> f64 {
+        f.power_loss
     }
 
     /// The state at rest relative to the nominal rotation, at the quasi-static
@@ -1109,27 +1410,39 @@ impl Dynamics {
             LoadMode::Torque => 0.0,
         };
         y[SHAFT_TWIST] = shaft_origin_twist;
-        let probe = self.forces(&y, Contact::Drive, segment);
         let tp = self.pinion_torque(&y, inputs);
         let tl = self.load_torque(&y, inputs);
         let m_e = 1.0 / (self.r1 * self.r1 / self.j1 + self.r2 * self.r2 / self.j2);
+        // The flank that carries the applied torques, then the force with
+        // its tractions.
+        let applied = m_e * (self.r1 * tp / self.j1 + self.r2 * tl / self.j2);
+        let flank = if applied < 0.0 {
+            Contact::Back
+        } else {
+            Contact::Drive
+        };
+        let probe = self.forces(&y, flank, segment);
         let force = m_e
             * (self.r1 * (tp + probe.traction_torque1) / self.j1
                 + self.r2 * (tl - probe.traction_torque2) / self.j2);
         let b = self.half_backlash;
-        let k = probe.coefficients.stiffness;
-        let x = if force > 0.0 && k > 0.0 {
-            force / k + b
+        let c = probe.coefficients;
+        let k = c.stiffness;
+        // Eq. (2) solved for q: drive side q - e_A - b = F/k, back side
+        // q + e_B + b = F/k; without a force, x = q - e_A = 0.
+        y[DTE] = if force > 0.0 && k > 0.0 {
+            force / k + b + c.ste
         } else if force < 0.0 && k > 0.0 {
-            force / k - b
+            force / k - b - c.ste
         } else {
-            0.0
+            self.flank_coefficients(0.0, segment, None, Contact::Drive)
+                .1
+                .0
         };
-        y[DTE] = x + probe.coefficients.ste;
         DynState {
+            contact: self.classify(&y, segment),
             y,
             cycles: 0,
-            contact: Contact::classify(x, b),
             segment,
             origin_time: start_time,
             origin_dte: y[DTE],
@@ -1181,7 +1494,7 @@ impl Dynamics {
             }
             _ => (f.acting_damping, 0.0),
         };
-        let point = self.acting_point(y, state.segment, f.spring_force);
+        let point = self.acting_point(y, state.segment, state.contact, f.spring_force);
         // zeta of the damping that acts (0 while separated): eq. (14), or
         // for EhlFull the mesh-mode projection (`damping::ModalData::zeta`),
         // plus zetaAdditional (always active).
@@ -1212,7 +1525,13 @@ impl Dynamics {
             mesh_deflection: f.deflection,
             mesh_force: self.mesh_force(&f),
             mesh_stiffness: f.coefficients.stiffness,
-            ste: f.coefficients.ste,
+            // e of the loaded flank in the DTE's sign (back flanks: q + e_B
+            // = x, so -e_B).
+            ste: if state.contact == Contact::Back {
+                -f.coefficients.ste
+            } else {
+                f.coefficients.ste
+            },
             mesh_damping,
             zeta,
             roll_angle: (self.mesh.sap_position + y[PHASE]) / self.r1,
@@ -1241,15 +1560,21 @@ impl Dynamics {
     }
 
     /// (mean, max, min) of zeta(t) of eq. (14) over one mesh cycle of the
-    /// table (all pairs of the table in contact); ConstantZeta: zetaConstant.
+    /// table of the flank that carries the start value of T1 (the back
+    /// flanks for T1 < 0), in the current direction (all pairs of the table
+    /// in contact); ConstantZeta: zetaConstant.
     pub fn zeta_statistics(&self) -> (f64, f64, f64) {
         let za = self.zeta_additional;
         if self.model == DampingModel::ConstantZeta {
             let z = self.zeta_constant + za;
             return (z, z, z);
         }
-        let st =
-            crate::mesh::damping::cycle_stats(&self.mesh.table, |p| self.modal.zeta(self.model, p));
+        let table = if self.start_on_back {
+            &self.back_table
+        } else {
+            self.drive_table()
+        };
+        let st = crate::mesh::damping::cycle_stats(table, |p| self.modal.zeta(self.model, p));
         (st.mean + za, st.max + za, st.min + za)
     }
 

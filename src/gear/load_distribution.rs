@@ -413,17 +413,8 @@ impl MeshCycle<'_> {
     }
 }
 
-/// Builds the mesh-cycle table at pinion torque `torque` \[N m\] with
-/// `samples` uniform intervals over one base pitch, plus the jump and kink
-/// knots (see the module doc). Uses `params.stiffness_model` and the
-/// reliefs / pitch errors of `params` (checked here; errors name the field).
-/// Damping fields stay zero (the `damping` module fills them).
-pub fn build_mesh_table(
-    gear: &GearPair,
-    params: &ModelParameters,
-    torque: f64,
-    samples: usize,
-) -> Result<MeshTable, GeometryError> {
+/// The checks of the table builders: the sample count and a finite torque.
+fn check_table_arguments(samples: usize, torque: f64) -> Result<(), GeometryError> {
     if !(MIN_SAMPLES..=MAX_SAMPLES).contains(&samples) {
         return Err(GeometryError {
             field: "meshSamples",
@@ -438,6 +429,21 @@ pub fn build_mesh_table(
             reason: "the table torque must be finite".into(),
         });
     }
+    Ok(())
+}
+
+/// Builds the mesh-cycle table at pinion torque `torque` \[N m\] with
+/// `samples` uniform intervals over one base pitch, plus the jump and kink
+/// knots (see the module doc). Uses `params.stiffness_model` and the
+/// reliefs / pitch errors of `params` (checked here; errors name the field).
+/// Damping fields stay zero (the `damping` module fills them).
+pub fn build_mesh_table(
+    gear: &GearPair,
+    params: &ModelParameters,
+    torque: f64,
+    samples: usize,
+) -> Result<MeshTable, GeometryError> {
+    check_table_arguments(samples, torque)?;
     let compliance =
         ComplianceTable::with_bore(gear, params.stiffness_model, params.bore_condition);
     build_mesh_table_with(gear, params, torque, samples, compliance)
@@ -452,20 +458,7 @@ pub fn build_mesh_table_with(
     samples: usize,
     compliance: ComplianceTable,
 ) -> Result<MeshTable, GeometryError> {
-    if !(MIN_SAMPLES..=MAX_SAMPLES).contains(&samples) {
-        return Err(GeometryError {
-            field: "meshSamples",
-            value: samples as f64,
-            reason: format!("must lie in [{MIN_SAMPLES}, {MAX_SAMPLES}] samples per mesh cycle"),
-        });
-    }
-    if !torque.is_finite() {
-        return Err(GeometryError {
-            field: "T1",
-            value: torque,
-            reason: "the table torque must be finite".into(),
-        });
-    }
+    check_table_arguments(samples, torque)?;
     let modifications = ProfileModifications::new(gear, params)?;
     let cycle = MeshCycle {
         gears: gear,
@@ -473,6 +466,31 @@ pub fn build_mesh_table_with(
         modifications,
         total_load: gear.normal_load(torque),
     };
+    let pb = gear.base_pitch;
+    let phases = table_phases(gear, &modifications.relief_starts(gear), samples);
+    let mut knots = Vec::with_capacity(phases.len() + MAX_PAIRS);
+    for (x, is_jump) in phases {
+        if is_jump {
+            knots.push((x, cycle.point(x, Side::Left)?));
+            knots.push((x, cycle.point(x, Side::Right)?));
+        } else if x == pb {
+            knots.push((x, cycle.point(x, Side::Left)?));
+        } else {
+            knots.push((x, cycle.point(x, Side::Right)?));
+        }
+    }
+    MeshTable::new(pb, knots).map_err(|err| GeometryError {
+        field: "meshSamples",
+        value: samples as f64,
+        reason: err.to_string(),
+    })
+}
+
+/// The knot phases of a mesh table of `gear` (module docs): `samples`
+/// uniform intervals over one base pitch, the jumps where pair j leaves at
+/// phase (eps - j) p_b (flagged `true`: two knots there) and a knot where a
+/// slot passes a relief start (`relief_starts`, positions along the LOA).
+fn table_phases(gear: &GearPair, relief_starts: &[f64], samples: usize) -> Vec<(f64, bool)> {
     let pb = gear.base_pitch;
     let tol = PHASE_TOLERANCE * pb;
     let inside = |x: f64| x > tol && x < pb - tol;
@@ -484,7 +502,7 @@ pub fn build_mesh_table_with(
         .collect();
     // Kinks: a slot passes a relief start.
     let mut special: Vec<(f64, bool)> = jumps.iter().map(|&x| (x, true)).collect();
-    for s_r in modifications.relief_starts(gear) {
+    for &s_r in relief_starts {
         for j in 0..MAX_PAIRS {
             let x = s_r - gear.sap - j as f64 * pb;
             if inside(x) && !jumps.iter().any(|&y| (y - x).abs() <= tol) {
@@ -507,15 +525,89 @@ pub fn build_mesh_table_with(
         .collect();
     phases.extend(special);
     phases.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let mut knots = Vec::with_capacity(phases.len() + jumps.len());
+    phases
+}
+
+/// The load table of the drive flanks of `gear` in the frame of the
+/// exchanged pair (`GearPair::swapped`, module `flanks` F2): the table the
+/// tooth pass of the gear-driven contact history reads (reverse rotation on
+/// the drive flanks, docs/damping.md "Four quadrants"). Its knot at phase
+/// x' (slot j at s' = s_A' + x' + j p_b along the exchanged line, s_A' =
+/// T1T2 - s_E) holds the configuration of `gear`'s drive flanks at phase
+/// x = L - x' (mod p_b, L the path length: the same pairs, positions
+/// T1T2 - s'), evaluated from the same load distribution as
+/// `build_mesh_table` (the same tooth numbers for the pitch errors), with
+/// the left and right limits exchanged (x' grows as x falls) and the radii
+/// of curvature exchanged. The knots are those `build_mesh_table` gives the
+/// exchanged pair: uniform samples, its jumps (the images of `gear`'s) and
+/// its relief starts (the images of `gear`'s). A pair that is its own
+/// exchange gets its own load table back (to round-off).
+pub fn build_reversed_mesh_table(
+    gear: &GearPair,
+    params: &ModelParameters,
+    torque: f64,
+    samples: usize,
+) -> Result<MeshTable, GeometryError> {
+    check_table_arguments(samples, torque)?;
+    let modifications = ProfileModifications::new(gear, params)?;
+    let cycle = MeshCycle {
+        gears: gear,
+        compliance: ComplianceTable::with_bore(gear, params.stiffness_model, params.bore_condition),
+        modifications,
+        total_load: gear.normal_load(torque),
+    };
+    let swapped = gear.swapped();
+    let t1t2 = gear.line_of_action_length;
+    let pb = gear.base_pitch;
+    let tol = PHASE_TOLERANCE * pb;
+    let path = gear.path_length();
+    let starts: Vec<f64> = cycle
+        .modifications
+        .relief_starts(gear)
+        .iter()
+        .map(|s| t1t2 - s)
+        .collect();
+    let flip = |side: Side| match side {
+        Side::Left => Side::Right,
+        Side::Right => Side::Left,
+    };
+    // The exchanged knot at (x', side') from gear's cycle at x = L - x'.
+    let point = |x_swapped: f64, side: Side| -> Result<MeshPoint, GeometryError> {
+        let mut x = (path - x_swapped).rem_euclid(pb);
+        // x' -> 0+ (a pair enters the exchanged path) is gear's phase
+        // x -> L-: snap the ends by the side the limit is taken from.
+        if x <= tol || x >= pb - tol {
+            x = if side == Side::Left { 0.0 } else { pb };
+        }
+        let original = cycle.point(x, flip(side))?;
+        let mut out = MeshPoint {
+            pairs: Default::default(),
+            ..original
+        };
+        for q in original.pairs.iter().filter(|q| q.in_contact) {
+            let s = t1t2 - q.position;
+            let j = ((s - swapped.sap - x_swapped) / pb)
+                .round()
+                .clamp(0.0, (MAX_PAIRS - 1) as f64);
+            out.pairs[j as usize] = PairPoint {
+                position: s,
+                radius1: q.radius2,
+                radius2: q.radius1,
+                ..*q
+            };
+        }
+        Ok(out)
+    };
+    let phases = table_phases(&swapped, &starts, samples);
+    let mut knots = Vec::with_capacity(phases.len() + MAX_PAIRS);
     for (x, is_jump) in phases {
         if is_jump {
-            knots.push((x, cycle.point(x, Side::Left)?));
-            knots.push((x, cycle.point(x, Side::Right)?));
+            knots.push((x, point(x, Side::Left)?));
+            knots.push((x, point(x, Side::Right)?));
         } else if x == pb {
-            knots.push((x, cycle.point(x, Side::Left)?));
+            knots.push((x, point(x, Side::Left)?));
         } else {
-            knots.push((x, cycle.point(x, Side::Right)?));
+            knots.push((x, point(x, Side::Right)?));
         }
     }
     MeshTable::new(pb, knots).map_err(|err| GeometryError {

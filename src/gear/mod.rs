@@ -2,6 +2,7 @@
 //! stiffness and the quasi-static load distribution (docs/model.md secs. 4-5).
 //!
 //! - `geometry`: involute pair along the LOA, contact points, backlash, checks (G1-G8)
+//! - `flanks`: the back flanks' mesh phase and the pair seen from the gear (F1-F2)
 //! - `kinematics`: radii of curvature, surface / sliding speeds, SRR, Hertz (K1-K5)
 //! - `tooth_form`: the rack-generated tooth, trochoid fillet and form circle (T1-T5)
 //! - `pem`: the refined PEM on that tooth (the FMU default): beam, Sainsot
@@ -16,6 +17,7 @@
 //! `mesh_model` assembles a complete `MeshModel` (damping fields zero) for a
 //! built pair; the initialization pipeline (`crate::mesh::pipeline`) calls it.
 
+pub mod flanks;
 pub mod geometry;
 pub mod kinematics;
 pub mod load_distribution;
@@ -54,11 +56,12 @@ pub fn mesh_model_from_gear(params: &ModelParameters) -> Result<MeshModel, Geome
 }
 
 /// The mesh model of a built pair `gears` (of `params`): the
-/// load-distribution table at `params.nominal_torque` with
-/// `params.mesh_samples` samples, k_m (L5), m_e (LK2011 eq. 12a) and the
+/// load-distribution table at abs(`params.nominal_torque`) with
+/// `params.mesh_samples` samples (for T1 < 0 the back flanks carry the
+/// load: their table is this one at the phase of `flanks` F1,
+/// `back_flank_phase`), k_m (L5), m_e (LK2011 eq. 12a) and the
 /// pitch-point Hertz pressure of a single pair carrying W = |T1| / r_b1
-/// (K5; the back flank is loaded for T1 < 0, with the same geometry).
-/// The damping fields of the table stay zero.
+/// (K5). The damping fields of the table stay zero (no `reverse_table`).
 pub fn mesh_model(gears: &GearPair, params: &ModelParameters) -> Result<MeshModel, GeometryError> {
     let (j1, j2) = params.inertias();
     for (name, j) in [("J1", j1), ("J2", j2)] {
@@ -70,7 +73,12 @@ pub fn mesh_model(gears: &GearPair, params: &ModelParameters) -> Result<MeshMode
             });
         }
     }
-    let table = build_mesh_table(gears, params, params.nominal_torque, params.mesh_samples)?;
+    let table = build_mesh_table(
+        gears,
+        params,
+        params.nominal_torque.abs(),
+        params.mesh_samples,
+    )?;
     let mean_stiffness = mean_mesh_stiffness(&table);
     let pitch = gears.hertz(
         gears.pitch_point,
@@ -78,6 +86,8 @@ pub fn mesh_model(gears: &GearPair, params: &ModelParameters) -> Result<MeshMode
     );
     Ok(MeshModel {
         table,
+        reverse_table: None,
+        back_flank_phase: Some(gears.back_flank_phase()),
         base_radius1: gears.pinion.base_radius,
         base_radius2: gears.gear.base_radius,
         operating_pressure_angle: gears.operating_pressure_angle,

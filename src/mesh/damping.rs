@@ -383,6 +383,103 @@ impl ToothPass {
     pub fn knots(&self) -> &[(f64, PassValues)] {
         &self.knots
     }
+
+    /// The pass in the coordinate t1t2 - s: a pass of the exchanged pair
+    /// (`reversed_tooth_pass`) seen on the pair's own line, or the pass of
+    /// a pair that is its own exchange read backwards. The knots are
+    /// reversed, so at a load break the left limit (first knot) is the old
+    /// right limit: the limit before the break in the coordinate's
+    /// direction. The values are unchanged (D_n, F_rn and the films do not
+    /// depend on the labels; F_sn = D_n (U2 - U1) of the exchanged pair is
+    /// D_n (|u1| - |u2|), eq. (9) of the pair turning backwards).
+    /// Snapshots are dropped.
+    pub fn mirrored(&self, t1t2: f64) -> ToothPass {
+        ToothPass {
+            knots: self
+                .knots
+                .iter()
+                .rev()
+                .map(|(s, v)| (t1t2 - s, *v))
+                .collect(),
+            snapshots: Vec::new(),
+            ..self.clone()
+        }
+    }
+}
+
+/// The tooth pass of the gear-driven contact history (docs/damping.md,
+/// "Four quadrants"): the pair's drive flanks turning backwards, so that the
+/// contact runs from the gear's root to its tip, at pinion speed
+/// abs(`omega1`). It is the ordinary pass (`tooth_pass`) of the exchanged
+/// pair (`GearPair::swapped`) at the gear's speed on `reversed_table`
+/// (`gear::load_distribution::build_reversed_mesh_table`), in the exchanged
+/// pair's coordinate T1T2 - s (`ToothPass::mirrored` brings it back). An
+/// EHL failure names the position on the pair's own line.
+pub fn reversed_tooth_pass(
+    gear: &GearPair,
+    reversed_table: &MeshTable,
+    lubricant: &Lubricant,
+    omega1: f64,
+    nominal_load: f64,
+    options: &PassOptions,
+) -> Result<ToothPass, DampingError> {
+    let t1t2 = gear.line_of_action_length;
+    tooth_pass(
+        &gear.swapped(),
+        reversed_table,
+        lubricant,
+        gear.gear_speed(omega1.abs()),
+        nominal_load,
+        options,
+        &[],
+    )
+    .map_err(|e| match e {
+        DampingError::Ehl { position, source } => DampingError::Ehl {
+            position: t1t2 - position,
+            source,
+        },
+        other => other,
+    })
+}
+
+/// Largest difference of a pair load between a load table and the reversed
+/// one, relative to the largest load, for which a pair counts as its own
+/// exchange (`is_own_exchange`): far above the round-off of the mirrored
+/// positions (~1e-16), far below any real asymmetry (a 0.1 um relief moves
+/// loads by ~1e-3).
+pub const EXCHANGE_LOAD_TOLERANCE: f64 = 1.0e-9;
+
+/// Is the pair its own exchange (docs/damping.md, "Four quadrants")? Then
+/// the gear-driven pass is the pinion-driven pass read backwards
+/// (`ToothPass::mirrored`) and needs no EHL solution of its own. True when
+/// the exchanged pair's geometry equals the pair's (`GearPair::swapped`,
+/// exactly) and `reversed_table` (`build_reversed_mesh_table`) has the load
+/// table's knots (1e-12 p_b) and pair loads (`EXCHANGE_LOAD_TOLERANCE`):
+/// what the tooth pass reads is then the same.
+pub fn is_own_exchange(
+    gear: &GearPair,
+    load_table: &MeshTable,
+    reversed_table: &MeshTable,
+) -> bool {
+    if gear.swapped() != *gear {
+        return false;
+    }
+    let scale = load_table
+        .knots()
+        .flat_map(|(_, p)| p.pairs.iter().map(|q| q.load.abs()))
+        .fold(0.0, f64::max);
+    let tol = 1e-12 * load_table.period();
+    load_table.knots().count() == reversed_table.knots().count()
+        && load_table
+            .knots()
+            .zip(reversed_table.knots())
+            .all(|((a, p), (b, q))| {
+                (a - b).abs() <= tol
+                    && p.pairs.iter().zip(q.pairs.iter()).all(|(x, y)| {
+                        x.in_contact == y.in_contact
+                            && (x.load - y.load).abs() <= EXCHANGE_LOAD_TOLERANCE * scale
+                    })
+            })
 }
 
 /// Load W_n \[N\] of the pair at contact position `s` from the load table
@@ -759,6 +856,28 @@ pub fn tooth_pass(
 pub fn fill_table(table: &mut MeshTable, gear: &GearPair, pass: &ToothPass) {
     refine_table(table, gear, pass);
     fill_from_pass(table, gear, pass);
+}
+
+/// `fill_table` for both contact histories (docs/damping.md, "Four
+/// quadrants"): `table` gets the pass's own knots of both passes where its
+/// chords would miss them, then the film of the pinion-driven `forward`
+/// pass; the returned table (the same knots and quasi-static fields) the
+/// film of the gear-driven `reverse` pass (`reversed_tooth_pass`, or
+/// `forward` itself for a pair that is its own exchange), read on the
+/// pair's own line (`ToothPass::mirrored`): `MeshModel::reverse_table`.
+pub fn fill_tables(
+    table: &mut MeshTable,
+    gear: &GearPair,
+    forward: &ToothPass,
+    reverse: &ToothPass,
+) -> MeshTable {
+    let reverse = reverse.mirrored(gear.line_of_action_length);
+    refine_table(table, gear, forward);
+    refine_table(table, gear, &reverse);
+    let mut out = table.clone();
+    fill_from_pass(table, gear, forward);
+    fill_from_pass(&mut out, gear, &reverse);
+    out
 }
 
 /// The filling step of `fill_table` on the table's own knots (no

@@ -328,16 +328,29 @@ impl Axis {
     }
 }
 
-/// Number of interpolated reals per knot: k, e, e_hat, then per slot load,
-/// D_n, F_sn, F_rn, central film, max eta*.
-const FIELDS: usize = 3 + 6 * MAX_PAIRS;
+/// Interpolated reals per knot: k, e, e_hat, then per slot load, D_n,
+/// F_sn, F_rn, central film, max eta* of the forward (pinion-driven)
+/// contact history, then per slot the film of the reverse (gear-driven)
+/// one (D_n, F_sn, F_rn, central film, max eta*; docs/damping.md, "Four
+/// quadrants").
+const FIELDS: usize = 3 + 6 * MAX_PAIRS + REVERSE_FIELDS * MAX_PAIRS;
 
-fn fields_of(p: &MeshPoint) -> [f64; FIELDS] {
+/// Film fields per slot of the reverse contact history.
+const REVERSE_FIELDS: usize = 5;
+
+/// Offset of slot j's reverse film in the fields of a knot.
+const fn reverse_offset(j: usize) -> usize {
+    3 + 6 * MAX_PAIRS + REVERSE_FIELDS * j
+}
+
+/// The fields of one knot from the forward table's point `p` and the
+/// reverse table's point `r` (the same knot, the same quasi-static fields).
+fn fields_of(p: &MeshPoint, r: &MeshPoint) -> [f64; FIELDS] {
     let mut f = [0.0; FIELDS];
     f[0] = p.stiffness;
     f[1] = p.ste;
     f[2] = p.loaded_ste;
-    for (j, q) in p.pairs.iter().enumerate() {
+    for (j, (q, b)) in p.pairs.iter().zip(r.pairs.iter()).enumerate() {
         let o = 3 + 6 * j;
         f[o] = q.load;
         f[o + 1] = q.damping;
@@ -345,34 +358,44 @@ fn fields_of(p: &MeshPoint) -> [f64; FIELDS] {
         f[o + 3] = q.rolling_traction;
         f[o + 4] = q.central_film;
         f[o + 5] = q.max_effective_viscosity;
+        let o = reverse_offset(j);
+        f[o] = b.damping;
+        f[o + 1] = b.sliding_traction;
+        f[o + 2] = b.rolling_traction;
+        f[o + 3] = b.central_film;
+        f[o + 4] = b.max_effective_viscosity;
     }
     f
 }
 
 /// Writes the interpolated fields into a knot (geometric fields kept; a
-/// slot out of contact gets zeros).
-fn set_fields(point: &mut MeshPoint, acc: &[f64; FIELDS]) {
+/// slot out of contact gets zeros): the film of the reverse contact
+/// history if `reverse`, else the forward one.
+fn set_fields(point: &mut MeshPoint, acc: &[f64; FIELDS], reverse: bool) {
     point.stiffness = acc[0];
     point.ste = acc[1];
     point.loaded_ste = acc[2];
     for (j, q) in point.pairs.iter_mut().enumerate() {
         let o = 3 + 6 * j;
+        let f = if reverse { reverse_offset(j) } else { o + 1 };
         let inside = q.in_contact;
         let g = |x: f64| if inside { x } else { 0.0 };
         *q = PairPoint {
             load: g(acc[o]),
-            damping: g(acc[o + 1]),
-            sliding_traction: g(acc[o + 2]),
-            rolling_traction: g(acc[o + 3]),
-            central_film: g(acc[o + 4]),
-            max_effective_viscosity: g(acc[o + 5]),
+            damping: g(acc[f]),
+            sliding_traction: g(acc[f + 1]),
+            rolling_traction: g(acc[f + 2]),
+            central_film: g(acc[f + 3]),
+            max_effective_viscosity: g(acc[f + 4]),
             ..*q
         };
     }
 }
 
-/// A map operating point (SI): pinion speed \[rad/s\], pinion torque \[N m\]
-/// (its magnitude is used), oil temperature \[K\].
+/// A map operating point (SI): pinion speed \[rad/s\] (the map is looked
+/// up at its magnitude; its sign is the direction of rotation the film is
+/// for, docs/damping.md "Four quadrants"), pinion torque \[N m\] (its
+/// magnitude is used), oil temperature \[K\].
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct OperatingPoint {
     pub speed: f64,
@@ -544,24 +567,59 @@ impl OperatingMap {
             .collect::<Result<_, _>>()?;
         let (ni, nj, nk) = (speed.len(), torque.len(), temperature.len());
         let count = ni * nj * nk;
-        // The passes, in parallel, each stored at its node index.
-        let passes = parallel_map(count, threads, |idx| {
-            let (i, rest) = (idx / (nj * nk), idx % (nj * nk));
-            let (j, k) = (rest / nk, rest % nk);
-            damping::tooth_pass(
+        // The drive flanks' loads in the exchanged pair's frame, per torque
+        // node: the input of the gear-driven pass (docs/damping.md, "Four
+        // quadrants"). A pair that is its own exchange needs no such pass.
+        let reversed: Vec<MeshTable> = parallel_map(nj, threads, |j| {
+            crate::gear::load_distribution::build_reversed_mesh_table(
                 &gear,
-                &load_tables[j],
-                &lubricants[k],
-                speed.nodes[i],
-                gear.normal_load(torque.nodes[j]),
-                &options.pass,
-                &[],
+                params,
+                torque.nodes[j],
+                params.mesh_samples,
             )
-            .map_err(|e| DampingError::Parameter {
+            .map_err(gear_err)
+        })?;
+        let own_exchange =
+            (0..nj).all(|j| damping::is_own_exchange(&gear, &load_tables[j], &reversed[j]));
+        let families = if own_exchange { 1 } else { 2 };
+        // The passes, in parallel, each stored at its index: the
+        // pinion-driven pass of every node, then (unless the pair is its own
+        // exchange) the gear-driven one.
+        let passes = parallel_map(families * count, threads, |idx| {
+            let node = idx % count;
+            let (i, rest) = (node / (nj * nk), node % (nj * nk));
+            let (j, k) = (rest / nk, rest % nk);
+            let load = gear.normal_load(torque.nodes[j]);
+            let (pass, history) = if idx < count {
+                let pass = damping::tooth_pass(
+                    &gear,
+                    &load_tables[j],
+                    &lubricants[k],
+                    speed.nodes[i],
+                    load,
+                    &options.pass,
+                    &[],
+                );
+                (pass, "")
+            } else {
+                let pass = damping::reversed_tooth_pass(
+                    &gear,
+                    &reversed[j],
+                    &lubricants[k],
+                    speed.nodes[i],
+                    load,
+                    &options.pass,
+                );
+                (
+                    pass,
+                    " of the gear-driven contact (coast, reverse rotation)",
+                )
+            };
+            pass.map_err(|e| DampingError::Parameter {
                 field: "operating map",
-                value: idx as f64,
+                value: node as f64,
                 reason: format!(
-                    "the tooth pass at {:.1} rpm, {:.1} N m, {:.2} degC failed: {e}",
+                    "the tooth pass{history} at {:.1} rpm, {:.1} N m, {:.2} degC failed: {e}",
                     speed.nodes[i] / RPM,
                     torque.nodes[j],
                     temperature.nodes[k] - 273.15
@@ -577,7 +635,9 @@ impl OperatingMap {
             .filter(|&d| d > 0.0)
             .fold(base_spacing, f64::min)
             .max(1e-3 * base_spacing);
-        let mut extra = Vec::new();
+        // A knot at c_B, where the back flanks' table starts (`gear::flanks`
+        // F1, `dynamics::flanks::Mirror`).
+        let mut extra = vec![gear.back_flank_phase()];
         for j in 0..MAX_PAIRS {
             let phi = gear.pitch_point - gear.sap - j as f64 * pb;
             if phi > 0.0 && phi < pb {
@@ -607,10 +667,20 @@ impl OperatingMap {
         })?;
         let template = grids[0].clone();
         let knots = template.knots().count();
+        let t1t2 = gear.line_of_action_length;
         let mut raw: Vec<Vec<[f64; FIELDS]>> = parallel_map(count, threads, |idx| {
-            let mut table = grids[(idx % (nj * nk)) / nk].clone();
+            let grid = &grids[(idx % (nj * nk)) / nk];
+            let mut table = grid.clone();
             damping::fill_from_pass(&mut table, &gear, &passes[idx]);
-            Ok(table.knots().map(|(_, p)| fields_of(p)).collect())
+            // The reverse film: the gear-driven pass on the pair's own line.
+            let mut reverse = grid.clone();
+            let gear_driven = &passes[if own_exchange { idx } else { count + idx }];
+            damping::fill_from_pass(&mut reverse, &gear, &gear_driven.mirrored(t1t2));
+            Ok(table
+                .knots()
+                .zip(reverse.knots())
+                .map(|((_, p), (_, r))| fields_of(p, r))
+                .collect())
         })?;
         // Log or linear per (knot, field): log if one strict sign at every node.
         let mut log_sign = vec![[0.0; FIELDS]; knots];
@@ -639,7 +709,7 @@ impl OperatingMap {
         Ok(OperatingMap {
             range: *range,
             steps: passes.iter().map(|p| p.steps).sum(),
-            passes: count,
+            passes: passes.len(),
             speed,
             torque,
             temperature,
@@ -669,9 +739,10 @@ impl OperatingMap {
             + self.knot_count() * (std::mem::size_of::<MeshPoint>() + 8)
     }
 
-    /// The interpolation weights at `op` (clamped to the range).
+    /// The interpolation weights at `op` (its speed and torque by
+    /// magnitude; clamped to the range).
     pub fn lookup(&self, op: &OperatingPoint) -> Lookup {
-        let (ws, cs) = self.speed.weights(op.speed);
+        let (ws, cs) = self.speed.weights(op.speed.abs());
         let (wt, ct) = self.torque.weights(op.torque.abs());
         let (wo, co) = self.temperature.weights(op.oil_temperature);
         Lookup {
@@ -690,31 +761,52 @@ impl OperatingMap {
         &self.template
     }
 
-    /// Writes the interpolated fields at `lookup` into `table`, which must
-    /// be `template()` or a table filled by this method (same knots).
+    /// Writes the interpolated fields at `lookup` into `table` (the forward
+    /// film) and `reverse` (the reverse film, if given), which must be
+    /// `template()` or tables filled by this method (same knots).
     /// No allocation.
-    pub fn fill_at(&self, lookup: &Lookup, table: &mut MeshTable) {
-        for (kn, point) in table.points_mut().iter_mut().enumerate() {
-            set_fields(point, &self.knot_fields(lookup, kn));
+    pub fn fill_at(&self, lookup: &Lookup, table: &mut MeshTable, reverse: Option<&mut MeshTable>) {
+        match reverse {
+            Some(reverse) => {
+                for (kn, (point, back)) in table
+                    .points_mut()
+                    .iter_mut()
+                    .zip(reverse.points_mut().iter_mut())
+                    .enumerate()
+                {
+                    let acc = self.knot_fields(lookup, kn, true);
+                    set_fields(point, &acc, false);
+                    set_fields(back, &acc, true);
+                }
+            }
+            None => {
+                for (kn, point) in table.points_mut().iter_mut().enumerate() {
+                    set_fields(point, &self.knot_fields(lookup, kn, false), false);
+                }
+            }
         }
     }
 
     /// The interpolated fields of knot `kn` at `lookup` (transformed back).
-    /// Only k, e, e_hat and the slots in contact at the knot are computed:
-    /// `set_fields` writes zeros for the others, so skipping them changes no
-    /// result (each computed field is the same sum in the same order).
-    fn knot_fields(&self, lookup: &Lookup, kn: usize) -> [f64; FIELDS] {
-        // The offsets of the slots in contact (blocks of 6 fields after k,
-        // e, e_hat).
-        let mut slots = [0usize; MAX_PAIRS];
+    /// Only k, e, e_hat and the slots in contact at the knot are computed
+    /// (with the reverse film if `with_reverse`): `set_fields` writes zeros
+    /// for the others, so skipping them changes no result (each computed
+    /// field is the same sum in the same order).
+    fn knot_fields(&self, lookup: &Lookup, kn: usize, with_reverse: bool) -> [f64; FIELDS] {
+        // The field ranges of the slots in contact (blocks after k, e, e_hat).
+        let mut ranges = [(0usize, 0usize); 2 * MAX_PAIRS];
         let mut n = 0;
         for (j, q) in self.template_points[kn].pairs.iter().enumerate() {
             if q.in_contact {
-                slots[n] = 3 + 6 * j;
+                ranges[n] = (3 + 6 * j, 3 + 6 * j + 6);
                 n += 1;
+                if with_reverse {
+                    ranges[n] = (reverse_offset(j), reverse_offset(j) + REVERSE_FIELDS);
+                    n += 1;
+                }
             }
         }
-        let slots = &slots[..n];
+        let ranges = &ranges[..n];
         let [a, b, c] = lookup.axes;
         let nj = self.torque.len();
         let nk = self.temperature.len();
@@ -729,8 +821,8 @@ impl OperatingMap {
                     for f in 0..3 {
                         acc[f] += w * v[f];
                     }
-                    for &o in slots {
-                        for f in o..o + 6 {
+                    for &(lo, hi) in ranges {
+                        for f in lo..hi {
                             acc[f] += w * v[f];
                         }
                     }
@@ -746,8 +838,8 @@ impl OperatingMap {
         for f in 0..3 {
             back(f);
         }
-        for &o in slots {
-            for f in o..o + 6 {
+        for &(lo, hi) in ranges {
+            for f in lo..hi {
                 back(f);
             }
         }
@@ -764,15 +856,38 @@ impl OperatingMap {
         // The table's own interval search and weight (1/width precomputed
         // as in `PeriodicTable`), so the result is `table.eval(phase)`'s.
         let k = self.template.interval(s);
-        let phases = self.template.phases();
-        let (s0, s1) = (phases[k], phases[k + 1]);
-        let inverse_width = if s1 > s0 { 1.0 / (s1 - s0) } else { 0.0 };
-        let f = (s - s0) * inverse_width;
-        let mut a = self.template_points[k];
-        let mut b = self.template_points[k + 1];
-        set_fields(&mut a, &self.knot_fields(lookup, k));
-        set_fields(&mut b, &self.knot_fields(lookup, k + 1));
+        self.eval_pair(lookup, k, k + 1, self.template.weight(k, s), false)
+    }
+
+    /// The blend (1 - f) knot(ka) + f knot(kb) of two of the template's
+    /// knots interpolated at `lookup`, with the reverse film if `reverse`
+    /// (the dynamics' look-up at the dynamic load, on either flank: the back
+    /// flanks' neighbouring knots are drive knots read backwards). No
+    /// allocation.
+    pub fn eval_pair(
+        &self,
+        lookup: &Lookup,
+        ka: usize,
+        kb: usize,
+        f: f64,
+        reverse: bool,
+    ) -> MeshPoint {
+        let mut a = self.template_points[ka];
+        let mut b = self.template_points[kb];
+        set_fields(&mut a, &self.knot_fields(lookup, ka, reverse), reverse);
+        set_fields(&mut b, &self.knot_fields(lookup, kb, reverse), reverse);
         MeshPoint::lerp(&a, &b, f)
+    }
+
+    /// The interpolated tables at `op` (allocates; for studies and tests):
+    /// the forward and the reverse film (`MeshModel::table`,
+    /// `MeshModel::reverse_table`), and which axes were clamped.
+    pub fn tables_at(&self, op: &OperatingPoint) -> (MeshTable, MeshTable, Clamped) {
+        let lookup = self.lookup(op);
+        let mut t = self.template.clone();
+        let mut r = self.template.clone();
+        self.fill_at(&lookup, &mut t, Some(&mut r));
+        (t, r, lookup.clamped)
     }
 
     /// The interpolated mesh-cycle table at `op` (allocates; for studies
@@ -780,7 +895,7 @@ impl OperatingMap {
     pub fn table_at(&self, op: &OperatingPoint) -> (MeshTable, Clamped) {
         let lookup = self.lookup(op);
         let mut t = self.template.clone();
-        self.fill_at(&lookup, &mut t);
+        self.fill_at(&lookup, &mut t, None);
         (t, lookup.clamped)
     }
 
@@ -844,6 +959,11 @@ impl MapTracker {
         (tracker, lookup)
     }
 
+    /// Is the tracked table for reverse rotation (negative speed)?
+    pub fn reverse(&self) -> bool {
+        self.at.speed < 0.0
+    }
+
     /// The clamped operating point of the current table.
     pub fn operating_point(&self) -> OperatingPoint {
         self.at
@@ -874,8 +994,25 @@ impl MapTracker {
         r.speed = (r.speed || beyond.speed) && c.speed;
         r.torque = (r.torque || beyond.torque) && c.torque;
         r.oil_temperature = (r.oil_temperature || beyond.oil_temperature) && c.oil_temperature;
-        let to = map.clamp(op);
+        let mut to = map.clamp(op);
+        // The direction of rotation, with a hysteresis band of the tracking
+        // tolerance at the lowest mapped speed: below it (standstill, a
+        // speed dithering about zero) the table keeps its direction.
+        let band = TRACK_LOG_TOLERANCE * map.speed.nodes[0];
+        let reverse = if op.speed < -band {
+            true
+        } else if op.speed > band {
+            false
+        } else {
+            self.reverse()
+        };
+        to.speed = if reverse {
+            -to.speed.abs()
+        } else {
+            to.speed.abs()
+        };
         let moved = (to.speed / self.at.speed).ln().abs() > TRACK_LOG_TOLERANCE
+            || reverse != self.reverse()
             || (to.torque / self.at.torque).ln().abs() > TRACK_LOG_TOLERANCE
             || (to.oil_temperature - self.at.oil_temperature).abs() > TRACK_TEMPERATURE_TOLERANCE;
         if moved {
@@ -887,14 +1024,16 @@ impl MapTracker {
 }
 
 impl OperatingMap {
-    /// `op` clamped into the range (abs(torque); NaN to the lower edge).
+    /// `op` clamped into the range (abs(speed) with the sign of the speed,
+    /// abs(torque); NaN to the lower edge).
     pub fn clamp(&self, op: &OperatingPoint) -> OperatingPoint {
         let cl = |x: f64, axis: &Axis| {
             let (lo, hi) = (axis.nodes[0], axis.nodes[axis.len() - 1]);
             if x.is_nan() { lo } else { x.clamp(lo, hi) }
         };
+        let speed = cl(op.speed.abs(), &self.speed);
         OperatingPoint {
-            speed: cl(op.speed, &self.speed),
+            speed: if op.speed < 0.0 { -speed } else { speed },
             torque: cl(op.torque.abs(), &self.torque),
             oil_temperature: cl(op.oil_temperature, &self.temperature),
         }
@@ -910,7 +1049,7 @@ impl OperatingMap {
         let (tlo, thi) = self.range.oil_temperature;
         let t = op.oil_temperature;
         Clamped {
-            speed: out_log(op.speed, self.range.speed),
+            speed: out_log(op.speed.abs(), self.range.speed),
             torque: out_log(op.torque.abs(), self.range.torque),
             oil_temperature: !(t >= tlo - TRACK_TEMPERATURE_TOLERANCE
                 && t <= thi + TRACK_TEMPERATURE_TOLERANCE),
@@ -924,7 +1063,7 @@ impl OperatingMap {
         let r = &self.range;
         if c.speed {
             parts.push(format!(
-                "pinion speed {:.4} rad/s ({:.1} rpm) outside speedMin..speedMax = {:.4}..{:.4} rad/s",
+                "pinion speed {:.4} rad/s ({:.1} rpm; magnitude) outside speedMin..speedMax = {:.4}..{:.4} rad/s",
                 op.speed,
                 op.speed / RPM,
                 r.speed.0,

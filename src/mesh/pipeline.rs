@@ -5,8 +5,12 @@
 //! 2. load table: `gear::mesh_model` of that pair (load distribution, k_m,
 //!    m_e, pitch Hertz pressure; damping fields zero);
 //! 3. EHL pass: for the EHL damping models, one transient tooth pass at
-//!    (nominalSpeed, start value of T1, the lubricant at oilTemperature);
-//! 4. EHL fill: its D_n, F_sn, F_rn fill the table (`damping::fill_table`).
+//!    (abs(nominalSpeed), abs(start value of T1), the lubricant at
+//!    oilTemperature) for the pinion-driven contact history, and one for
+//!    the gear-driven history unless the pair is its own exchange
+//!    (docs/damping.md, "Four quadrants");
+//! 4. EHL fill: their D_n, F_sn, F_rn fill the table and the reverse table
+//!    (`damping::fill_tables`).
 //!
 //! `initialize` runs all four; the stages are public for commands that stop
 //! earlier or want snapshots of the pass (`gearpair profiles`). With the
@@ -36,20 +40,36 @@ pub struct Initialized {
     /// The tooth pass that filled the table (stage 3; `None` for the constant
     /// damping model).
     pub pass: Option<ToothPass>,
+    /// The gear-driven pass that filled the reverse table (`None` for the
+    /// constant damping model and for a pair that is its own exchange, whose
+    /// reverse table comes from `pass` read backwards).
+    pub reverse_pass: Option<ToothPass>,
 }
 
 /// Runs the whole pipeline for `params`.
 pub fn initialize(params: &ModelParameters) -> Result<Initialized, ModelError> {
     let gears = GearPair::new(params)?;
     let mut mesh = gear::mesh_model(&gears, params)?;
-    let pass = if params.damping_model == DampingModel::ConstantZeta {
-        None
+    let (pass, reverse_pass) = if params.damping_model == DampingModel::ConstantZeta {
+        (None, None)
     } else {
         let pass = ehl_pass(&gears, params, &mesh.table, &[])?;
-        damping::fill_table(&mut mesh.table, &gears, &pass);
-        Some(pass)
+        let reverse_pass = ehl_reverse_pass(&gears, params, &mesh.table)?;
+        let reverse = damping::fill_tables(
+            &mut mesh.table,
+            &gears,
+            &pass,
+            reverse_pass.as_ref().unwrap_or(&pass),
+        );
+        mesh.reverse_table = Some(reverse);
+        (Some(pass), reverse_pass)
     };
-    Ok(Initialized { gears, mesh, pass })
+    Ok(Initialized {
+        gears,
+        mesh,
+        pass,
+        reverse_pass,
+    })
 }
 
 /// The pass options of `params` (EHL grid nodes; the defaults otherwise).
@@ -61,8 +81,9 @@ pub fn pass_options(params: &ModelParameters) -> PassOptions {
 }
 
 /// Stage 3: the transient tooth pass of `gears` at the operating point of
-/// `params`, with the loads of `table` (the load table of stage 2) and film
-/// snapshots at the positions `snapshot_at` \[m along the LOA\].
+/// `params` (the magnitudes of nominalSpeed and T1), with the loads of
+/// `table` (the load table of stage 2) and film snapshots at the positions
+/// `snapshot_at` \[m along the LOA\].
 pub fn ehl_pass(
     gears: &GearPair,
     params: &ModelParameters,
@@ -75,12 +96,45 @@ pub fn ehl_pass(
         gears,
         table,
         &lubricant,
-        params.nominal_speed,
+        params.nominal_speed.abs(),
         gears.normal_load(params.nominal_torque.abs()),
         &pass_options(params),
         snapshot_at,
     )?;
     Ok(pass)
+}
+
+/// Stage 3, the gear-driven contact history (docs/damping.md, "Four
+/// quadrants"): `damping::reversed_tooth_pass` at the operating point of
+/// `params` on the drive flanks' loads of `table`, or `None` when the pair
+/// is its own exchange (`damping::is_own_exchange`: the pinion-driven pass
+/// read backwards is the same).
+pub fn ehl_reverse_pass(
+    gears: &GearPair,
+    params: &ModelParameters,
+    table: &MeshTable,
+) -> Result<Option<ToothPass>, ModelError> {
+    require_start_torque(params)?;
+    let torque = params.nominal_torque.abs();
+    let reversed = crate::gear::load_distribution::build_reversed_mesh_table(
+        gears,
+        params,
+        torque,
+        params.mesh_samples,
+    )?;
+    if damping::is_own_exchange(gears, table, &reversed) {
+        return Ok(None);
+    }
+    let lubricant = Lubricant::from_params(params)?;
+    let pass = damping::reversed_tooth_pass(
+        gears,
+        &reversed,
+        &lubricant,
+        params.nominal_speed,
+        gears.normal_load(torque),
+        &pass_options(params),
+    )?;
+    Ok(Some(pass))
 }
 
 /// The EHL models build their tables at the start value of T1, which must
@@ -162,6 +216,8 @@ pub fn initialize_mapped(
         return Ok((mesh, None));
     }
     let map = build_map(params)?;
-    mesh.table = map.table_at(&start_point(params)).0;
+    let (table, reverse, _) = map.tables_at(&start_point(params));
+    mesh.table = table;
+    mesh.reverse_table = Some(reverse);
     Ok((mesh, Some(map)))
 }

@@ -46,8 +46,10 @@ pub const MAGIC: &[u8; 8] = b"GEARPAIR";
 /// inertias from the geometry); 8: the operating map (its range,
 /// dampingLoad and zetaAdditional in the parameters, the input
 /// oilTemperature, the tracked operating point and the calculated
-/// parameters in the slave's record).
-pub const LAYOUT_VERSION: u32 = 8;
+/// parameters in the slave's record); 9: the four quadrants (the mesh
+/// model's reverse table and back-flank phase, the tracked point's speed
+/// signed by the direction of rotation).
+pub const LAYOUT_VERSION: u32 = 9;
 
 /// Header bytes before the body.
 pub const HEADER_LEN: usize = 32;

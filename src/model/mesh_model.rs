@@ -9,8 +9,23 @@ use super::mesh_table::MeshTable;
 /// Everything known about the mesh after initialization (SI units).
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct MeshModel {
-    /// k, e, e_hat, pair loads and radii, D_n and tractions over one mesh period.
+    /// k, e, e_hat, pair loads and radii, D_n and tractions over one mesh
+    /// period: the drive flanks, the film of the pinion-driven contact
+    /// history (forward rotation; docs/damping.md, "Four quadrants").
     pub table: MeshTable,
+    /// The drive flanks with the film of the gear-driven contact history
+    /// (the same knots and quasi-static fields as `table`): reverse
+    /// rotation on the drive flanks, forward rotation on the back flanks.
+    /// `None`: no film (the constant-zeta model) or a table built by hand;
+    /// `table`'s film is used for both directions.
+    #[serde(default)]
+    pub reverse_table: Option<MeshTable>,
+    /// c_B of `gear::flanks` (F1) \[m\]: the back flanks at mesh phase x are
+    /// in the drive flanks' configuration at phase c_B - x. `None`: the
+    /// back flanks are taken at the drive flanks' phase (the classical
+    /// one-table backlash model, for tables built by hand).
+    #[serde(default)]
+    pub back_flank_phase: Option<f64>,
     /// Base radii r1, r2 \[m\].
     pub base_radius1: f64,
     pub base_radius2: f64,

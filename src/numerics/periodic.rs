@@ -250,6 +250,19 @@ impl<T: Knot> PeriodicTable<T> {
         k
     }
 
+    /// The value of knot k.
+    #[inline(always)]
+    pub fn point(&self, k: usize) -> &T {
+        &self.points[k]
+    }
+
+    /// The weight f of knot k + 1 at `phase` in interval k (the blend
+    /// (1 - f) point(k) + f point(k + 1) of `eval_at`; 0 across a jump).
+    #[inline(always)]
+    pub fn weight(&self, k: usize, phase: f64) -> f64 {
+        (phase - self.phases[k]) * self.inverse_widths[k]
+    }
+
     /// Does interval k hold `phase` (inside its half-open range)?
     #[inline(always)]
     pub fn holds(&self, k: usize, phase: f64) -> bool {
