@@ -22,7 +22,7 @@
 //! **Adding a parameter**: a field in `ModelParameters` with its default,
 //! and one row in [`PARAMETERS`] (at the end: the row order is the value
 //! reference order of the FMU, and a new row changes the GUID). The FMI
-//! table, modelDescription.xml, the README table, fmi2GetReal/SetReal and
+//! table, modelDescription.xml, the table of docs/parameters.md, fmi2GetReal/SetReal and
 //! the finiteness and range checks follow from the row.
 
 use super::io::Inputs;
@@ -878,6 +878,18 @@ pub static PARAMETERS: &[ParamSpec] = &[
         NON_NEGATIVE
     ),
 ];
+
+/// The message of a Real value outside its parameter's (or input's) own
+/// range, `allowed` the row's text: fmi2SetReal's and the command line's.
+pub fn out_of_range_real(name: &str, value: f64, allowed: &str) -> String {
+    format!("{name} = {value} is out of range: allowed is {allowed}")
+}
+
+/// The message of an Integer outside its parameter's allowed codes:
+/// fmi2SetInteger's and the command line's.
+pub fn out_of_range_integer(name: &str, value: i32, allowed: &str) -> String {
+    format!("{name} = {value} is out of range: allowed are {allowed}")
+}
 
 /// The row with this FMU name.
 pub fn by_name(name: &str) -> Option<&'static ParamSpec> {
