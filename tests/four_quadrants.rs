@@ -15,6 +15,9 @@
 //!   torque sign says, and the mean loss equals the sliding and rolling
 //!   loss of the loaded flank's table at the rigid-body speeds.
 
+#[path = "pairs.rs"]
+mod pairs;
+
 use gearpair::cosim::Slave;
 use gearpair::mesh::damping::cycle_stats;
 use gearpair::model::io::Inputs;
@@ -183,8 +186,7 @@ fn symmetric_example_is_the_same_in_all_four_quadrants() {
     }
 }
 
-/// A 23/47 pair of module 4 (standard proportions, 40/60 mm bores) at
-/// +-2000 rpm x +-150 N m, each quadrant on a map collapsed to its start
+/// The 23/47 pair of module 4 of tests/pairs.rs at +-2000 rpm x +-150 N m, each quadrant on a map collapsed to its start
 /// point (one node; two passes, the pair is not its own exchange).
 /// Asserted:
 /// - the loaded flank follows the torque sign (drive side for T1 > 0);
@@ -198,9 +200,6 @@ fn symmetric_example_is_the_same_in_all_four_quadrants() {
 /// - meshLossEnergy never falls (every sample).
 #[test]
 fn non_unity_ratio_runs_all_four_quadrants() {
-    let m = 4.0e-3;
-    let (z1, z2) = (23, 47);
-    let (d1, d2) = (m * z1 as f64, m * z2 as f64);
     let point = |rpm: f64, torque: f64| MapParameters {
         speed_min: rpm.abs() * RPM,
         speed_max: rpm.abs() * RPM,
@@ -209,22 +208,7 @@ fn non_unity_ratio_runs_all_four_quadrants() {
         oil_temperature_min: 323.15,
         oil_temperature_max: 323.15,
     };
-    let base = |rpm: f64, torque: f64| ModelParameters {
-        z1,
-        z2,
-        module: m,
-        center_distance: 0.5 * (d1 + d2),
-        outside_diameter1: d1 + 2.0 * m,
-        outside_diameter2: d2 + 2.0 * m,
-        root_diameter1: d1 - 2.5 * m,
-        root_diameter2: d2 - 2.5 * m,
-        tooth_thickness1: std::f64::consts::PI * m / 2.0 - 0.1e-3,
-        tooth_thickness2: std::f64::consts::PI * m / 2.0 - 0.1e-3,
-        bore_diameter1: 0.040,
-        bore_diameter2: 0.060,
-        map: point(rpm, torque),
-        ..ModelParameters::default()
-    };
+    let base = |rpm: f64, torque: f64| pairs::pair_23_47(point(rpm, torque));
     let q: Vec<Quadrant> = QUADRANTS
         .iter()
         .map(|&(w, t, name)| {
