@@ -68,7 +68,8 @@ const HEAVY: f64 = 1000.0;
 /// matches the friction work over a cycle").
 /// 1. Pointwise, no vibration (w1 = Omega1, DTE rate 0), dampingModel 2: the
 ///    dynamics' power loss at every table knot equals sum_n D_n (U2 -
-///    U1)^2 + F_rn (U1 + U2), tolerance 1e-12 relative (the same products);
+///    U1)^2 + F_rn (U1 + U2), tolerance 1e-12 of sum_n D_n (U1^2 + U2^2)
+///    (the same products, the shear's power a quadratic form of them);
 ///    the table's sum_n P_n with its own F_sn agrees within 0.5% (F_sn and
 ///    D_n are interpolated separately between pass knots, and the right
 ///    limit of a load break is the first step after it, O(ds): measured
@@ -115,8 +116,19 @@ fn mesh_power_loss_matches_the_pass_friction_power() {
         let f = dynamics.forces(&y, Contact::Drive, seg);
         let p_dyn = dynamics.power_loss(&y, &f);
         let p_film = film_power(point, w1, w2);
+        // The dynamics take the shear's power as the quadratic form of the
+        // tabulated C_mesh (c11 w1^2 - 2 c12 w1 w2 + c22 w2^2, src/dynamics):
+        // its round-off is relative to the size of those terms,
+        // sum_n D_n (U1^2 + U2^2).
+        let scale: f64 = point
+            .pairs
+            .iter()
+            .filter(|q| q.in_contact)
+            .map(|q| q.damping * ((q.radius1 * w1).powi(2) + (q.radius2 * w2).powi(2)))
+            .sum::<f64>()
+            + p_film.abs();
         assert!(
-            (p_dyn - p_film).abs() <= 1e-12 * p_film.abs().max(1.0),
+            (p_dyn - p_film).abs() <= 1e-12 * scale,
             "phase {phase}: dynamics {p_dyn} W vs the film {p_film} W"
         );
         // The table's own F_sn is D_n (U2 - U1) where the table takes a

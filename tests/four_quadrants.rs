@@ -72,10 +72,12 @@ fn run(base: &ModelParameters, rpm: f64, torque: f64, name: &'static str) -> Qua
     };
     let mut slave = Slave::new(p.clone(), inputs, 0.0).expect("slave");
     let passes = slave.dynamics().map().map_or(0, |m| m.passes);
-    // Settle 20 ms, then sample 20 ms at ~0.5 us (the pitch-point peak of
-    // zeta is ~4 us wide at 2000 rpm), with mesh period / step = 1200.618
-    // (the golden ratio's fraction): the samples fall on evenly spread
-    // phases rather than on the same 1200 every cycle.
+    // Settle 20 ms, then sample 20 ms at 501 ns (the pitch-point peak of
+    // zeta is ~50 um of the 8.9 mm base pitch): mesh period / step =
+    // 1197.605, so the samples fall on phases spread evenly over the cycle
+    // instead of on the same 1200 every cycle (the slave counts time in
+    // 1 ns ticks: a step of 6e-4/1200.618 s would round to 500 ns, 1200
+    // samples per period exactly).
     for _ in 0..1000 {
         let t = slave.time();
         slave.do_step(t, 2.0e-5).expect("step");
@@ -83,7 +85,7 @@ fn run(base: &ModelParameters, rpm: f64, torque: f64, name: &'static str) -> Qua
     let (e0, t0) = (slave.outputs().mesh_loss_energy, slave.time());
     let (mut zeta, mut n, mut contact) = (0.0, 0usize, None);
     let mut last = e0;
-    let h = 6.0e-4 / 1200.618;
+    let h = 501.0e-9;
     for _ in 0..40_000 {
         let t = slave.time();
         slave.do_step(t, h).expect("step");
@@ -155,8 +157,11 @@ fn relative(a: f64, b: f64) -> f64 {
 
 /// The example at +-2000 rpm x +-300 N m on the default map (500-4000 rpm,
 /// 50-450 N m, 25-75 degC). Bounds: 3% (the issue's) on zetaMean, on the
-/// run's mean zeta (sampled at ~0.5 us: some tenths of a percent of
-/// sampling error on the narrow pitch-point peak) and on the mean loss; the
+/// run's mean zeta (40000 samples at 501 ns, spread over the phase) and on
+/// the mean loss; the run's time mean differs from the table's phase mean
+/// by about 1% (measured: the pinion's speed swings by +-0.7% within a mesh
+/// cycle near this resonance, and with the film's zeta ~4e-4 the start
+/// transient has not died out after 20 ms), by flank; the
 /// loaded flank is the drive side for T1 > 0, the back side for T1 < 0;
 /// the map runs 140 passes in every quadrant (4 x 7 x 5 nodes, one family).
 #[test]

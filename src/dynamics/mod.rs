@@ -8,8 +8,11 @@
 //! mesh spring k(s) \[N/m\] with the unloaded static transmission error e(s)
 //! \[m\] and a backlash 2b \[m\]; s is the mesh phase (see below).
 //!
-//! - (2) backlash, x = r1 th1 - r2 th2 - e(s) \[m\]:
-//!   delta = x - b (x > b, drive side), 0 (|x| <= b, separated), x + b (x < -b, back side).
+//! - (2) backlash, with q = r1 th1 - r2 th2 \[m\] and each flank's unloaded
+//!   separation e_A(s) (drive flanks), e_B(s) (back flanks; see "Four
+//!   quadrants"): delta = q - e_A - b (q - e_A > b, drive side), 0
+//!   (separated), q + e_B + b (q + e_B < -b, back side). For one table
+//!   (e_B = -e_A, a table built by hand) this is LK2011's x = q - e.
 //! - (10a) J1 w1' = T_p - r1 k delta + tau1_d + tau1_f, with the pinion
 //!   torque T_p = T1 (torque-driven) or T_p of the speed-held drive
 //!   (`drive`, eq. D1)
@@ -20,18 +23,22 @@
 //!   a dashpot c = 2 zeta sqrt(k_m m_e) \[N s/m\] on the LOA relative velocity
 //!   v = r1 w1 - r2 w2: tau1_d = -r1 c v, tau2_d = +r2 c v;
 //! - `DampingModel::EhlPitch`, eq. (11c): the same with c = tan^2(phi) sum_n D_n;
-//! - `DampingModel::EhlFull`, eq. (10c): with g_n = R1n th1' - R2n th2',
-//!   tau1_d = -sum_n D_n R1n g_n, tau2_d = +sum_n D_n R2n g_n, where th1',
-//!   th2' are the speeds of the mesh mode (see "Full EHL damping" below);
+//! - `DampingModel::EhlFull`, eq. (10c) with eq. (7): each pair's Couette
+//!   shear D_n (u2n - u1n) on its actual sliding speed (see "Full EHL
+//!   damping" below), split for the outputs into the damper (the part of
+//!   the vibration) and the sliding traction (the part of the rigid-body
+//!   rotation);
 //! - in addition, for every model, `zetaAdditional`: a dashpot c_add =
 //!   2 zetaAdditional sqrt(k_m m_e) on v (k_m at the start values), always
 //!   active, for the bearings and the structure that the film does not
 //!   cover (docs/fmu.md, "Operating map"); 0 by default;
 //!
-//! and the traction torques of eq. (10a,b) (EHL models only, drive-side contact):
-//! tau1_f = sum_n R1n (F_sn - F_rn), tau2_f = -sum_n R2n (F_sn + F_rn)
-//! (`EhlPitch` uses the pitch-point radii R1 = r1 tan(phi), R2 = r2 tan(phi)
-//! as in eq. (12a); `EhlFull` the radii of each pair from the table).
+//! and the traction torques of eq. (10a,b) (EHL models only, either flank in
+//! contact): tau1_f = sum_n R1n (F_sn - F_rn), tau2_f = -sum_n R2n (F_sn +
+//! F_rn) (`EhlPitch` uses the pitch-point radii R1 = r1 tan(phi), R2 = r2
+//! tan(phi) as in eq. (12a); `EhlFull` the radii of each pair from the
+//! table), with F_rn signed by the pair's entrainment (its table value is
+//! the magnitude in the direction of entrainment).
 //!
 //! m_e = J1 J2 / (J1 r2^2 + J2 r1^2) (eq. 12a); zeta(t) = tan^2(phi) sum D_n /
 //! (2 sqrt(k_m m_e)) (eq. 14) for `EhlPitch`; for `EhlFull` the mesh-mode
@@ -90,25 +97,80 @@
 //!   loaded contact (LK2011 eq. 8). When the teeth separate the gap is of the
 //!   order of the backlash (tens of um) against a film of < 1 um: the film
 //!   breaks, no EHL film force acts. Damping and tractions are therefore 0
-//!   for |x| <= b (zetaAdditional stays active). In back-side contact the drive-flank D_n table is used
-//!   (a mirror approximation: the back flanks are not tabulated) and the
-//!   tractions are 0 (they belong to the drive flanks' EHL solution).
+//!   for |x| <= b (zetaAdditional stays active). In back-side contact the
+//!   back flanks' own table acts (next section).
 //!
-//! # Full EHL damping: vibration measured from the rigid-body rotation
+//! # Four quadrants (docs/damping.md, "Four quadrants")
 //!
-//! LK2011 write eq. (10c) for a pair at a constant nominal speed: th1', th2'
-//! are the speeds relative to the nominal rotation. When the speed changes
-//! (a run-up, a torque-driven pair slowing under its own friction: 35 rpm
-//! in 0.5 s at the LK2011 baseline) the distance to a fixed nominal grows
-//! and eq. (10c) would brake or drive the rigid rotation itself. Here th1',
-//! th2' are measured from the pair's current rigid-body rotation
-//! W = (J1 w1 + J2 (r1/r2) w2)/(J1 + J2 (r1/r2)^2) (`drive`, D3), which no
-//! mesh force can change: th1' = w1 - W, th2' = w2 - W r1/r2, i.e.
-//! th1' = J2 (r1/r2) v / (r2 J_eff), th2' = -J1 v / (r2 J_eff) with
-//! J_eff = J1 + J2 (r1/r2)^2, so r1 th1' - r2 th2' = v. The film damps the
-//! mesh mode only, as the mesh-mode projection of zeta does
-//! (`damping::ModalData`). At a constant speed with no rigid-body motion
-//! this is eq. (10c) with the nominal rotation.
+//! Which flank carries the load is decided by the sign of the mesh force
+//! (the regime of eq. 2: the torque's sign in a steady run), which contact
+//! history its film has by the direction of rotation: the driving member's
+//! flank meets the contact from its root to its tip. With the pinion driving
+//! (forward drive on the drive flanks, reverse drive on the back flanks)
+//! the contact runs from the pinion's root to its tip, with the gear driving
+//! (forward coast on the back flanks, reverse coast on the drive flanks)
+//! from the gear's root to its tip. The mesh model holds the drive flanks'
+//! table with the pinion-driven film (`MeshModel::table`) and with the
+//! gear-driven one (`reverse_table`; `mesh::damping`, "Pass families").
+//! Here:
+//!
+//! - the drive flanks take `table` in forward rotation, `reverse_table` in
+//!   reverse rotation;
+//! - the back flanks at phase s are in the drive flanks' configuration at
+//!   c_B - s (`gear::flanks` F1, from the involutes and the pinion's tooth
+//!   thickness): their table is the drive flanks' read backwards from c_B
+//!   (`flanks::Mirror`; k, e, the loads and radii of those pairs) with the
+//!   other film (`reverse_table` in forward rotation, `table` in reverse);
+//!   the teeth are symmetric (one tooth form and one set of modifications
+//!   per gear, on both flanks), so their load sharing is the drive flanks'
+//!   at the same contact positions;
+//! - both flanks' right-hand-side coefficients are one table on the union of
+//!   both knot sets (`flanks::Merge`): a jump of either table is a segment
+//!   bound, and one look-up serves either flank;
+//! - the direction is the one of the operating map's tracked point (its
+//!   speed's sign, with a hysteresis band about zero), set at a refill
+//!   (`refill`, `attach_map`), or `set_reverse`; without a map the sign of
+//!   nominalSpeed.
+//!
+//! # Full EHL damping: the film's shear on the actual sliding speeds
+//!
+//! LK2011's eq. (7) splits the Couette traction of pair n on the pinion into
+//! D_n (R2n th2' - R1n th1') + D_n (U2 - U1): the damping of eq. (10c) and
+//! the sliding traction of eq. (9) (F_sn = D_n (U2 - U1): the same sum of
+//! eta*/h, the film does not know the split). Together they are D_n (u2n -
+//! u1n), D_n times the pair's actual sliding speed u1n - u2n = R1n w1 - R2n
+//! w2 (eq. 3), and that is how the dynamics apply them: with a_n = (R1n,
+//! -R2n), tau_shear = -C_mesh (w1, w2), C_mesh = sum_n D_n a_n a_n^T of eq.
+//! (10c) acting on the absolute speeds. C_mesh is symmetric positive
+//! semi-definite (D_n >= 0: clamped at 0 where an interpolated table
+//! undershoots), so the shear's power (w1, w2) C_mesh (w1, w2)^T = sum_n
+//! D_n (u1n - u2n)^2 is >= 0: the film cannot give energy back in any
+//! direction of rotation, on either flank, at any speed. It needs no
+//! nominal rotation: a run-up, a speed change or reverse rotation change the
+//! sliding speeds themselves. At the table's speed and without vibration it
+//! is eq. (9)'s F_sn exactly; its vibration part (the speeds less those of
+//! the rigid-body rotation W, `drive` D3) is the damper of eq. (10c) with
+//! th1', th2' of the mesh mode, reported as `damping_torque` (meshForce);
+//! the rest, D_n (R2n r1/r2 - R1n) W, as the sliding traction
+//! (frictionForce = its sum).
+//!
+//! The rolling (Poiseuille) traction acts against the entrainment: f_rn =
+//! F_rn sat(u_n / u_ref,n) on each flank, with u_n = u1n + u2n, F_rn >= 0
+//! the table's value (the pass's, in the direction of entrainment; clamped
+//! at 0 where the transient, compressible film gives a value below it:
+//! down to -1.4e-5 of the pair load at the pitch point of the slowest, most
+//! loaded map corner) and sat(z) = max(-1, min(1, z)); u_ref,n is u_n at the
+//! reference speed w_ref (below, "Near standstill"). Its power f_rn u_n is
+//! >= 0.
+//!
+//! `EhlPitch` keeps LK2011's eqs. (11c) and (12a): the damper c v on the LOA
+//! velocity (power c v^2 >= 0), the rolling traction at the pitch radii as
+//! above, and the sliding traction sum_n F_sn (the table's, scaled to the
+//! rigid-body speed) at the pitch radii, where the flanks do not slide: it
+//! does no work on the rigid-body rotation and excites the mesh mode, its
+//! power -tan(phi) sum F_sn v has either sign. Model 1 is therefore not
+//! dissipative sample by sample (tests/dissipation.rs measures it); model
+//! 2 is.
 //!
 //! # Operating map
 //!
@@ -139,28 +201,35 @@
 //!
 //! **Near standstill.** Below speedMin (start-up, w1 -> 0, reverse
 //! rotation) the full-film EHL model does not hold. The film damping holds
-//! the map's speedMin value (bounded, the slowest film mapped), and the
-//! tractions, which belong to the sliding of the running pair, are scaled by
-//! w1 / speedMin in [-1, 1], so they vanish at standstill and change sign
-//! with the rotation (a stated choice: a running-in friction law of the
-//! mixed regime is not modelled).
+//! the map's speedMin value (bounded, the slowest film mapped; the film of
+//! the direction of rotation, which changes when the tracked speed passes
+//! through a band of the tracking tolerance about zero). Its shear acts on
+//! the actual sliding speeds as above, so the sliding friction falls
+//! linearly to 0 with the speed; the rolling traction scales with each
+//! pair's entrainment speed below its value at w_ref = speedMin (without a
+//! map: abs(nominalSpeed), the table's speed), sat(u_n / u_ref,n). Both stay
+//! bounded and dissipative through zero speed (a stated regularization: a
+//! boundary friction of the mixed regime is not modelled here).
 //!
 //! # Mesh power loss (definition)
 //!
 //! P_loss = -(w1 (tau1_d + tau1_f) + w2 (tau2_d + tau2_f)) \[W\]: minus the
 //! power that the non-elastic mesh forces (damper and tractions) deliver to
-//! the two bodies. For ConstantZeta it is c v^2 >= 0, for EhlPitch
-//! c v^2 + the traction power; for EhlFull sum_n D_n g_n (R1n w1 - R2n w2)
-//! plus the traction power, where the damper part = sum D_n g_n^2 + sum D_n
-//! g_n (R1n W - R2n W r1/r2) can be locally negative (the cross term of
-//! the vibration with the rigid-body sliding, as eq. 7 splits the traction). The
-//! traction power is -(w1 tau1_f + w2 tau2_f) = sum_n [F_sn (R2n w2 - R1n w1) +
-//! F_rn (R1n w1 + R2n w2)] (sliding + rolling loss, eq. 10 signs). The
-//! time integral W_loss closes the energy balance exactly:
-//! W_in = Delta(J1 w1^2/2 + J2 w2^2/2) + Delta(k delta^2/2) + W_loss
-//! (for constant k and e; a varying k(s), e(s) adds the parametric work), so
-//! the friction work over a mesh cycle is the cycle integral of P_loss minus
-//! the damper part (`tests/dynamics_energy.rs` checks the balance).
+//! the two bodies. The dynamics evaluate it as the sum of its terms, each >=
+//! 0 in floating point for ConstantZeta (c v^2) and EhlFull:
+//!
+//! ```text
+//! P_loss = sum_n [ D_n (u1n - u2n)^2 + f_rn (u1n + u2n) ] + c_add v^2     (EhlFull)
+//! ```
+//!
+//! so it is >= 0 with no tolerance, and W_loss, its RK4 integral with
+//! positive weights, never falls (tests/dissipation.rs); the torque form
+//! above agrees with it to round-off (~1e-16 of its terms). For EhlPitch
+//! it is c v^2 + c_add v^2 plus the tractions' power (above). The time
+//! integral W_loss closes the energy balance: W_in = Delta(J1 w1^2/2 + J2
+//! w2^2/2) + Delta(k delta^2/2) + W_loss (for constant k and e; a varying
+//! k(s), e(s) adds the parametric work; `tests/dynamics_energy.rs` checks
+//! the balance).
 //!
 //! # Mesh force (output)
 //!
@@ -318,22 +387,23 @@ pub struct Rhs {
     pub interval: usize,
 }
 
-/// Reals per pair slot in `Coefficients`.
-const PAIR_COEF: usize = 5;
+/// Reals per pair slot in `Coefficients` (the rolling traction's).
+const PAIR_COEF: usize = 4;
+
+/// Reals before the pairs in `Coefficients`' array.
+const HEAD_COEF: usize = 14;
 
 /// Number of interpolated coefficients of one flank per knot (`Coefficients`).
-const N_COEF: usize = 4 + PAIR_COEF * MAX_PAIRS;
+const N_COEF: usize = HEAD_COEF + PAIR_COEF * MAX_PAIRS;
 
-/// One pair's part of the right-hand side (SI units), at one phase.
+/// One pair's rolling traction at one phase (SI units).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PairCoefficients {
-    /// D_n >= 0 (eq. 8; clamped at 0: an interpolated table may undershoot) \[N s/m\].
-    pub damping: f64,
     /// R1n, R2n \[m\].
     pub radius1: f64,
     pub radius2: f64,
     /// F_rn >= 0 in the direction of entrainment \[N\] (eq. 9; module docs,
-    /// "Mesh power loss", for the clamp).
+    /// "Full EHL damping", for the clamp).
     pub rolling_traction: f64,
     /// 1/u_ref = 1 / ((R1n + R2n r1/r2) w_ref), u_ref the sum of the
     /// surface speeds u1 + u2 of the pair at the reference speed w_ref: the
@@ -344,9 +414,10 @@ pub struct PairCoefficients {
 
 /// What the right-hand side needs from the table of one flank at one phase
 /// (SI units). Tabulated once per knot from the `MeshTable` and
-/// interpolated linearly between knots like the table itself (every field
-/// but `inverse_entrainment` is a linear field of the table, so the blend
-/// is the table's own).
+/// interpolated linearly between knots like the table itself (products
+/// such as D_n R1n^2 are tabulated, then interpolated: the same O(ds^2)
+/// accuracy as the table; a blend of positive semi-definite C_mesh is
+/// positive semi-definite).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Coefficients {
     /// k \[N/m\].
@@ -358,55 +429,100 @@ pub struct Coefficients {
     /// sum_n F_sn of the table (eq. 9 at the table's speed and direction),
     /// the sliding traction of eq. (12a) (EhlPitch) \[N\].
     pub sliding_traction: f64,
+    /// sum_n D_n >= 0 (D_n clamped at 0: an interpolated table may
+    /// undershoot) \[N s/m\].
+    pub damping: f64,
+    /// C_mesh of eq. (10c): sum D_n R1n^2, sum D_n R1n R2n, sum D_n R2n^2
+    /// \[N m s\].
+    pub c11: f64,
+    pub c12: f64,
+    pub c22: f64,
+    /// sum D_n R1n, sum D_n R2n \[N s\] (the sliding traction at the
+    /// rigid-body speed W: sum_n D_n (R2n r1/r2 - R1n) W).
+    pub d1: f64,
+    pub d2: f64,
+    /// The number of pairs in contact (a real, for the blend), whose
+    /// rolling tractions come first in `pairs` (the rest zero). The same
+    /// pairs are in contact at both ends of a knot interval (contact
+    /// changes at jumps only), so the blend keeps them apart.
+    pub active: f64,
+    /// sum_n F_rn, sum_n R1n F_rn, sum_n R2n F_rn \[N\], \[N m\]: the
+    /// rolling traction where every pair's entrainment is beyond its
+    /// reference (`Dynamics::rolling_saturated`).
+    pub rolling: f64,
+    pub rolling1: f64,
+    pub rolling2: f64,
+    /// Each pair's rolling traction (needed below the reference speed
+    /// only; zero when the look-up left them out).
     pub pairs: [PairCoefficients; MAX_PAIRS],
 }
 
 impl Coefficients {
     /// sum_n D_n \[N s/m\].
     pub fn damping_sum(&self) -> f64 {
-        self.pairs.iter().map(|p| p.damping).sum()
+        self.damping
     }
 
-    /// The entries of C_mesh of eq. (10c): sum D_n R1n^2, sum D_n R1n R2n,
-    /// sum D_n R2n^2 \[N m s\].
+    /// The entries of C_mesh of eq. (10c) \[N m s\].
     pub fn c11(&self) -> f64 {
-        self.pairs
-            .iter()
-            .map(|p| p.damping * p.radius1 * p.radius1)
-            .sum()
+        self.c11
     }
     pub fn c12(&self) -> f64 {
-        self.pairs
-            .iter()
-            .map(|p| p.damping * p.radius1 * p.radius2)
-            .sum()
+        self.c12
     }
     pub fn c22(&self) -> f64 {
-        self.pairs
-            .iter()
-            .map(|p| p.damping * p.radius2 * p.radius2)
-            .sum()
+        self.c22
     }
 
     /// C_mesh of eq. (10c), [c11, -c12; -c12, c22] \[N m s\]: symmetric
     /// positive semi-definite, sum_n D_n a_n a_n^T with a_n = (R1n, -R2n).
     pub fn c_mesh(&self) -> Matrix2<f64> {
-        Matrix2::new(self.c11(), -self.c12(), -self.c12(), self.c22())
+        Matrix2::new(self.c11, -self.c12, -self.c12, self.c22)
+    }
+
+    /// The power (w1, w2) C_mesh (w1, w2)^T of the Couette shear, sum_n D_n
+    /// (R1n w1 - R2n w2)^2 \[W\], as c11 (w1 - (c12/c11) w2)^2 + s w2^2 with
+    /// the Schur complement s = c22 - c12^2/c11 (>= 0 for a positive
+    /// semi-definite C_mesh; taken as max(s, 0), which differs from it by
+    /// round-off for one pair, where s = 0): a sum of non-negative
+    /// floating-point terms, >= 0 with no tolerance.
+    #[inline(always)]
+    pub fn shear_power(&self, w1: f64, w2: f64) -> f64 {
+        if self.c11 > 0.0 {
+            let r = self.c12 / self.c11;
+            let a = w1 - r * w2;
+            self.c11 * a * a + (self.c22 - self.c12 * r).max(0.0) * w2 * w2
+        } else {
+            self.c22.max(0.0) * w2 * w2
+        }
     }
 
     fn to_array(self) -> [f64; N_COEF] {
         let mut a = [0.0; N_COEF];
-        a[0] = self.stiffness;
-        a[1] = self.ste;
-        a[2] = self.pitch_damping;
-        a[3] = self.sliding_traction;
+        a[..HEAD_COEF].copy_from_slice(&[
+            self.stiffness,
+            self.ste,
+            self.pitch_damping,
+            self.sliding_traction,
+            self.damping,
+            self.c11,
+            self.c12,
+            self.c22,
+            self.d1,
+            self.d2,
+            self.active,
+            self.rolling,
+            self.rolling1,
+            self.rolling2,
+        ]);
         for (j, p) in self.pairs.iter().enumerate() {
-            let o = 4 + PAIR_COEF * j;
-            a[o] = p.damping;
-            a[o + 1] = p.radius1;
-            a[o + 2] = p.radius2;
-            a[o + 3] = p.rolling_traction;
-            a[o + 4] = p.inverse_entrainment;
+            let o = HEAD_COEF + PAIR_COEF * j;
+            a[o..o + PAIR_COEF].copy_from_slice(&[
+                p.radius1,
+                p.radius2,
+                p.rolling_traction,
+                p.inverse_entrainment,
+            ]);
         }
         a
     }
@@ -418,16 +534,28 @@ impl Coefficients {
             ste: a[1],
             pitch_damping: a[2],
             sliding_traction: a[3],
+            damping: a[4],
+            c11: a[5],
+            c12: a[6],
+            c22: a[7],
+            d1: a[8],
+            d2: a[9],
+            active: a[10],
+            rolling: a[11],
+            rolling1: a[12],
+            rolling2: a[13],
             ..Default::default()
         };
+        if a.len() < N_COEF {
+            return c;
+        }
         for (j, p) in c.pairs.iter_mut().enumerate() {
-            let o = 4 + PAIR_COEF * j;
+            let o = HEAD_COEF + PAIR_COEF * j;
             *p = PairCoefficients {
-                damping: a[o],
-                radius1: a[o + 1],
-                radius2: a[o + 2],
-                rolling_traction: a[o + 3],
-                inverse_entrainment: a[o + 4],
+                radius1: a[o],
+                radius2: a[o + 1],
+                rolling_traction: a[o + 2],
+                inverse_entrainment: a[o + 3],
             };
         }
         c
@@ -438,10 +566,9 @@ impl Coefficients {
 /// union of both tables' knots (`flanks::Merge`).
 type CoefficientTable = PeriodicTable<[f64; 2 * N_COEF]>;
 
-/// The right-hand-side coefficients of one mesh-table point for `model`
-/// (the pairs in contact), with the rolling traction's reference speed
-/// `reference_speed` (`PairCoefficients::inverse_entrainment`) and the
-/// speed ratio r1/r2.
+/// The right-hand-side coefficients of one mesh-table point (the pairs in
+/// contact), with the rolling traction's reference speed `reference_speed`
+/// (`PairCoefficients::inverse_entrainment`) and the speed ratio r1/r2.
 fn point_coefficients(
     p: &MeshPoint,
     tan2_phi: f64,
@@ -453,14 +580,21 @@ fn point_coefficients(
         ste: p.ste,
         ..Default::default()
     };
-    let mut sum = 0.0;
-    for (q, out) in p.pairs.iter().zip(c.pairs.iter_mut()) {
-        if !q.in_contact {
-            continue;
-        }
+    for q in p.pairs.iter().filter(|q| q.in_contact) {
+        let d = q.damping.max(0.0);
+        c.damping += d;
+        c.c11 += d * q.radius1 * q.radius1;
+        c.c12 += d * q.radius1 * q.radius2;
+        c.c22 += d * q.radius2 * q.radius2;
+        c.d1 += d * q.radius1;
+        c.d2 += d * q.radius2;
+        c.sliding_traction += q.sliding_traction;
+        let fr = q.rolling_traction.max(0.0);
+        c.rolling += fr;
+        c.rolling1 += q.radius1 * fr;
+        c.rolling2 += q.radius2 * fr;
         let entrainment = (q.radius1 + q.radius2 * speed_ratio) * reference_speed;
-        *out = PairCoefficients {
-            damping: q.damping.max(0.0),
+        c.pairs[c.active as usize] = PairCoefficients {
             radius1: q.radius1,
             radius2: q.radius2,
             rolling_traction: q.rolling_traction.max(0.0),
@@ -470,10 +604,9 @@ fn point_coefficients(
                 f64::MAX
             },
         };
-        sum += out.damping;
-        c.sliding_traction += q.sliding_traction;
+        c.active += 1.0;
     }
-    c.pitch_damping = tan2_phi * sum;
+    c.pitch_damping = tan2_phi * c.damping;
     c
 }
 
@@ -1078,8 +1211,9 @@ impl Dynamics {
 
     /// The right-hand-side coefficients of the flank of `contact` (the back
     /// flanks for `Contact::Back`, the drive flanks otherwise) at `phase` in
-    /// `segment`, both flanks' unloaded separations (e_A, e_B) there, and
-    /// the knot interval (`interval`; the blend is the table's `eval_at`).
+    /// `segment` (each pair's rolling traction only `with_pairs`), both
+    /// flanks' unloaded separations (e_A, e_B) there, and the knot interval
+    /// (`interval`; the blend is the table's `eval_at`).
     #[inline(always)]
     pub fn flank_coefficients(
         &self,
@@ -1088,22 +1222,67 @@ impl Dynamics {
         hint: Option<usize>,
         contact: Contact,
     ) -> (Coefficients, (f64, f64), usize) {
+        self.flank_lookup(phase, segment, hint, contact, true)
+    }
+
+    #[inline(always)]
+    fn flank_lookup(
+        &self,
+        phase: f64,
+        segment: usize,
+        hint: Option<usize>,
+        contact: Contact,
+        with_pairs: bool,
+    ) -> (Coefficients, (f64, f64), usize) {
         let (k, phase) = self.interval(phase, segment, hint);
         let t = &self.coefficients;
         let f = t.weight(k, phase);
         let (a, b) = (t.point(k), t.point(k + 1));
         let offset = if contact == Contact::Back { N_COEF } else { 0 };
-        let mut blend = [0.0; N_COEF];
-        for (i, out) in blend.iter_mut().enumerate() {
-            let (x, y) = (a[offset + i], b[offset + i]);
-            *out = x + f * (y - x);
+        // Two blends of fixed length (the head, then the pairs if asked).
+        fn blend<const N: usize>(a: &[f64], b: &[f64], f: f64, out: &mut [f64]) {
+            let (a, b): (&[f64; N], &[f64; N]) = match (a.try_into(), b.try_into()) {
+                (Ok(a), Ok(b)) => (a, b),
+                _ => return,
+            };
+            for i in 0..N {
+                out[i] = a[i] + f * (b[i] - a[i]);
+            }
         }
+        let mut out = [0.0; N_COEF];
+        let (head, pairs) = (
+            offset..offset + HEAD_COEF,
+            offset + HEAD_COEF..offset + N_COEF,
+        );
+        blend::<HEAD_COEF>(&a[head.clone()], &b[head], f, &mut out[..HEAD_COEF]);
+        let n = if with_pairs {
+            blend::<{ N_COEF - HEAD_COEF }>(&a[pairs.clone()], &b[pairs], f, &mut out[HEAD_COEF..]);
+            N_COEF
+        } else {
+            HEAD_COEF
+        };
         let ste = |i: usize| a[i] + f * (b[i] - a[i]);
         (
-            Coefficients::from_slice(&blend),
+            Coefficients::from_slice(&out[..n]),
             (ste(1), ste(N_COEF + 1)),
             k,
         )
+    }
+
+    /// Is every pair's entrainment speed at state (w1, w2) beyond its
+    /// reference u_ref,n with the sign of the rigid-body speed W (module
+    /// docs, "Full EHL damping")? Then each rolling traction is F_rn sign(W)
+    /// and their sums do. The pair's entrainment is u_n = (R1n + R2n r1/r2)
+    /// W + R1n (w1 - W) + R2n (w2 - W r1/r2), so abs(W) - max(abs(w1 - W),
+    /// abs(w2 - W r1/r2) r2/r1) >= w_ref (and > 0) is enough.
+    #[inline(always)]
+    fn rolling_saturated(&self, w1: f64, w2: f64) -> bool {
+        let w = self.rigid_weights.0 * w1 + self.rigid_weights.1 * w2;
+        let vibration = (w1 - w)
+            .abs()
+            .max((w2 - w * self.speed_ratio).abs() / self.speed_ratio);
+        let margin = w.abs() - vibration;
+        margin > 0.0 && margin >= self.traction_speed
     }
 
     /// x = q - e(s) \[m\] of the drive flanks in the given segment.
@@ -1137,8 +1316,32 @@ impl Dynamics {
     /// applied without re-checking |x| vs b) and the table segment `segment`.
     #[inline(always)]
     pub fn forces(&self, y: &StateVector, contact: Contact, segment: usize) -> MeshForces {
-        let (c, stes, _) = self.flank_coefficients(y[PHASE], segment, None, contact);
-        self.forces_with(y, contact, segment, c, stes)
+        let (c, stes, _, saturated) = self.rhs_coefficients(y, segment, None, contact);
+        self.forces_with(y, contact, segment, c, stes, saturated)
+    }
+
+    /// The coefficients of `flank_lookup` for the right-hand side at `y`,
+    /// and whether every pair's rolling traction is saturated
+    /// (`rolling_saturated`): only then are the pairs' own rolling
+    /// tractions left out of the blend (EhlFull in contact otherwise
+    /// needs them; the dynamic load takes them from the map).
+    #[inline(always)]
+    fn rhs_coefficients(
+        &self,
+        y: &StateVector,
+        segment: usize,
+        hint: Option<usize>,
+        contact: Contact,
+    ) -> (Coefficients, (f64, f64), usize, bool) {
+        let w1 = y[OMEGA1];
+        let w2 = (self.r1 * w1 - y[DTE_RATE]) * self.inv_r2;
+        let saturated = self.rolling_saturated(w1, w2);
+        let pairs = !saturated
+            && self.model == DampingModel::EhlFull
+            && contact != Contact::Separated
+            && self.damping_load != DampingLoad::Dynamic;
+        let (c, stes, k) = self.flank_lookup(y[PHASE], segment, hint, contact, pairs);
+        (c, stes, k, saturated)
     }
 
     /// The mesh-table point whose film acts at state `y` in `contact`: the
@@ -1200,6 +1403,7 @@ impl Dynamics {
         segment: usize,
         mut c: Coefficients,
         stes: (f64, f64),
+        saturated: bool,
     ) -> MeshForces {
         let b = self.half_backlash;
         let q = y[DTE];
@@ -1249,39 +1453,60 @@ impl Dynamics {
                 // F_sn = D_n (U2 - U1)); the rolling traction with the sign
                 // of the entrainment at the pitch radii.
                 let sliding = c.sliding_traction * self.sliding_scale(w);
-                let rolling: f64 = c.pairs.iter().map(|p| p.rolling_traction).sum();
+                let rolling = c.rolling;
                 let z = (self.r1 * w1 + self.r2 * omega2) * self.pitch_inverse_entrainment();
                 let rolling = rolling * z.clamp(-1.0, 1.0);
                 let (p1, p2) = self.pitch_radii;
                 traction_torque1 = p1 * (sliding - rolling);
                 traction_torque2 = -p2 * (sliding + rolling);
-                acting_damping = c.damping_sum();
+                acting_damping = c.damping;
                 friction_force = sliding;
                 power_loss = f * v - (w1 * traction_torque1 + omega2 * traction_torque2);
             }
             DampingModel::EhlFull if in_contact => {
-                // Each pair's Couette shear D_n (u2 - u1) on its actual
-                // sliding velocity (eqs. 7-9, 10c on the absolute speeds)
-                // and its rolling traction with the sign of its entrainment
-                // (module docs, "Full EHL damping"); split for the outputs
-                // into the part of the rigid-body rotation W (the sliding
-                // traction) and the rest (the damper).
-                let w = self.rigid_weights.0 * w1 + self.rigid_weights.1 * omega2;
-                for p in &c.pairs {
-                    let (a, bb) = (p.radius1 * w1, p.radius2 * omega2);
-                    let (g, u) = (a - bb, a + bb);
-                    let rigid = (p.radius1 - p.radius2 * self.speed_ratio) * w;
-                    let rolling = p.rolling_traction * (u * p.inverse_entrainment).clamp(-1.0, 1.0);
-                    let shear = p.damping * rigid;
-                    let vibration = p.damping * (g - rigid);
-                    traction_torque1 -= p.radius1 * (shear + rolling);
-                    traction_torque2 += p.radius2 * (shear - rolling);
-                    damping_torque1 -= p.radius1 * vibration;
-                    damping_torque2 += p.radius2 * vibration;
-                    power_loss += p.damping * g * g + rolling * u;
-                    friction_force -= shear;
-                    acting_damping += p.damping;
+                // The film's Couette shear D_n (u2n - u1n) on the actual
+                // sliding speeds: -C_mesh (w1, w2) (eqs. 7-9, 10c on the
+                // absolute speeds), and each pair's rolling traction with
+                // the sign of its entrainment (module docs, "Full EHL
+                // damping"). Reported split into the damper (C_mesh on the
+                // mesh mode's speeds (th1', th2') = mode_shape v) and the
+                // tractions (the rest: the shear of the rigid-body
+                // rotation, and the rolling traction).
+                let (c11, c12, c22) = (c.c11, c.c12, c.c22);
+                let shear1 = -(c11 * w1 - c12 * omega2);
+                let shear2 = c12 * w1 - c22 * omega2;
+                let (m1, m2) = self.mode_shape;
+                damping_torque1 = -(c11 * m1 - c12 * m2) * v;
+                damping_torque2 = (c12 * m1 - c22 * m2) * v;
+                let (mut rolling1, mut rolling2, mut rolling_power) = (0.0, 0.0, 0.0);
+                if saturated {
+                    // Every pair at F_rn sign(W) (`rolling_saturated`): w1
+                    // and w2 have the sign of W there, so each product
+                    // below has the sign of sign(W) and the power is >= 0.
+                    let sign = if self.rigid_weights.0 * w1 + self.rigid_weights.1 * omega2 < 0.0 {
+                        -1.0
+                    } else {
+                        1.0
+                    };
+                    rolling1 = sign * c.rolling1;
+                    rolling2 = sign * c.rolling2;
+                    rolling_power = sign * (w1 * c.rolling1 + omega2 * c.rolling2);
+                } else {
+                    // Every slot: one out of contact is all zeros (no branch).
+                    for p in &c.pairs {
+                        let u = p.radius1 * w1 + p.radius2 * omega2;
+                        let f = p.rolling_traction * (u * p.inverse_entrainment).clamp(-1.0, 1.0);
+                        rolling1 += p.radius1 * f;
+                        rolling2 += p.radius2 * f;
+                        rolling_power += f * u;
+                    }
                 }
+                traction_torque1 = shear1 - damping_torque1 - rolling1;
+                traction_torque2 = shear2 - damping_torque2 - rolling2;
+                let w = self.rigid_weights.0 * w1 + self.rigid_weights.1 * omega2;
+                friction_force = (self.speed_ratio * c.d2 - c.d1) * w;
+                acting_damping = c.damping;
+                power_loss = c.shear_power(w1, omega2) + rolling_power;
             }
             _ => {}
         }
@@ -1345,8 +1570,8 @@ impl Dynamics {
         inputs: &Inputs,
         hint: Option<usize>,
     ) -> Rhs {
-        let (c, stes, k) = self.flank_coefficients(y[PHASE], segment, hint, contact);
-        let f = self.forces_with(y, contact, segment, c, stes);
+        let (c, stes, k, saturated) = self.rhs_coefficients(y, segment, hint, contact);
+        let f = self.forces_with(y, contact, segment, c, stes, saturated);
         let w1 = y[OMEGA1];
         let w2 = f.omega2;
         let tau1 = f.damping_torque1 + f.traction_torque1;

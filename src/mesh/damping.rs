@@ -33,6 +33,30 @@
 //! the rolling direction, eqs. 6-9). With the tangent Eyring form
 //! F_sn = D_n (U2 - U1) exactly, so the sliding part is D_n (U2 - U1)^2.
 //!
+//! **Pass families** (docs/damping.md, "Four quadrants"). A pass follows
+//! one contact's history; the film at a position depends on where the
+//! contact came from (the squeeze after each load break), so it depends on
+//! the direction the contact runs along the path. The driving member's
+//! flank meets the contact from its root to its tip: with the pinion
+//! driving (forward drive, reverse drive) from the pinion's root to its tip
+//! (`tooth_pass`), with the gear driving (forward coast, reverse coast) from
+//! the gear's root to its tip (`reversed_tooth_pass`: the ordinary pass of
+//! the exchanged pair, `GearPair::swapped`, on the drive flanks' loads in
+//! its frame, `gear::load_distribution::build_reversed_mesh_table`). The
+//! quasi-static inputs at a position (radii, surface speeds, load) are the
+//! same for both; only their order in time differs. Which flank carries the
+//! load does not add a family: the teeth are symmetric (one tooth form and
+//! one set of modifications per gear, on both flanks), so the back flanks'
+//! loads at a contact position are the drive flanks' (`gear::flanks` F1),
+//! and forward drive and reverse drive (or coast) are mirror images.
+//! One family serves both exactly when the pair is its own exchange: equal
+//! gears (every dimension), equal modifications and errors on both, so the
+//! exchanged pair's geometry and loads equal the pair's
+//! (`is_own_exchange`); the gear-driven pass is then the pinion-driven one
+//! read backwards (`ToothPass::mirrored`), and no second pass runs (the
+//! example pair: 140 passes for the default map, as before). Otherwise the
+//! second family is solved (twice the passes).
+//!
 //! **Effective viscosity.** D_n and the tractions use the lubricant's
 //! selected eta* (`EyringForm`: tangent/cosh by default, docs/model.md sec. 2);
 //! at the pitch point both forms equal eta.

@@ -22,7 +22,13 @@
 //! load table's knots (the same for every torque: samples, jumps and relief
 //! starts are geometric) plus a graded cluster at the pitch point's phase,
 //! where D_n peaks (spacing from the smallest pitch step of the passes,
-//! growing by `damping::PITCH_GRADING_RATIO`).
+//! growing by `damping::PITCH_GRADING_RATIO`), plus the start of the back
+//! flanks' table (`gear::flanks` F1). Each node also holds the film of the
+//! gear-driven contact history (`damping`, "Pass families"; coast and
+//! reverse rotation, `MeshModel::reverse_table`): the node's second pass
+//! (`damping::reversed_tooth_pass`), or for a pair that is its own exchange
+//! its first pass read backwards, with no second pass. The look-up takes
+//! the speed's magnitude.
 //!
 //! **Interpolation.** Tensor product of one-dimensional Lagrange
 //! interpolation on the (up to) four nearest nodes of each axis (cubic;
