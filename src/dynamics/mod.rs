@@ -215,16 +215,24 @@
 //!
 //! P_loss = -(w1 (tau1_d + tau1_f) + w2 (tau2_d + tau2_f)) \[W\]: minus the
 //! power that the non-elastic mesh forces (damper and tractions) deliver to
-//! the two bodies. The dynamics evaluate it as the sum of its terms, each >=
-//! 0 in floating point for ConstantZeta (c v^2) and EhlFull:
+//! the two bodies. The dynamics evaluate it as a sum of terms, each >= 0 in
+//! floating point, for ConstantZeta (c v^2) and EhlFull:
 //!
 //! ```text
-//! P_loss = sum_n [ D_n (u1n - u2n)^2 + f_rn (u1n + u2n) ] + c_add v^2     (EhlFull)
+//! P_loss = w^T C_mesh w + sum_n f_rn (u1n + u2n) + c_add v^2     (EhlFull)
 //! ```
 //!
-//! so it is >= 0 with no tolerance, and W_loss, its RK4 integral with
-//! positive weights, never falls (tests/dissipation.rs); the torque form
-//! above agrees with it to round-off (~1e-16 of its terms). For EhlPitch
+//! with w = (w1, w2) and w^T C_mesh w = sum_n D_n (u1n - u2n)^2 taken as
+//! c11 (w1 - (c12/c11) w2)^2 + max(c22 - c12^2/c11, 0) w2^2
+//! (`Coefficients::shear_power`; C_mesh's entries are tabulated per knot
+//! and blended, and a blend of positive semi-definite matrices is one), and
+//! each f_rn (u1n + u2n) with f_rn of the sign of u1n + u2n (where every
+//! pair's entrainment is beyond its reference the tabulated sums sum_n R1n
+//! F_rn, sum_n R2n F_rn serve, times sign(W), w1 and w2 having that sign
+//! then; below it the pairs' own values). So it is >= 0 with no tolerance,
+//! and W_loss, its RK4 integral with positive weights, never falls
+//! (tests/dissipation.rs); the torque form above agrees with it to
+//! round-off (~1e-16 of its terms). For EhlPitch
 //! it is c v^2 + c_add v^2 plus the tractions' power (above). The time
 //! integral W_loss closes the energy balance: W_in = Delta(J1 w1^2/2 + J2
 //! w2^2/2) + Delta(k delta^2/2) + W_loss (for constant k and e; a varying
