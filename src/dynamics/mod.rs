@@ -251,6 +251,7 @@ pub mod flanks;
 pub mod integrator;
 
 use crate::mesh::damping::ModalData;
+use crate::mesh::mixed::SMOOTH_FILM_PARAMETER;
 use crate::mesh::operating_map::{Lookup, OperatingMap, OperatingPoint};
 use crate::model::error::{ModelError, ParamError, TableError};
 use crate::model::io::{Inputs, Outputs};
@@ -395,11 +396,12 @@ pub struct Rhs {
     pub interval: usize,
 }
 
-/// Reals per pair slot in `Coefficients` (the rolling traction's).
-const PAIR_COEF: usize = 4;
+/// Reals per pair slot in `Coefficients` (the rolling traction's and the
+/// boundary friction's).
+const PAIR_COEF: usize = 5;
 
 /// Reals before the pairs in `Coefficients`' array.
-const HEAD_COEF: usize = 14;
+const HEAD_COEF: usize = 15;
 
 /// Number of interpolated coefficients of one flank per knot (`Coefficients`).
 const N_COEF: usize = HEAD_COEF + PAIR_COEF * MAX_PAIRS;
@@ -418,7 +420,22 @@ pub struct PairCoefficients {
     /// rolling traction scales with the pair's entrainment speed below it
     /// (module docs, "Near standstill") \[s/m\].
     pub inverse_entrainment: f64,
+    /// mu_b W_an: the boundary friction of the pair's asperity contact
+    /// (`mesh::mixed`; 0 for smooth flanks) \[N\].
+    pub boundary: f64,
 }
+
+/// The sliding speed below which the boundary friction of the asperity
+/// contact, mu_b W_a sign(u2 - u1) (`mesh::mixed`), grows linearly with it
+/// instead of jumping (a regularization of the Coulomb law, so that the
+/// force is a continuous, dissipative function of the state through zero
+/// sliding at the pitch point and at standstill) \[m/s\]. It is below the
+/// kinematic sliding speed 2.4 um from the pitch point at 2000 rpm
+/// (0.42 m/s per mm there), and the slope mu_b W_a / v it gives, at most
+/// 0.1 x the pair load per mm/s, leaves the explicit RK4 step well inside
+/// its stability region (h x tan^2(phi) mu_b W / (v m_e) < 0.3 at the
+/// example's substep and full load on the asperities).
+pub const BOUNDARY_SLIDING_SPEED: f64 = 1.0e-3;
 
 /// What the right-hand side needs from the table of one flank at one phase
 /// (SI units). Tabulated once per knot from the `MeshTable` and
@@ -460,6 +477,8 @@ pub struct Coefficients {
     pub rolling: f64,
     pub rolling1: f64,
     pub rolling2: f64,
+    /// sum_n mu_b W_an \[N\] (0 for smooth flanks: no boundary friction).
+    pub boundary: f64,
     /// Each pair's rolling traction (needed below the reference speed
     /// only; zero when the look-up left them out).
     pub pairs: [PairCoefficients; MAX_PAIRS],
@@ -522,6 +541,7 @@ impl Coefficients {
             self.rolling,
             self.rolling1,
             self.rolling2,
+            self.boundary,
         ]);
         for (j, p) in self.pairs.iter().enumerate() {
             let o = HEAD_COEF + PAIR_COEF * j;
@@ -530,6 +550,7 @@ impl Coefficients {
                 p.radius2,
                 p.rolling_traction,
                 p.inverse_entrainment,
+                p.boundary,
             ]);
         }
         a
@@ -552,6 +573,7 @@ impl Coefficients {
             rolling: a[11],
             rolling1: a[12],
             rolling2: a[13],
+            boundary: a[14],
             ..Default::default()
         };
         if a.len() < N_COEF {
@@ -564,6 +586,7 @@ impl Coefficients {
                 radius2: a[o + 1],
                 rolling_traction: a[o + 2],
                 inverse_entrainment: a[o + 3],
+                boundary: a[o + 4],
             };
         }
         c
@@ -576,12 +599,14 @@ type CoefficientTable = PeriodicTable<[f64; 2 * N_COEF]>;
 
 /// The right-hand-side coefficients of one mesh-table point (the pairs in
 /// contact), with the rolling traction's reference speed `reference_speed`
-/// (`PairCoefficients::inverse_entrainment`) and the speed ratio r1/r2.
+/// (`PairCoefficients::inverse_entrainment`), the speed ratio r1/r2 and
+/// the boundary friction coefficient mu_b of the asperity contact.
 fn point_coefficients(
     p: &MeshPoint,
     tan2_phi: f64,
     reference_speed: f64,
     speed_ratio: f64,
+    boundary_friction: f64,
 ) -> Coefficients {
     let mut c = Coefficients {
         stiffness: p.stiffness,
@@ -611,7 +636,9 @@ fn point_coefficients(
             } else {
                 f64::MAX
             },
+            boundary: boundary_friction * q.asperity_load.abs(),
         };
+        c.boundary += c.pairs[c.active as usize].boundary;
         c.active += 1.0;
     }
     c.pitch_damping = tan2_phi * c.damping;
@@ -699,6 +726,12 @@ pub struct Dynamics {
     /// look-up) \[rad/s\], \[K\].
     table_speed: f64,
     table_temperature: f64,
+    /// Composite RMS roughness sigma of the flanks \[m\] (0 = smooth), for
+    /// the output filmParameter.
+    roughness: f64,
+    /// mu_b, the boundary friction coefficient of the asperity contact
+    /// (`mesh::mixed`; acts where the table has asperity load).
+    boundary_friction: f64,
 }
 
 /// An existing drive-table knot within this fraction of p_b of c_B is
@@ -875,6 +908,8 @@ impl Dynamics {
             pitch_radii,
             additional_damping: 2.0 * params.zeta_additional * critical_scale,
             zeta_additional: params.zeta_additional,
+            roughness: params.surface.composite_roughness(),
+            boundary_friction: params.surface.boundary_friction,
             map: None,
             traction_speed: params.nominal_speed.abs(),
             damping_load: params.damping_load,
@@ -985,7 +1020,12 @@ impl Dynamics {
             _ => &self.mesh.table,
         };
         self.mirror.fill(source, &mut self.back_table);
-        let (tan2, speed, ratio) = (self.tan2_phi, self.traction_speed, self.speed_ratio);
+        let (tan2, speed, ratio, mu) = (
+            self.tan2_phi,
+            self.traction_speed,
+            self.speed_ratio,
+            self.boundary_friction,
+        );
         let drive = match (&self.mesh.reverse_table, self.reverse) {
             (Some(r), true) => r,
             _ => &self.mesh.table,
@@ -993,8 +1033,8 @@ impl Dynamics {
         for (i, c) in self.coefficients.points_mut().iter_mut().enumerate() {
             let a = planned_point(drive, self.merge.drive[i]);
             let b = planned_point(&self.back_table, self.merge.back[i]);
-            c[..N_COEF].copy_from_slice(&point_coefficients(&a, tan2, speed, ratio).to_array());
-            c[N_COEF..].copy_from_slice(&point_coefficients(&b, tan2, speed, ratio).to_array());
+            c[..N_COEF].copy_from_slice(&point_coefficients(&a, tan2, speed, ratio, mu).to_array());
+            c[N_COEF..].copy_from_slice(&point_coefficients(&b, tan2, speed, ratio, mu).to_array());
         }
         let max_stiffness = self
             .mesh
@@ -1263,7 +1303,7 @@ impl Dynamics {
             offset + HEAD_COEF..offset + N_COEF,
         );
         blend::<HEAD_COEF>(&a[head.clone()], &b[head], f, &mut out[..HEAD_COEF]);
-        let n = if with_pairs {
+        let n = if with_pairs || out[14] > 0.0 {
             blend::<{ N_COEF - HEAD_COEF }>(&a[pairs.clone()], &b[pairs], f, &mut out[HEAD_COEF..]);
             N_COEF
         } else {
@@ -1431,7 +1471,13 @@ impl Dynamics {
             // quasi-static table's (module docs, "Dynamic load").
             let point = self.dynamic_point(map, y[PHASE], segment, contact, spring_force);
             let d =
-                point_coefficients(&point, self.tan2_phi, self.traction_speed, self.speed_ratio);
+                point_coefficients(
+                    &point,
+                    self.tan2_phi,
+                    self.traction_speed,
+                    self.speed_ratio,
+                    self.boundary_friction,
+                );
             c = Coefficients {
                 stiffness: c.stiffness,
                 ste: c.ste,
@@ -1515,6 +1561,21 @@ impl Dynamics {
                 friction_force = (self.speed_ratio * c.d2 - c.d1) * w;
                 acting_damping = c.damping;
                 power_loss = c.shear_power(w1, omega2) + rolling_power;
+                if c.boundary > 0.0 {
+                    // The boundary friction of the asperity contact, mu_b
+                    // W_an sat((u2n - u1n) / v_b) on the pinion (minus on
+                    // the gear): power mu_b W_an sat(.) (u2n - u1n) >= 0.
+                    for p in &c.pairs {
+                        let slide = p.radius2 * omega2 - p.radius1 * w1;
+                        let f = p.boundary * (slide / BOUNDARY_SLIDING_SPEED).clamp(-1.0, 1.0);
+                        traction_torque1 += p.radius1 * f;
+                        traction_torque2 -= p.radius2 * f;
+                        power_loss += f * slide;
+                        let rigid = (p.radius2 * self.speed_ratio - p.radius1) * w;
+                        friction_force +=
+                            p.boundary * (rigid / BOUNDARY_SLIDING_SPEED).clamp(-1.0, 1.0);
+                    }
+                }
             }
             _ => {}
         }
@@ -1713,7 +1774,17 @@ impl Dynamics {
     /// - zeta: eq. (14) (ConstantZeta: zetaConstant);
     /// - rollAngle = (s_A + s)/r1, the newest pair's pinion roll angle;
     /// - toothPairs: pairs on the path of contact, 0 while separated;
-    /// - centralFilm / maxEffectiveViscosity from the table, 0 while separated.
+    /// - centralFilm / maxEffectiveViscosity from the table, 0 while separated;
+    /// - filmParameter = centralFilm / sigma at the most loaded pair
+    ///   (`mixed::SMOOTH_FILM_PARAMETER` for smooth flanks, and while
+    ///   separated: no asperity contact);
+    /// - asperityLoadShare = sum W_a / sum W_n of the acting pairs' table
+    ///   loads, frictionCoefficient = sum abs(F_sn) / sum W_n (the mean
+    ///   friction coefficient of the contacts, weighted by their loads), F_sn
+    ///   each pair's sliding traction at the rigid-body speed W (the film's
+    ///   D_n (U2 - U1) and the boundary friction, as the dynamics apply
+    ///   them); 0 while separated and for the constant-zeta model (no
+    ///   tractions).
     pub fn outputs(&self, time: f64, state: &DynState, inputs: &Inputs) -> Outputs {
         let y = &state.y;
         let f = self.forces(y, state.contact, state.segment);
@@ -1743,7 +1814,12 @@ impl Dynamics {
             .max_by(|a, b| a.load.total_cmp(&b.load))
             .map(|p| p.central_film)
             .unwrap_or(0.0);
-        let max_visc = pairs.map(|p| p.max_effective_viscosity).fold(0.0, f64::max);
+        let max_visc = pairs
+            .clone()
+            .map(|p| p.max_effective_viscosity)
+            .fold(0.0, f64::max);
+        let (film_parameter, asperity_load_share, friction_coefficient) =
+            self.friction_outputs(&point, separated, most_loaded, self.rigid_body_speed(y));
         let phi1 = self.travel(state) / self.r1;
         let dy = self
             .derivatives(y, state.contact, state.segment, inputs, None)
@@ -1778,6 +1854,9 @@ impl Dynamics {
             mesh_power_loss: self.power_loss(y, &f),
             central_film: if separated { 0.0 } else { most_loaded },
             max_effective_viscosity: if separated { 0.0 } else { max_visc },
+            film_parameter,
+            asperity_load_share,
+            friction_coefficient,
             drive_torque: self.pinion_torque(y, inputs),
             load_torque: self.load_torque(y, inputs),
             drive_work: y[WORK_IN] + y[LOAD_WORK],
@@ -1790,6 +1869,45 @@ impl Dynamics {
             ..Outputs::default()
         }
         .without_negative_zero()
+    }
+
+    /// (filmParameter, asperityLoadShare, frictionCoefficient) of `outputs`
+    /// at the acting table point (see there).
+    fn friction_outputs(
+        &self,
+        point: &MeshPoint,
+        separated: bool,
+        most_loaded_film: f64,
+        w: f64,
+    ) -> (f64, f64, f64) {
+        if separated {
+            return (SMOOTH_FILM_PARAMETER, 0.0, 0.0);
+        }
+        let film_parameter = if self.roughness > 0.0 {
+            (most_loaded_film / self.roughness).min(SMOOTH_FILM_PARAMETER)
+        } else {
+            SMOOTH_FILM_PARAMETER
+        };
+        if self.model == DampingModel::ConstantZeta {
+            return (film_parameter, 0.0, 0.0);
+        }
+        // Each pair's sliding traction at the rigid-body speed W: the film's
+        // D_n (U2 - U1) and the boundary friction (module docs).
+        let (mut load, mut asperity, mut friction) = (0.0, 0.0, 0.0);
+        for p in point.pairs.iter().filter(|p| p.in_contact) {
+            load += p.load.abs();
+            asperity += p.asperity_load.abs();
+            let slide = (p.radius2 * self.speed_ratio - p.radius1) * w;
+            friction += (p.damping.max(0.0) * slide
+                + self.boundary_friction
+                    * p.asperity_load.abs()
+                    * (slide / BOUNDARY_SLIDING_SPEED).clamp(-1.0, 1.0))
+            .abs();
+        }
+        if !(load > 0.0) {
+            return (film_parameter, 0.0, 0.0);
+        }
+        (film_parameter, asperity / load, friction / load)
     }
 
     /// (mean, max, min) of zeta(t) of eq. (14) over one mesh cycle of the

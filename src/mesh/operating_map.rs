@@ -4,8 +4,8 @@
 //! LK2011 conclude that the mesh damping changes with speed, torque and oil
 //! temperature. The single-point table of `damping::build_mesh_model` holds
 //! one operating point; this map holds the whole mesh-cycle table (k, e,
-//! e_hat, pair loads, D_n, F_sn, F_rn, central film and max eta* per pair
-//! slot) at every node of a grid in
+//! e_hat, pair loads, D_n, F_sn, F_rn, central film, max eta* and the
+//! asperity load per pair slot) at every node of a grid in
 //!
 //! - pinion speed w1, nodes log-spaced (the film grows ~ u^0.7, D ~ u^-0.3
 //!   .. u^-1: power laws are smooth in ln w1);
@@ -52,6 +52,7 @@
 use crate::gear::GearPair;
 use crate::lubricant::{ATF_TABLE, Lubricant};
 use crate::mesh::damping::{self, DampingError, PassOptions};
+use crate::mesh::mixed::AsperityContact;
 use crate::model::mesh_table::{MAX_PAIRS, MeshPoint, MeshTable, PairPoint};
 use crate::model::params::ModelParameters;
 use crate::numerics::periodic::Knot;
@@ -334,19 +335,25 @@ impl Axis {
     }
 }
 
-/// Interpolated reals per knot: k, e, e_hat, then per slot load, D_n,
-/// F_sn, F_rn, central film, max eta* of the forward (pinion-driven)
-/// contact history, then per slot the film of the reverse (gear-driven)
-/// one (D_n, F_sn, F_rn, central film, max eta*; docs/damping.md, "Four
-/// quadrants").
-const FIELDS: usize = 3 + 6 * MAX_PAIRS + REVERSE_FIELDS * MAX_PAIRS;
+/// Interpolated reals per knot before the pair slots: k, e, e_hat.
+const MESH_FIELDS: usize = 3;
+/// Interpolated reals per pair slot: load, D_n, F_sn, F_rn, central film,
+/// max eta*, asperity load (`PairPoint`; a field added to the table is one
+/// more entry here, in `fields_of` and in `set_fields`), with the film of
+/// the forward (pinion-driven) contact history.
+const SLOT_FIELDS: usize = 7;
+/// Interpolated reals per knot: the slots, then per slot the film of the
+/// reverse (gear-driven) history (D_n, F_sn, F_rn, central film, max eta*,
+/// asperity load; docs/damping.md, "Four quadrants").
+const FIELDS: usize = MESH_FIELDS + SLOT_FIELDS * MAX_PAIRS + REVERSE_FIELDS * MAX_PAIRS;
 
-/// Film fields per slot of the reverse contact history.
-const REVERSE_FIELDS: usize = 5;
+/// Film fields per slot of the reverse contact history (the slot's fields
+/// but the load).
+const REVERSE_FIELDS: usize = SLOT_FIELDS - 1;
 
 /// Offset of slot j's reverse film in the fields of a knot.
 const fn reverse_offset(j: usize) -> usize {
-    3 + 6 * MAX_PAIRS + REVERSE_FIELDS * j
+    MESH_FIELDS + SLOT_FIELDS * MAX_PAIRS + REVERSE_FIELDS * j
 }
 
 /// The fields of one knot from the forward table's point `p` and the
@@ -357,19 +364,21 @@ fn fields_of(p: &MeshPoint, r: &MeshPoint) -> [f64; FIELDS] {
     f[1] = p.ste;
     f[2] = p.loaded_ste;
     for (j, (q, b)) in p.pairs.iter().zip(r.pairs.iter()).enumerate() {
-        let o = 3 + 6 * j;
+        let o = MESH_FIELDS + SLOT_FIELDS * j;
         f[o] = q.load;
         f[o + 1] = q.damping;
         f[o + 2] = q.sliding_traction;
         f[o + 3] = q.rolling_traction;
         f[o + 4] = q.central_film;
         f[o + 5] = q.max_effective_viscosity;
+        f[o + 6] = q.asperity_load;
         let o = reverse_offset(j);
         f[o] = b.damping;
         f[o + 1] = b.sliding_traction;
         f[o + 2] = b.rolling_traction;
         f[o + 3] = b.central_film;
         f[o + 4] = b.max_effective_viscosity;
+        f[o + 5] = b.asperity_load;
     }
     f
 }
@@ -382,7 +391,7 @@ fn set_fields(point: &mut MeshPoint, acc: &[f64; FIELDS], reverse: bool) {
     point.ste = acc[1];
     point.loaded_ste = acc[2];
     for (j, q) in point.pairs.iter_mut().enumerate() {
-        let o = 3 + 6 * j;
+        let o = MESH_FIELDS + SLOT_FIELDS * j;
         let f = if reverse { reverse_offset(j) } else { o + 1 };
         let inside = q.in_contact;
         let g = |x: f64| if inside { x } else { 0.0 };
@@ -393,6 +402,7 @@ fn set_fields(point: &mut MeshPoint, acc: &[f64; FIELDS], reverse: bool) {
             rolling_traction: g(acc[f + 2]),
             central_film: g(acc[f + 3]),
             max_effective_viscosity: g(acc[f + 4]),
+            asperity_load: g(acc[f + 5]),
             ..*q
         };
     }
@@ -571,6 +581,11 @@ impl OperatingMap {
                 })
             })
             .collect::<Result<_, _>>()?;
+        // The asperity contact is the parameters' (`PassOptions::asperity`).
+        let pass_options = PassOptions {
+            asperity: AsperityContact::from_params(&params.surface),
+            ..options.pass
+        };
         let (ni, nj, nk) = (speed.len(), torque.len(), temperature.len());
         let count = ni * nj * nk;
         // The drive flanks' loads in the exchanged pair's frame, per torque
@@ -603,7 +618,7 @@ impl OperatingMap {
                     &lubricants[k],
                     speed.nodes[i],
                     load,
-                    &options.pass,
+                    &pass_options,
                     &[],
                 );
                 (pass, "")
@@ -614,7 +629,7 @@ impl OperatingMap {
                     &lubricants[k],
                     speed.nodes[i],
                     load,
-                    &options.pass,
+                    &pass_options,
                 );
                 (
                     pass,
@@ -804,7 +819,8 @@ impl OperatingMap {
         let mut n = 0;
         for (j, q) in self.template_points[kn].pairs.iter().enumerate() {
             if q.in_contact {
-                ranges[n] = (3 + 6 * j, 3 + 6 * j + 6);
+                let o = MESH_FIELDS + SLOT_FIELDS * j;
+                ranges[n] = (o, o + SLOT_FIELDS);
                 n += 1;
                 if with_reverse {
                     ranges[n] = (reverse_offset(j), reverse_offset(j) + REVERSE_FIELDS);
@@ -824,7 +840,7 @@ impl OperatingMap {
                     let w = wab * c.w[ic];
                     let node = node_index(a.first + ia, b.first + ib, c.first + ic, nj, nk);
                     let v = &self.values[node][kn];
-                    for f in 0..3 {
+                    for f in 0..MESH_FIELDS {
                         acc[f] += w * v[f];
                     }
                     for &(lo, hi) in ranges {
@@ -841,7 +857,7 @@ impl OperatingMap {
                 acc[f] = ls[f] * acc[f].exp();
             }
         };
-        for f in 0..3 {
+        for f in 0..MESH_FIELDS {
             back(f);
         }
         for &(lo, hi) in ranges {
