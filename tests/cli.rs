@@ -162,7 +162,7 @@ fn bad_values_get_the_range_message() {
         panic!("faceWidth is Real")
     };
     let allowed = set(&mut ModelParameters::default(), -0.02).unwrap_err();
-    let expected = out_of_range_real("faceWidth", -0.02, allowed);
+    let expected = out_of_range_real("faceWidth", -0.02, &allowed);
     for (args, needle) in [
         (vec!["--set", "faceWidth=-0.02"], expected.as_str()),
         (vec!["--set", "faceWidth=-0.02"], "(SI unit: m)"),

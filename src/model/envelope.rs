@@ -51,9 +51,11 @@ pub const MAGIC: &[u8; 8] = b"GEARPAIR";
 /// geometry in use in the calculated parameters, and which inputs the host
 /// has set in the FMU state); 10: mixed lubrication (the surface and
 /// Eyring-stress-law parameters, the asperity load of each table slot);
-/// 11: the four quadrants (the mesh model's reverse table and back-flank
-/// phase, the tracked point's speed signed by the direction of rotation).
-pub const LAYOUT_VERSION: u32 = 11;
+/// 11: the data of a viscosity table in the parameters and the rate limit
+/// of the excursion lines in the slave's record; 12: the four quadrants
+/// (the mesh model's reverse table and back-flank phase, the tracked
+/// point's speed signed by the direction of rotation).
+pub const LAYOUT_VERSION: u32 = 12;
 
 /// Header bytes before the body.
 pub const HEADER_LEN: usize = 32;
