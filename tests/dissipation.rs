@@ -3,11 +3,15 @@
 //! and the tractions (meshPowerLoss) is >= 0 and meshLossEnergy never falls,
 //! on every branch of the model: forward and reverse rotation x drive and
 //! coast, separation, back-flank contact, table refills, dampingLoad 1 and
-//! below speedMin (a start from standstill through zero speed into reverse).
+//! below speedMin (a start from standstill through zero speed into reverse),
+//! and on rough flanks, where the asperity contact's boundary friction acts
+//! on every pair's sliding speed (through zero sliding and zero speed).
 //!
 //! **The bound.** With dampingModel 2 the dynamics take the power as
-//! sum_n [D_n g_n^2 + f_rn u_n] + c v^2 (src/dynamics/mod.rs, "Mesh power
-//! loss"): D_n >= 0, g_n^2 >= 0, f_rn has the sign of u_n and c >= 0, so
+//! sum_n [D_n g_n^2 + f_rn u_n + f_bn s_n] + c v^2 (src/dynamics/mod.rs,
+//! "Mesh power loss"; f_bn = mu_b W_an sat(s_n / v_b) the boundary friction
+//! on the sliding speed s_n): D_n >= 0, g_n^2 >= 0, f_rn has the sign of
+//! u_n, f_bn that of s_n and c >= 0, so
 //! every term, and the sum, is >= 0 in floating point: the bound is 0, no
 //! tolerance. The energy integral adds h/6 (P1 + 2 P2 + 2 P3 + P4) >= 0 per
 //! RK4 step, so meshLossEnergy is non-decreasing exactly. That this power
@@ -28,6 +32,7 @@ use gearpair::dynamics::{DTE_RATE, Dynamics, OMEGA1};
 use gearpair::model::io::Inputs;
 use gearpair::model::params::{
     DampingLoad, DampingModel, DriveMode, DriveParameters, MapParameters, ModelParameters,
+    SurfaceParams,
 };
 
 const RPM: f64 = std::f64::consts::PI / 30.0;
@@ -75,6 +80,8 @@ struct Seen {
     reverse: usize,
     below_speed_min: usize,
     refills: usize,
+    /// Samples with a boundary friction (asperity contact) in the table.
+    boundary: usize,
     /// Smallest meshPowerLoss and smallest step of meshLossEnergy.
     min_power: f64,
     min_step: f64,
@@ -92,6 +99,7 @@ impl Default for Seen {
             reverse: 0,
             below_speed_min: 0,
             refills: 0,
+            boundary: 0,
             min_power: f64::INFINITY,
             min_step: f64::INFINITY,
             worst_round_off: 0.0,
@@ -170,6 +178,8 @@ fn run(
             seen.refills += 1;
             table = slave.table_point();
         }
+        let f = d.forces(&st.y, st.contact, st.segment);
+        seen.boundary += usize::from(f.coefficients.boundary > 0.0);
         seen.min_power = seen.min_power.min(o.mesh_power_loss);
         seen.min_step = seen.min_step.min(o.mesh_loss_energy - last);
         if strict {
@@ -208,7 +218,7 @@ fn run(
 fn report(name: &str, s: &Seen) {
     println!(
         "{name}: {} samples (drive {}, separated {}, back {}, reverse-film {}, below speedMin {}), \
-         {} refills; min meshPowerLoss {:.3e} W, min meshLossEnergy step {:.3e} J, \
+         {} refills, {} with boundary friction; min meshPowerLoss {:.3e} W, min meshLossEnergy step {:.3e} J, \
          power vs torques {:.1e}",
         s.samples,
         s.drive,
@@ -217,6 +227,7 @@ fn report(name: &str, s: &Seen) {
         s.reverse,
         s.below_speed_min,
         s.refills,
+        s.boundary,
         s.min_power,
         s.min_step,
         s.worst_round_off
@@ -340,4 +351,68 @@ fn constant_zeta_and_the_pitch_model() {
             );
         }
     }
+}
+
+/// Rough flanks (Rq 0.35 um on both, composite 0.49 um against a central
+/// film of ~0.5 um at 2000 rpm and less at speedMin: lambda ~ 1, the mixed
+/// regime): the boundary friction mu_b W_an of the asperity contact acts
+/// with the film on every pair. A torque reversal at 2000 rpm (drive,
+/// separation, back flanks) and the ramp from standstill through zero
+/// speed of `start_from_standstill_through_zero_speed_dissipates`: the
+/// same strict bound, at every sample and at the perturbed velocities
+/// (through zero sliding, where the regularized friction turns).
+#[test]
+fn rough_flanks_with_boundary_friction_dissipate() {
+    let mut rng = Lcg(4);
+    let rough = |p: ModelParameters| ModelParameters {
+        surface: SurfaceParams {
+            roughness1: 0.35e-6,
+            roughness2: 0.35e-6,
+            ..SurfaceParams::default()
+        },
+        ..p
+    };
+    let p = rough(params(DampingModel::EhlFull, 2000.0, 150.0));
+    let mut slave = Slave::new(p.clone(), inputs(&p, 150.0, 2000.0), 0.0).expect("slave");
+    let mut seen = Seen::default();
+    let torque = |t: f64| if t < 0.01 { 150.0 } else { -150.0 };
+    run(
+        &mut slave,
+        3000,
+        1.0e-5,
+        |t| inputs(&p, torque(t), 2000.0),
+        true,
+        &mut seen,
+        &mut rng,
+    );
+    report("rough flanks, +2000 rpm reversal", &seen);
+    assert!(
+        seen.drive > 100 && seen.back > 100 && seen.separated > 0 && seen.boundary > 1000,
+        "every regime with boundary friction: {seen:?}"
+    );
+
+    let p = rough(params(DampingModel::EhlFull, 0.0, 150.0));
+    let mut slave = Slave::new(p.clone(), inputs(&p, 150.0, 0.0), 0.0).expect("slave");
+    let reference = |t: f64| {
+        if t < 0.15 {
+            800.0 * t / 0.15
+        } else {
+            800.0 - 1600.0 * ((t - 0.15) / 0.3).min(1.0)
+        }
+    };
+    let mut seen = Seen::default();
+    run(
+        &mut slave,
+        5000,
+        1.0e-4,
+        |t| inputs(&p, 150.0, reference(t)),
+        true,
+        &mut seen,
+        &mut rng,
+    );
+    report("rough flanks, standstill -> 800 -> -800 rpm", &seen);
+    assert!(
+        seen.below_speed_min > 100 && seen.reverse > 100 && seen.boundary > 1000,
+        "{seen:?}"
+    );
 }

@@ -159,7 +159,8 @@ fn agrees_with_the_fmu_mesh_power_loss() {
 /// 2000 rpm) filmParameter = centralFilm / sigma exactly (sigma =
 /// sqrt(2) 0.3 um), an asperity share in (0, 5%) and a friction coefficient
 /// equal to |frictionForce| / normal force where one pair carries the load
-/// (1e-12; the friction outputs at the single-pair samples).
+/// (5e-3: the two blends of the knot data, below; the friction outputs at
+/// the single-pair samples).
 #[test]
 fn fmu_friction_outputs() {
     for rq in [0.0, 0.3e-6] {
@@ -186,6 +187,7 @@ fn fmu_friction_outputs() {
         let h = period / 50.0;
         let sigma = std::f64::consts::SQRT_2 * rq;
         let (mut single, mut shares) = (0, Vec::new());
+        let mut worst = 0.0f64;
         let mut t = 0.0;
         for _ in 0..200 {
             slave.do_step(t, h).unwrap();
@@ -206,15 +208,28 @@ fn fmu_friction_outputs() {
                 let normal = p.nominal_torque / slave.dynamics().base_radii().0;
                 let mu = o.friction_force.abs() / normal;
                 // The table's single pair carries W = T1/r_b1 (the
-                // quasi-static load), so both ratios are the same quotient.
+                // quasi-static load), so both ratios are the same quotient
+                // of the same knot data, blended two ways between knots:
+                // frictionCoefficient from the pair's interpolated D_n and
+                // sliding factor g = R2n r1/r2 - R1n, frictionForce from
+                // the interpolated products D_n R1n, D_n R2n
+                // (src/dynamics/mod.rs, `Coefficients`). For linear
+                // interpolation at weight t the two differ by exactly
+                // t (1 - t) dD dg W per knot interval: second order, but
+                // relative to D g it is (dD/D)(dg/g)/4, and g passes
+                // through 0 at the pitch point, where F_sn -> 0 (measured:
+                // 3e-6 away from it, 1.3e-3 at 10 mm/s sliding next to
+                // it, printed); bound 5e-3.
                 assert!(
-                    (o.friction_coefficient - mu).abs() < 1e-9 * mu,
+                    (o.friction_coefficient - mu).abs() < 5e-3 * mu,
                     "{} vs {mu}",
                     o.friction_coefficient
                 );
+                worst = f64::max(worst, (o.friction_coefficient - mu).abs() / mu);
             }
         }
         assert!(single > 0);
+        println!("Rq {rq:e}: frictionCoefficient vs |frictionForce|/W at one pair: {worst:.2e}");
         if rq > 0.0 {
             let max = shares.iter().cloned().fold(0.0, f64::max);
             println!("Rq {rq:e}: asperity share up to {max:.5}");

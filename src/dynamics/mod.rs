@@ -197,7 +197,7 @@
 //! D_n is that of a film in quasi-steady transient EHL at that load, not the
 //! film left behind by a fast load change (the map's passes run at constant
 //! load). The cost is one map evaluation per right-hand side (~ 48 nodes x
-//! 2 knots x 21 fields).
+//! 2 knots x 42 fields).
 //!
 //! **Near standstill.** Below speedMin (start-up, w1 -> 0, reverse
 //! rotation) the full-film EHL model does not hold. The film damping holds
@@ -208,8 +208,11 @@
 //! linearly to 0 with the speed; the rolling traction scales with each
 //! pair's entrainment speed below its value at w_ref = speedMin (without a
 //! map: abs(nominalSpeed), the table's speed), sat(u_n / u_ref,n). Both stay
-//! bounded and dissipative through zero speed (a stated regularization: a
-//! boundary friction of the mixed regime is not modelled here).
+//! bounded and dissipative through zero speed (a stated regularization).
+//! On rough flanks the boundary friction of the asperity contact acts on
+//! the actual sliding speeds too, regularized below
+//! [`BOUNDARY_SLIDING_SPEED`]; below speedMin its asperity load is the
+//! speedMin film's, held like the film.
 //!
 //! # Mesh power loss (definition)
 //!
@@ -1470,14 +1473,13 @@ impl Dynamics {
             // The film's fields at the dynamic load; k and e stay the
             // quasi-static table's (module docs, "Dynamic load").
             let point = self.dynamic_point(map, y[PHASE], segment, contact, spring_force);
-            let d =
-                point_coefficients(
-                    &point,
-                    self.tan2_phi,
-                    self.traction_speed,
-                    self.speed_ratio,
-                    self.boundary_friction,
-                );
+            let d = point_coefficients(
+                &point,
+                self.tan2_phi,
+                self.traction_speed,
+                self.speed_ratio,
+                self.boundary_friction,
+            );
             c = Coefficients {
                 stiffness: c.stiffness,
                 ste: c.ste,
