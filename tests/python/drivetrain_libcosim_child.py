@@ -1,5 +1,5 @@
 """Child process of test_drivetrain_hosts.py: runs gearpair.fmu in libcosim
-for STOP seconds (argv: fmu path, stop time, dampingModel) with libcosim's
+for STOP seconds (argv: fmu path, stop time, dampingModel, then NAME=VALUE start values) with libcosim's
 log at TRACE, so every FMU logger message reaches stdout/stderr as a
 "[FMI status=..., category=...]" line, and prints the final overload
 outputs as one JSON line."""
@@ -13,8 +13,9 @@ from libcosimpy.CosimObserver import CosimObserver
 from libcosimpy.CosimSlave import CosimLocalSlave
 
 fmu, stop, damping = sys.argv[1], float(sys.argv[2]), int(sys.argv[3])
-# optional 4th argument: stiffnessModel (the overload case runs the simple PEM)
-stiffness_model = int(sys.argv[4]) if len(sys.argv) > 4 else None
+# optional further arguments NAME=VALUE: start values of Real parameters or
+# inputs (the overload case sets T1)
+start_reals = dict((k, float(v)) for k, v in (a.split("=", 1) for a in sys.argv[4:]))
 log_output_level(CosimLogLevel.TRACE)
 step_ns = 100_000  # 1e-4 s, the DefaultExperiment stepSize
 ex = CosimExecution.from_step_size(step_size=step_ns)
@@ -22,8 +23,8 @@ s = ex.add_local_slave(CosimLocalSlave(fmu_path=fmu, instance_name="gear"))
 refs = {v.name.decode() if isinstance(v.name, bytes) else v.name: v.reference
         for v in ex.slave_variables(s)}
 ex.integer_initial_value(s, refs["dampingModel"], damping)
-if stiffness_model is not None:
-    ex.integer_initial_value(s, refs["stiffnessModel"], stiffness_model)
+for name, value in start_reals.items():
+    ex.real_initial_value(s, refs[name], value)
 obs = CosimObserver.create_last_value()
 ex.add_observer(obs)
 assert ex.simulate_until(target_time=int(round(stop * 1e9)))

@@ -1,16 +1,18 @@
-"""Issue 14 "Hosts": fmpy and libcosim run the same cases.
+"""Hosts: fmpy and libcosim run the same cases to the end.
 
 1. The default experiment extended to 1 s completes with at most a handful
-   of log lines (issue 14 saw 225 warning lines in fmpy, 1,655 in the
+   of log lines (a release once sent 225 warning lines in fmpy, 1,655 in the
    Compliance Checker, and fmusim stopped at t = 0.0615 s).
-2. The LK2011 baseline (dampingModel 2, the EHL film alone) with the simple
-   PEM (stiffnessModel 2: f_n = 3154 Hz puts 2 f_mesh 6 % above it, the
-   second superharmonic resonance) rattles and overloads the teeth
-   (docs/hosts.md). With the default refined PEM (f_n = 2879 Hz, 2000 rpm
-   at 0.58 f_n) the teeth stay in contact there, so the overload case
-   selects the simple PEM: every step still returns fmi2OK, overloadCount
-   >= 1, peakMeshForce above the tooth-strength limit, at most two
-   logOverload lines (the first overload and the fmi2Terminate summary).
+2. An overload is information, not an error: T1 = 4000 N m on the LK2011
+   pair (T2 follows T1 z2/z1) gives a static mesh force T1/r_b1 =
+   4000 / (0.075 cos 20 deg) = 56.76 kN, beyond the tooth-strength limit,
+   from the first step. Every step still returns fmi2OK, overloadCount >= 1,
+   peakMeshForce above the limit, and at most two logOverload lines (the
+   first overload and the fmi2Terminate summary). A static overload rather
+   than a dynamic one: with dissipative film forces on every flank the
+   LK2011 baseline no longer rattles into overload (docs/hosts.md), and a
+   case just below or above the limit would test the dynamics, not the
+   host behaviour.
 
 The tooth-strength limit of the LK2011 pair, 44283.7 N (F_lim = pi R b
 p_lim^2 / E*, cosim module docs, with p_lim = 2.5 GPa), is the oracle for
@@ -33,17 +35,19 @@ FORCE_LIMIT = 44283.7
 HANDFUL = 5
 
 
-#: stiffnessModel of the overload case (the simple PEM, module docs).
-SIMPLE_PEM = 2
+#: T1 of the overload case [N m]: its static mesh force T1/r_b1 = 56.76 kN
+#: exceeds FORCE_LIMIT (module docs).
+OVERLOAD_T1 = 4000.0
+#: r_b1 of the LK2011 pair [m]: 75 mm cos 20 deg.
+BASE_RADIUS1 = 0.075 * 0.9396926207859084
 
 
-def fmpy_run(model_description, unzipdir, vrs, damping, stop=1.0, stiffness_model=None,
+def fmpy_run(model_description, unzipdir, vrs, damping, stop=1.0, start_values=None,
              logging_on=False):
     rec = Recorder()
     s = slave(model_description, unzipdir, f"drivetrain-{damping}", recorder=rec,
               logging_on=logging_on)
-    integers = {} if stiffness_model is None else {"stiffnessModel": stiffness_model}
-    initialize(s, vrs=vrs, damping_model=damping, integers=integers)
+    initialize(s, vrs=vrs, damping_model=damping, start_values=start_values)
     statuses = set()
     n = int(round(stop / STEP))
     for k in range(n):
@@ -56,8 +60,8 @@ def fmpy_run(model_description, unzipdir, vrs, damping, stop=1.0, stiffness_mode
                                     "peakMeshForce": peak, "omega1": omega}
 
 
-def libcosim_run(fmu_path, damping, stop=1.0, stiffness_model=None):
-    extra = [] if stiffness_model is None else [str(stiffness_model)]
+def libcosim_run(fmu_path, damping, stop=1.0, start_values=None):
+    extra = [f"{k}={v!r}" for k, v in (start_values or {}).items()]
     r = subprocess.run([sys.executable, str(HERE / "drivetrain_libcosim_child.py"), fmu_path,
                         str(stop), str(damping)] + extra, capture_output=True, text=True,
                        timeout=600)
@@ -84,11 +88,16 @@ def test_libcosim_default_experiment_1s_is_quiet(fmu_path):
     assert out["overloadCount"] == 0, out
 
 
-def test_fmpy_lk2011_baseline_overload_is_information(model_description, unzipdir, vrs):
+def test_overload_case_is_a_static_overload():
+    assert OVERLOAD_T1 / BASE_RADIUS1 > FORCE_LIMIT
+
+
+def test_fmpy_overload_is_information(model_description, unzipdir, vrs):
     # loggingOn: the overload lines are information (status fmi2OK), sent only
     # when the host turns logging on (FMI 2.0.4 sec. 2.1.5).
-    messages, statuses, out = fmpy_run(model_description, unzipdir, vrs, damping=2,
-                                       stiffness_model=SIMPLE_PEM, logging_on=True)
+    messages, statuses, out = fmpy_run(model_description, unzipdir, vrs, damping=0,
+                                       start_values={"T1": OVERLOAD_T1}, logging_on=True)
+    assert statuses == {0} or statuses == {None}, statuses  # every doStep fmi2OK
     overload_lines = [m for m in messages if m[1] == "logOverload"]
     assert all(m[0] == 0 for m in overload_lines), overload_lines  # status fmi2OK
     assert len(overload_lines) == 2, overload_lines
@@ -97,8 +106,8 @@ def test_fmpy_lk2011_baseline_overload_is_information(model_description, unzipdi
     assert out["overloadCount"] >= 1 and out["peakMeshForce"] > FORCE_LIMIT, out
 
 
-def test_libcosim_lk2011_baseline_overload_is_information(fmu_path):
-    lines, out = libcosim_run(fmu_path, damping=2, stiffness_model=SIMPLE_PEM)
+def test_libcosim_overload_is_information(fmu_path):
+    lines, out = libcosim_run(fmu_path, damping=0, start_values={"T1": OVERLOAD_T1})
     assert out["time"] == pytest.approx(1.0)
     overload_lines = [l for l in lines if "category=logOverload" in l]
     assert all("status=ok" in l for l in overload_lines), overload_lines
