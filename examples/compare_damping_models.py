@@ -1,9 +1,10 @@
-"""The baseline case in fmpy with dampingModel 0, 1 and 2 side by side (issue 5).
+"""The baseline case in fmpy with dampingModel 0, 1 and 2 side by side.
 
 Baseline (docs/model.md sec. 7): T1 = 300 N m, 2000 rpm, ATF at 50 degC.
 dampingModel 0 is the classical constant damping ratio (zetaConstant, 0.05 by
 default), 1 the EHL damping with pitch-point radii (LK2011 eq. 11c), 2 the EHL
-damping with the actual radii of each pair (eq. 10c). Writes
+damping with the actual radii of each pair (eq. 10c); for 1 and 2 the film
+alone (zetaAdditional 0, not the default experiment's 0.02). Writes
 docs/compare_damping_models.png (dte and meshForce over the last mesh cycles)
 and prints the DTE and mesh-force statistics of each run.
 
@@ -49,7 +50,7 @@ def main(argv=None):
     fig, axes = plt.subplots(2, 1, sharex=True, figsize=(8, 6))
     for code, label in MODELS:
         res = simulate_fmu(args.fmu, stop_time=args.stop_time, output_interval=args.output_interval,
-                           start_values={"dampingModel": code}, output=["dte", "meshForce", "contactState"])
+                           start_values={"dampingModel": code, "zetaAdditional": 0.0}, output=["dte", "meshForce", "contactState"])
         t = res["time"]
         shown = t >= t[-1] - args.cycles * mesh_period
         x = (t[shown] - t[shown][0]) / mesh_period

@@ -66,7 +66,7 @@ def main(argv=None):
                    help="steady-state window at the end [s], default 0.12 (20 x 6 ms: 100 mesh "
                         "cycles of stage 1, 60 of stage 2)")
     p.add_argument("--damping-model", type=int, default=None,
-                   help="dampingModel of both stages (default: the system file's, i.e. the FMU's)")
+                   help="dampingModel of both stages (default: the system file's, 0)")
     p.add_argument("--figure", default=str(ROOT / "docs" / "two_stage_gearbox.png"))
     args = p.parse_args(argv)
 

@@ -82,7 +82,7 @@
     <Category name="logStatusFatal" description="Fatal errors: an internal failure (panic) of the FMU"/>
     <Category name="logAll" description="All of the above"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="0.05" stepSize="1e-4"/>
+  <DefaultExperiment startTime="0.0" stopTime="0.015" stepSize="1.5e-5"/>
   <ModelVariables>
     <ScalarVariable name="T1" valueReference="0" description="Torque applied to the pinion (driving). Its value at initialization is the nominal torque at which the mesh tables are built" causality="input" variability="continuous">
       <Real unit="N.m" start="300.0"/>
@@ -184,9 +184,9 @@
       <Real unit="rad/s" displayUnit="rpm" start="209.43951023931953"/>
     </ScalarVariable>
     <ScalarVariable name="dampingModel" valueReference="33" description="Mesh damping: 0 constant zeta, 1 EHL with pitch-point radii (LK2011 eq. 11), 2 EHL full (LK2011 eq. 10)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2" start="0"/>
+      <Integer min="0" max="2" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="zetaConstant" valueReference="34" description="Damping ratio used when dampingModel = 0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="zetaConstant" valueReference="34" description="Damping ratio used when dampingModel = 0: the whole mesh damping (film, bearings, structure; zetaAdditional is not added)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="stiffnessModel" valueReference="35" description="Tooth-pair stiffness: 0 potential energy method on the rack-generated tooth (beam, body, Weber contact, coupled teeth), 1 ISO 6336-1 method B, 2 the simple potential energy method (radial root flank, linear Hertz)" causality="parameter" variability="fixed" initial="exact">
@@ -321,8 +321,8 @@
     <ScalarVariable name="dampingLoad" valueReference="78" description="Pair loads of the EHL damping look-up: 0 the quasi-static pair loads at the current torque T1 (LK2011), 1 each pair&apos;s share of the instantaneous dynamic mesh force" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="zetaAdditional" valueReference="79" description="Damping ratio on the line of action added to the mesh damping for bearings and structure (c = 2 zeta sqrt(k_m m_e) at the start values); 0 = the model&apos;s damping alone" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="zetaAdditional" valueReference="79" description="Damping ratio on the line of action added to the EHL damping (dampingModel 1, 2) for bearings and structure (c = 2 zeta sqrt(k_m m_e) at the start values); 0 = the film alone; not added to dampingModel 0, whose zetaConstant is the whole mesh damping" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.02"/>
     </ScalarVariable>
     <ScalarVariable name="contactRatio" valueReference="80" description="Transverse contact ratio" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# README command 1: build gearpair.fmu and simulate the baseline case in fmpy,
-# writing out/baseline.csv and out/baseline.png.
+# README command 1: build gearpair.fmu and simulate its default experiment in
+# fmpy, writing out/baseline.csv, out/baseline.png and out/baseline.json.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"

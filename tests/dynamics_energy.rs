@@ -107,9 +107,9 @@ fn energy_balance_closes() {
             0.03,
         ),
         (
-            "constant zeta with zetaAdditional = 0.02, reverse torque",
-            DampingModel::ConstantZeta,
-            PairPoint::default(),
+            "EHL pitch with zetaAdditional = 0.02, reverse torque (back side)",
+            DampingModel::EhlPitch,
+            pitch_pair(2.0e4, -40.0, 4.0),
             -300.0,
             1.0,
             0.02,

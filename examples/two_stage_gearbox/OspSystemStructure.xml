@@ -9,8 +9,8 @@
   gear with the load T2 = 1200 N.m (= 300 x 2 x 2, the torque that balances
   the drive's feed-forward). Both pairs: m = 3 mm, 20 deg, standard centre
   distances m (z1 + z2)/2, tips m (z + 2), roots m (z - 2.5) (ISO 53
-  profile A), damping ratio 0.05 on the mesh (dampingModel 0, the FMU's
-  default experiment) unless the script overrides it.
+  profile A), damping ratio 0.05 on the mesh (dampingModel 0, set below)
+  unless the script overrides it (its option damping-model).
 
   Connections (explicit, at every communication step):
     stage2.phi1   -> stage1.flangeAngle   (the shaft's far end)
@@ -34,6 +34,7 @@
                 <InitialValue variable="rootDiameter2"><Real value="0.1425"/></InitialValue>
                 <InitialValue variable="nominalSpeed"><Real value="209.43951023931956"/></InitialValue>
                 <InitialValue variable="referenceSpeed"><Real value="209.43951023931956"/></InitialValue>
+                <InitialValue variable="dampingModel"><Integer value="0"/></InitialValue>
                 <InitialValue variable="driveMode"><Integer value="1"/></InitialValue>
                 <InitialValue variable="loadMode"><Integer value="1"/></InitialValue>
                 <InitialValue variable="T1"><Real value="300.0"/></InitialValue>
@@ -52,6 +53,7 @@
                 <InitialValue variable="rootDiameter1"><Real value="0.0825"/></InitialValue>
                 <InitialValue variable="rootDiameter2"><Real value="0.1725"/></InitialValue>
                 <InitialValue variable="nominalSpeed"><Real value="104.71975511965978"/></InitialValue>
+                <InitialValue variable="dampingModel"><Integer value="0"/></InitialValue>
                 <InitialValue variable="driveMode"><Integer value="0"/></InitialValue>
                 <InitialValue variable="T1"><Real value="600.0"/></InitialValue>
                 <InitialValue variable="T2"><Real value="1200.0"/></InitialValue>

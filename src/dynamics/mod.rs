@@ -23,10 +23,12 @@
 //! - `DampingModel::EhlFull`, eq. (10c): with g_n = R1n th1' - R2n th2',
 //!   tau1_d = -sum_n D_n R1n g_n, tau2_d = +sum_n D_n R2n g_n, where th1',
 //!   th2' are the speeds of the mesh mode (see "Full EHL damping" below);
-//! - in addition, for every model, `zetaAdditional`: a dashpot c_add =
+//! - in addition, for the EHL models, `zetaAdditional`: a dashpot c_add =
 //!   2 zetaAdditional sqrt(k_m m_e) on v (k_m at the start values), always
 //!   active, for the bearings and the structure that the film does not
-//!   cover (docs/fmu.md, "Operating map"); 0 by default;
+//!   cover (docs/fmu.md, "Operating map"); 0 in `ModelParameters::default`,
+//!   0.02 in the FMU's default experiment. Not added to the constant model,
+//!   whose zetaConstant is the whole mesh damping;
 //!
 //! and the traction torques of eq. (10a,b) (EHL models only, drive-side contact):
 //! tau1_f = sum_n R1n (F_sn - F_rn), tau2_f = -sum_n R2n (F_sn + F_rn)
@@ -575,6 +577,12 @@ impl Dynamics {
         let j_eff = j1 + j2 * ratio * ratio;
         let mode_shape = (j2 * ratio / (r2 * j_eff), -j1 / (r2 * j_eff));
         let critical_scale = (mesh.mean_stiffness * mesh.equivalent_mass).sqrt();
+        // zetaAdditional adds to the EHL damping only: zetaConstant is the
+        // whole mesh damping of dampingModel 0 (film, bearings, structure).
+        let zeta_additional = match params.damping_model {
+            DampingModel::ConstantZeta => 0.0,
+            _ => params.zeta_additional,
+        };
         let tan2_phi = phi.tan().powi(2);
         let pitch_radii = (r1 * phi.tan(), r2 * phi.tan());
         let coefficients = coefficient_table(&mesh, params.damping_model, tan2_phi, pitch_radii)?;
@@ -614,8 +622,8 @@ impl Dynamics {
             inv_r2: 1.0 / r2,
             mode_shape,
             pitch_radii,
-            additional_damping: 2.0 * params.zeta_additional * critical_scale,
-            zeta_additional: params.zeta_additional,
+            additional_damping: 2.0 * zeta_additional * critical_scale,
+            zeta_additional,
             map: None,
             traction_speed: 0.0,
             damping_load: params.damping_load,
@@ -1177,7 +1185,7 @@ impl Dynamics {
         let point = self.acting_point(y, state.segment, f.spring_force);
         // zeta of the damping that acts (0 while separated): eq. (14), or
         // for EhlFull the mesh-mode projection (`damping::ModalData::zeta`),
-        // plus zetaAdditional (always active).
+        // plus zetaAdditional (EHL models, always active).
         let zeta = if self.model == DampingModel::ConstantZeta || f.acting_damping == 0.0 {
             zeta
         } else {

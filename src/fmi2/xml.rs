@@ -20,11 +20,12 @@ use std::io;
 /// the checked-in file can be compared byte for byte.
 pub const GENERATION_DATE_AND_TIME: &str = "2026-12-12T00:00:00Z";
 
-/// DefaultExperiment: 0.05 s is about 83 mesh periods at the baseline
-/// 2000 rpm with 50 teeth (mesh frequency 2000/60*50 = 1667 Hz); 1e-4 s is
-/// about 6 communication steps per mesh period.
-pub const DEFAULT_STOP_TIME: f64 = 0.05;
-pub const DEFAULT_STEP_SIZE: f64 = 1.0e-4;
+/// DefaultExperiment: 0.015 s is 25 mesh periods at the baseline 2000 rpm
+/// with 50 teeth (mesh period 60/(2000 x 50) = 6e-4 s); 1.5e-5 s is 1/40
+/// of the mesh period, so the outputs resolve the mesh cycle. 1000 steps:
+/// fmpy doubles a DefaultExperiment step until stopTime/stepSize <= 1000.
+pub const DEFAULT_STOP_TIME: f64 = 0.015;
+pub const DEFAULT_STEP_SIZE: f64 = 1.5e-5;
 
 /// Range where a real is written in plain decimal notation (else exponent).
 const PLAIN_MIN: f64 = 1.0e-3;

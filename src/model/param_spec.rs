@@ -505,7 +505,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
         zeta_constant,
         NONE,
         NONE,
-        "Damping ratio used when dampingModel = 0",
+        "Damping ratio used when dampingModel = 0: the whole mesh damping (film, bearings, structure; zetaAdditional is not added)",
         NON_NEGATIVE
     ),
     param_code!(
@@ -874,7 +874,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
         zeta_additional,
         NONE,
         NONE,
-        "Damping ratio on the line of action added to the mesh damping for bearings and structure (c = 2 zeta sqrt(k_m m_e) at the start values); 0 = the model's damping alone",
+        "Damping ratio on the line of action added to the EHL damping (dampingModel 1, 2) for bearings and structure (c = 2 zeta sqrt(k_m m_e) at the start values); 0 = the film alone; not added to dampingModel 0, whose zetaConstant is the whole mesh damping",
         NON_NEGATIVE
     ),
 ];

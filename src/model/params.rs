@@ -615,8 +615,10 @@ pub struct ModelParameters {
     pub damping_model: DampingModel,
     /// Damping ratio for `DampingModel::ConstantZeta` [-].
     pub zeta_constant: f64,
-    /// Damping ratio on the LOA added to the model's damping (bearings,
-    /// structure), c = 2 zeta sqrt(k_m m_e) at the start values [-]; 0 = none.
+    /// Damping ratio on the LOA added to the EHL damping models (bearings,
+    /// structure), c = 2 zeta sqrt(k_m m_e) at the start values [-]; 0 = the
+    /// film alone. Not added to `DampingModel::ConstantZeta`, whose
+    /// zetaConstant is the whole mesh damping.
     #[serde(default)]
     pub zeta_additional: f64,
     /// The pair loads the EHL damping is looked up at.
@@ -717,25 +719,23 @@ impl Default for ModelParameters {
 
 impl ModelParameters {
     /// The FMU's start values: the LK2011 example at its baseline operating
-    /// point (`Default`), with two deliberate changes for a stand-alone run
-    /// that every host reproduces (README "Default experiment"):
-    /// - `DampingModel::ConstantZeta` with zeta = 0.05 (film, bearings and
-    ///   structure together, the classical value of Kahraman & Singh, JSV
-    ///   142(1), 1990). It was chosen on the simple PEM, where with the EHL
-    ///   film alone (zeta 3.5e-4 mean at the baseline; f_n = 3154 Hz,
-    ///   2 f_mesh = 3333 Hz 6 % above it, the second superharmonic
-    ///   resonance) the pair rattled chaotically and a host with another step
-    ///   size got another result; with the refined PEM (f_n = 2879 Hz) the
-    ///   film-alone baseline stays in contact, and the constant zeta stays
-    ///   the default as the classical value for a stand-alone run (README,
-    ///   "In a drivetrain");
+    /// point (`Default`: the EHL damping of LK2011 eq. 10, dampingModel 2),
+    /// with two additions for a stand-alone run that every host reproduces
+    /// (docs/drivetrain.md, "The default experiment"):
+    /// - `zeta_additional` = [`DEFAULT_EXPERIMENT_ZETA_ADDITIONAL`] for the
+    ///   bearings and the structure. The film alone damps the mesh mode with
+    ///   a cycle-mean zeta of 3.8e-4: its free vibration decays with the
+    ///   time constant 1/(zeta w_n) = 0.15 s, about 240 mesh cycles, so a run
+    ///   of a few dozen cycles would show the start transient beating
+    ///   against the mesh harmonics, not the pair's response. With 0.02 the
+    ///   time constant is 2.8 ms (5 mesh cycles), and the film's own zeta(t)
+    ///   still varies over the cycle on top of it (by +8e-3 at the pitch
+    ///   point);
     /// - the speed-held drive, so the run stays at 2000 rpm.
-    ///
-    /// The LK2011 baseline with the EHL damping is one parameter away:
-    /// dampingModel = 2.
     pub fn default_experiment() -> ModelParameters {
         ModelParameters {
-            damping_model: DampingModel::ConstantZeta,
+            damping_model: DampingModel::EhlFull,
+            zeta_additional: DEFAULT_EXPERIMENT_ZETA_ADDITIONAL,
             drive: DriveParameters {
                 mode: DriveMode::SpeedHeld,
                 ..Default::default()
@@ -744,6 +744,14 @@ impl ModelParameters {
         }
     }
 }
+
+/// zetaAdditional of the default experiment: a damping ratio on the line of
+/// action for everything but the film (bearings, shafts, housing). An
+/// assumption, not a measurement of the example pair: below the classical
+/// total of 0.05 (Kahraman and Singh, JSV 142(1), 1990), which includes
+/// the film, so that the film's share stays visible; the run-up example
+/// uses the same value.
+pub const DEFAULT_EXPERIMENT_ZETA_ADDITIONAL: f64 = 0.02;
 
 impl ModelParameters {
     /// The polar inertias in use (J1, J2) \[kg m^2\]: a value > 0 as set, 0 =

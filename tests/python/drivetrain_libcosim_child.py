@@ -13,8 +13,10 @@ from libcosimpy.CosimObserver import CosimObserver
 from libcosimpy.CosimSlave import CosimLocalSlave
 
 fmu, stop, damping = sys.argv[1], float(sys.argv[2]), int(sys.argv[3])
-# optional 4th argument: stiffnessModel (the overload case runs the simple PEM)
+# optional 4th argument: stiffnessModel (the overload case runs the simple PEM);
+# optional 5th: zetaAdditional (the overload case runs the film alone, 0)
 stiffness_model = int(sys.argv[4]) if len(sys.argv) > 4 else None
+zeta_additional = float(sys.argv[5]) if len(sys.argv) > 5 else None
 log_output_level(CosimLogLevel.TRACE)
 step_ns = 100_000  # 1e-4 s, the DefaultExperiment stepSize
 ex = CosimExecution.from_step_size(step_size=step_ns)
@@ -24,6 +26,8 @@ refs = {v.name.decode() if isinstance(v.name, bytes) else v.name: v.reference
 ex.integer_initial_value(s, refs["dampingModel"], damping)
 if stiffness_model is not None:
     ex.integer_initial_value(s, refs["stiffnessModel"], stiffness_model)
+if zeta_additional is not None:
+    ex.real_initial_value(s, refs["zetaAdditional"], zeta_additional)
 obs = CosimObserver.create_last_value()
 ex.add_observer(obs)
 assert ex.simulate_until(target_time=int(round(stop * 1e9)))

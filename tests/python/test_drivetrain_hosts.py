@@ -1,9 +1,11 @@
-"""Issue 14 "Hosts": fmpy and libcosim run the same cases.
+"""Hosts: fmpy and libcosim run the same cases.
 
 1. The default experiment extended to 1 s completes with at most a handful
-   of log lines (issue 14 saw 225 warning lines in fmpy, 1,655 in the
-   Compliance Checker, and fmusim stopped at t = 0.0615 s).
-2. The LK2011 baseline (dampingModel 2, the EHL film alone) with the simple
+   of log lines (with a warning status per overloaded step there were 225
+   warning lines in fmpy, 1,655 in the Compliance Checker, and fmusim
+   stopped at t = 0.0615 s).
+2. The LK2011 baseline (dampingModel 2, the EHL film alone: zetaAdditional
+   0 instead of the default experiment's 0.02) with the simple
    PEM (stiffnessModel 2: f_n = 3154 Hz puts 2 f_mesh 6 % above it, the
    second superharmonic resonance) rattles and overloads the teeth
    (docs/hosts.md). With the default refined PEM (f_n = 2879 Hz, 2000 rpm
@@ -37,11 +39,13 @@ HANDFUL = 5
 SIMPLE_PEM = 2
 
 
-def fmpy_run(model_description, unzipdir, vrs, damping, stop=1.0, stiffness_model=None):
+def fmpy_run(model_description, unzipdir, vrs, damping, stop=1.0, stiffness_model=None,
+             zeta_additional=None):
     rec = Recorder()
     s = slave(model_description, unzipdir, f"drivetrain-{damping}", recorder=rec)
     integers = {} if stiffness_model is None else {"stiffnessModel": stiffness_model}
-    initialize(s, vrs=vrs, damping_model=damping, integers=integers)
+    reals = {} if zeta_additional is None else {"zetaAdditional": zeta_additional}
+    initialize(s, reals, vrs=vrs, damping_model=damping, integers=integers)
     statuses = set()
     n = int(round(stop / STEP))
     for k in range(n):
@@ -54,8 +58,10 @@ def fmpy_run(model_description, unzipdir, vrs, damping, stop=1.0, stiffness_mode
                                     "peakMeshForce": peak, "omega1": omega}
 
 
-def libcosim_run(fmu_path, damping, stop=1.0, stiffness_model=None):
+def libcosim_run(fmu_path, damping, stop=1.0, stiffness_model=None, zeta_additional=None):
     extra = [] if stiffness_model is None else [str(stiffness_model)]
+    if zeta_additional is not None:
+        extra.append(str(zeta_additional))
     r = subprocess.run([sys.executable, str(HERE / "drivetrain_libcosim_child.py"), fmu_path,
                         str(stop), str(damping)] + extra, capture_output=True, text=True,
                        timeout=600)
@@ -84,7 +90,7 @@ def test_libcosim_default_experiment_1s_is_quiet(fmu_path):
 
 def test_fmpy_lk2011_baseline_overload_is_information(model_description, unzipdir, vrs):
     messages, statuses, out = fmpy_run(model_description, unzipdir, vrs, damping=2,
-                                       stiffness_model=SIMPLE_PEM)
+                                       stiffness_model=SIMPLE_PEM, zeta_additional=0.0)
     overload_lines = [m for m in messages if m[1] == "logOverload"]
     assert all(m[0] == 0 for m in overload_lines), overload_lines  # status fmi2OK
     assert len(overload_lines) == 2, overload_lines
@@ -94,7 +100,8 @@ def test_fmpy_lk2011_baseline_overload_is_information(model_description, unzipdi
 
 
 def test_libcosim_lk2011_baseline_overload_is_information(fmu_path):
-    lines, out = libcosim_run(fmu_path, damping=2, stiffness_model=SIMPLE_PEM)
+    lines, out = libcosim_run(fmu_path, damping=2, stiffness_model=SIMPLE_PEM,
+                              zeta_additional=0.0)
     assert out["time"] == pytest.approx(1.0)
     overload_lines = [l for l in lines if "category=logOverload" in l]
     assert all("status=ok" in l for l in overload_lines), overload_lines

@@ -1,4 +1,4 @@
-"""examples/two_stage_gearbox.py (issue 14): two gearpair instances and the
+"""examples/two_stage_gearbox.py: two gearpair instances and the
 shaft between them in libcosim, described by its OspSystemStructure.xml.
 
 Oracles: the kinematics of two stages, speed ratio = (z1/z2)(z3/z4) =
@@ -10,12 +10,16 @@ co-simulation coupling of the shaft and the work the prescribed k(s), e(s)
 of the lumped mesh model do, docs/drivetrain.md "Two-stage gearbox").
 """
 
+import importlib.util
 import json
 import pathlib
 import subprocess
 import sys
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
+_spec = importlib.util.spec_from_file_location("doc_numbers", ROOT / "scripts" / "doc_numbers.py")
+doc_numbers = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(doc_numbers)
 
 
 def test_two_stage_gearbox_ratio_and_power_balance(fmu_path, tmp_path):
@@ -31,3 +35,9 @@ def test_two_stage_gearbox_ratio_and_power_balance(fmu_path, tmp_path):
     assert abs(balance) < 0.01 * res["power_in"], res
     assert res["mesh_losses"] > 0, res
     assert (tmp_path / "fig.png").stat().st_size > 0
+    # docs/drivetrain.md quotes this run's table (scripts/doc_numbers.py).
+    rendered = doc_numbers.render_two_stage(res)
+    stale = doc_numbers.differences("two-stage", rendered)
+    assert doc_numbers.quoted_blocks().get("two-stage") and not stale, (
+        f"docs/drivetrain.md's two-stage table is stale; the run gives\n{rendered}\n"
+        "run: python scripts/doc_numbers.py write --only two-stage")

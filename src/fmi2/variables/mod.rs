@@ -17,7 +17,7 @@
 //!
 //! Start values are not written anywhere: a parameter's start is its getter
 //! applied to `ModelParameters::default_experiment()` (the LK2011 example
-//! with the FMU's default damping and drive, README "Default experiment"),
+//! with the FMU's default damping and drive, docs/drivetrain.md),
 //! an input's start its getter applied to `param_spec::start_inputs`.
 //!
 //! **Adding a variable** (one place each; a new row changes the GUID and
@@ -399,14 +399,16 @@ mod tests {
 
     /// docs/model.md sec. 7 baseline: T1 = 300 N m; for the unity ratio T2
     /// = T1. The default experiment (`ModelParameters::default_experiment`,
-    /// README): dampingModel 0 (zeta 0.05) and the speed-held drive at
-    /// nominalSpeed; J1 = J2 = 0 (from the geometry).
+    /// docs/drivetrain.md): dampingModel 2 (the EHL film, LK2011 eq. 10)
+    /// with zetaAdditional 0.02, the speed-held drive at nominalSpeed;
+    /// J1 = J2 = 0 (from the geometry).
     #[test]
     fn start_values_are_the_baseline() {
         let start = |n| by_name(n).unwrap().1.start();
         assert_eq!(start("T1"), Some(Start::Real(300.0)));
         assert_eq!(start("T2"), Some(Start::Real(300.0)));
-        assert_eq!(start("dampingModel"), Some(Start::Integer(0)));
+        assert_eq!(start("dampingModel"), Some(Start::Integer(2)));
+        assert_eq!(start("zetaAdditional"), Some(Start::Real(0.02)));
         assert_eq!(start("zetaConstant"), Some(Start::Real(0.05)));
         assert_eq!(start("driveMode"), Some(Start::Integer(1)));
         assert_eq!(start("loadMode"), Some(Start::Integer(0)));
