@@ -423,6 +423,7 @@ fn out_of_range_parameter_is_rejected_by_set_real() {
 #[test]
 fn reset_restores_every_start_value() {
     use gearpair::fmi2::variables::{Access, Start, VARIABLES};
+    use gearpair::model::param_spec::ParamAccess;
     let i = Instance::fast(api(), "reset");
     assert_eq!(i.set_real("faceWidth", 0.025), OK);
     assert_eq!(i.set_real("T1", 111.0), OK);
@@ -438,7 +439,7 @@ fn reset_restores_every_start_value() {
                 assert_eq!(unsafe { (i.api.fmi2GetReal)(i.c, &vr, 1, &mut y) }, OK);
                 assert_eq!(y, x, "{} after reset", v.name);
             }
-            (Some(Start::Integer(n)), Access::ParamInteger { .. }) => {
+            (Some(Start::Integer(n)), Access::Param(ParamAccess::Integer { .. })) => {
                 assert_eq!(i.integer(v.name), n, "{} after reset", v.name);
             }
             _ => {}

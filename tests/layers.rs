@@ -188,3 +188,93 @@ fn crate_paths_reads_groups_and_skips_comments() {
         ["model", "gear", "lubricant", "numerics"]
     );
 }
+
+/// The sibling modules `name` refers to in `code` (a file of directory
+/// module `parent`): `super::name` at the file's top level and
+/// `crate::parent::name` anywhere.
+fn sibling_paths(code: &str, parent: &str, siblings: &BTreeSet<String>) -> BTreeSet<String> {
+    let mut out = BTreeSet::new();
+    for prefix in ["super::".to_string(), format!("crate::{parent}::")] {
+        let mut rest = code;
+        while let Some(i) = rest.find(&prefix) {
+            let before = rest[..i].chars().next_back();
+            rest = &rest[i + prefix.len()..];
+            if before.is_some_and(|c| c.is_alphanumeric() || c == '_' || c == ':') {
+                continue;
+            }
+            let name: String = rest
+                .chars()
+                .take_while(|c| c.is_alphanumeric() || *c == '_')
+                .collect();
+            if siblings.contains(&name) {
+                out.insert(name);
+            }
+        }
+    }
+    out
+}
+
+/// Inside each directory module the files import each other without a
+/// circle (a circle means two files that are one module in truth, or a
+/// helper that belongs below both). Unit tests (`#[cfg(test)]` to the end
+/// of a file, where `super::` is the file itself) are left out.
+#[test]
+fn modules_inside_a_directory_import_without_circles() {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut circles = Vec::new();
+    for entry in std::fs::read_dir(&src).unwrap() {
+        let dir = entry.unwrap().path();
+        if !dir.is_dir() {
+            continue;
+        }
+        let parent = dir.file_name().unwrap().to_string_lossy().to_string();
+        let mut siblings = BTreeSet::new();
+        for e in std::fs::read_dir(&dir).unwrap() {
+            let p = e.unwrap().path();
+            let stem = p.file_stem().unwrap().to_string_lossy().to_string();
+            if stem != "mod" && (p.is_dir() || p.extension().is_some_and(|x| x == "rs")) {
+                siblings.insert(stem);
+            }
+        }
+        let mut edges: BTreeSet<(String, String)> = BTreeSet::new();
+        for name in &siblings {
+            let file = dir.join(format!("{name}.rs"));
+            let mut files = Vec::new();
+            if file.is_file() {
+                files.push(file);
+            } else {
+                rust_files(&dir.join(name), &mut files);
+            }
+            for f in files {
+                let text = std::fs::read_to_string(&f).unwrap();
+                let text = &text[..text.find("#[cfg(test)]").unwrap_or(text.len())];
+                for dep in sibling_paths(&code_without_comments(text), &parent, &siblings) {
+                    if &dep != name {
+                        edges.insert((name.clone(), dep));
+                    }
+                }
+            }
+        }
+        // A circle: a -> ... -> a, found by a depth-first walk from each module.
+        for start in &siblings {
+            let mut stack = vec![vec![start.clone()]];
+            while let Some(path) = stack.pop() {
+                let last = path.last().unwrap();
+                for (_, next) in edges.iter().filter(|(from, _)| from == last) {
+                    if next == start {
+                        circles.push(format!("src/{parent}/: {} -> {start}", path.join(" -> ")));
+                    } else if !path.contains(next) && next > start {
+                        let mut longer = path.clone();
+                        longer.push(next.clone());
+                        stack.push(longer);
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        circles.is_empty(),
+        "import circles:\n{}",
+        circles.join("\n")
+    );
+}

@@ -18,7 +18,7 @@ use super::variables::{Access, Causality, VARIABLES, lookup};
 use crate::cosim::{self, Slave};
 use crate::model::error::report;
 use crate::model::io::Inputs;
-use crate::model::param_spec::start_inputs;
+use crate::model::param_spec::{ParamAccess, start_inputs};
 use crate::model::params::ModelParameters;
 
 /// What an FMU state (fmi2GetFMUstate) holds: everything but the logger.
@@ -236,7 +236,7 @@ impl Instance {
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
             let v = lookup(vr).ok_or_else(|| unknown(F, vr, "Real"))?;
             *o = match v.access {
-                Access::ParamReal { get, .. } => get(&self.s.params),
+                Access::Param(ParamAccess::Real { get, .. }) => get(&self.s.params),
                 Access::InputReal { get, .. } => get(&self.s.inputs),
                 Access::OutputReal(get) => get(outputs.as_ref().ok_or("no model")?),
                 Access::CalculatedReal(get) => get(calculated.as_ref().ok_or("no model")?),
@@ -258,7 +258,7 @@ impl Instance {
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
             let v = lookup(vr).ok_or_else(|| unknown(F, vr, "Integer"))?;
             *o = match v.access {
-                Access::ParamInteger { get, .. } => get(&self.s.params),
+                Access::Param(ParamAccess::Integer { get, .. }) => get(&self.s.params),
                 Access::OutputInteger(get) => get(outputs.as_ref().ok_or("no model")?),
                 _ => return Err(unknown(F, vr, "Integer")),
             };
@@ -308,7 +308,7 @@ impl Instance {
             match lookup(vr).map(|v| v.access) {
                 // A value outside the variable's own range is an error of
                 // this call (issue 6); nothing is stored (all or none).
-                Some(Access::ParamReal { get, set }) => {
+                Some(Access::Param(ParamAccess::Real { get, set })) => {
                     set(&mut params, x).map_err(|allowed| {
                         out_of_range(F, vr, x, allowed, "parameter", get(&self.s.params))
                     })?;
@@ -334,14 +334,13 @@ impl Instance {
         for (&vr, &n) in vrs.iter().zip(values) {
             self.check_settable(F, vr)?;
             match lookup(vr).map(|v| v.access) {
-                Some(Access::ParamInteger { set, .. }) => {
-                    set(&mut params, n).map_err(|allowed| {
+                Some(Access::Param(ParamAccess::Integer { set, .. })) => set(&mut params, n)
+                    .map_err(|allowed| {
                         format!(
                             "{F}: {} = {n} is out of range: allowed are {allowed}",
                             name_of(vr)
                         )
-                    })?
-                }
+                    })?,
                 _ => return Err(unknown(F, vr, "Integer")),
             }
         }
@@ -356,7 +355,7 @@ impl Instance {
         let mut out = Vec::with_capacity(vrs.len());
         for &vr in vrs {
             let v = lookup(vr).ok_or_else(|| unknown(F, vr, "String"))?;
-            let Access::ParamString { get, .. } = v.access else {
+            let Access::Param(ParamAccess::String { get, .. }) = v.access else {
                 return Err(unknown(F, vr, "String"));
             };
             out.push(
@@ -379,7 +378,9 @@ impl Instance {
         let mut params = self.s.params.clone();
         for (&vr, value) in vrs.iter().zip(values) {
             self.check_settable(F, vr)?;
-            let Some(Access::ParamString { get, set }) = lookup(vr).map(|v| v.access) else {
+            let Some(Access::Param(ParamAccess::String { get, set })) =
+                lookup(vr).map(|v| v.access)
+            else {
                 return Err(unknown(F, vr, "String"));
             };
             let text = value.ok_or_else(|| {

@@ -11,6 +11,7 @@
 use super::MODEL_IDENTIFIER;
 use super::guid::guid;
 use super::logger::CATEGORIES;
+pub use super::variables::format_real;
 use super::variables::{Causality, Initial, Start, UNITS, VARIABLES, Variable, value_reference};
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, Event};
@@ -26,22 +27,6 @@ pub const GENERATION_DATE_AND_TIME: &str = "2026-12-12T00:00:00Z";
 /// fmpy doubles a DefaultExperiment step until stopTime/stepSize <= 1000.
 pub const DEFAULT_STOP_TIME: f64 = 0.015;
 pub const DEFAULT_STEP_SIZE: f64 = 1.5e-5;
-
-/// Range where a real is written in plain decimal notation (else exponent).
-const PLAIN_MIN: f64 = 1.0e-3;
-const PLAIN_MAX: f64 = 1.0e7;
-
-/// A real in a form xs:double accepts that round-trips exactly
-/// (Rust's shortest round-trip formatting).
-pub fn format_real(x: f64) -> String {
-    let a = x.abs();
-    if a == 0.0 || (PLAIN_MIN..PLAIN_MAX).contains(&a) {
-        let s = format!("{x}");
-        if s.contains('.') { s } else { format!("{s}.0") }
-    } else {
-        format!("{x:e}")
-    }
-}
 
 /// 1-based ScalarVariable index of every variable matching `pred`.
 fn indices(pred: impl Fn(&Variable) -> bool) -> Vec<usize> {

@@ -304,7 +304,7 @@ fn build_gear(
         ));
     }
     // (G8) form circle of the rack-generated flank, with the tool's tip radius.
-    let rho_max = super::tooth_form::max_tip_radius(module, alpha0, s0, r - rf);
+    let rho_max = super::rack::max_tip_radius(module, alpha0, s0, r - rf);
     if !(rho_max.is_finite() && rho_max > 0.0) {
         return Err(invalid(
             n.thickness,

@@ -3,6 +3,7 @@
 //!
 //! - `geometry`: involute pair along the LOA, contact points, backlash, checks (G1-G8)
 //! - `kinematics`: radii of curvature, surface / sliding speeds, SRR, Hertz (K1-K5)
+//! - `rack`: the generating rack cutter (its largest tip radius)
 //! - `tooth_form`: the rack-generated tooth, trochoid fillet and form circle (T1-T5)
 //! - `pem`: the refined PEM on that tooth (the FMU default): beam, Sainsot
 //!   body, web torsion, Weber contact, cross-compliance of the loaded teeth (R1-R6)
@@ -21,6 +22,7 @@ pub mod kinematics;
 pub mod load_distribution;
 pub mod modifications;
 pub mod pem;
+pub mod rack;
 pub mod stiffness;
 pub mod tooth_form;
 

@@ -70,28 +70,11 @@
 use super::GearPair;
 use super::geometry::{Gear, involute};
 use super::pem::{
-    BodyCoupling, FoundationLoad, GeneratedToothPem, hertz_half_width, weber_compliance,
+    BodyCoupling, FoundationLoad, GAUSS_POINTS, GeneratedToothPem, SHEAR_FACTOR, hertz_half_width,
+    sainsot_coefficients, weber_compliance,
 };
 use crate::model::params::BoreCondition;
 use crate::numerics::quadrature::gauss_legendre;
-
-/// Gauss-Legendre points per integration segment (25: an engineering choice for the PEM integrals; the sampling study is in docs/load_distribution.md).
-pub const GAUSS_POINTS: usize = 25;
-
-/// Timoshenko shear correction factor of a rectangular section, 1.2 (P3).
-pub(crate) const SHEAR_FACTOR: f64 = 1.2;
-
-/// Sainsot et al. (2004) coefficients A..F of L*, M*, P*, Q* (P5), as
-/// tabulated in docs/model.md sec. 5.1 (verified there
-/// against three independent codes).
-const SAINSOT: [[f64; 6]; 4] = [
-    [-5.574e-5, -1.9986e-3, -2.3015e-4, 4.7702e-3, 0.0271, 6.8045],
-    [60.111e-5, 28.100e-3, -83.431e-4, -9.9256e-3, 0.1624, 0.9086],
-    [-50.952e-5, 185.50e-3, 0.0538e-4, 53.300e-3, 0.2895, 0.9236],
-    [
-        -6.2042e-5, 9.0889e-3, -4.0964e-4, 7.8297e-3, -0.1472, 0.6904,
-    ],
-];
 
 /// ISO 6336-1 method B coefficients C1..C9 of q' (I1), \[mm um / N\].
 const ISO_Q_COEFFICIENTS: [f64; 9] = [
@@ -260,13 +243,6 @@ impl PotentialEnergyModel {
             hertz: self.hertz,
         }
     }
-}
-
-/// Sainsot L*, M*, P*, Q* at h_f = r_f / r_int and theta_f \[rad\] (P5).
-pub fn sainsot_coefficients(h_f: f64, theta_f: f64) -> [f64; 4] {
-    SAINSOT.map(|[a, b, c, d, e, f]| {
-        a / (theta_f * theta_f) + b * h_f * h_f + c * h_f / theta_f + d / theta_f + e * h_f + f
-    })
 }
 
 /// Hertz compliance of Yang and Sun, 1/k_h = 4 (1 - nu^2) / (pi E L) \[m/N\] (P6).

@@ -33,7 +33,6 @@
 //!   round tip).
 
 use super::geometry::{Gear, involute};
-use std::f64::consts::PI;
 
 /// The rack-generated form of one gear's tooth (T1-T5).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -62,12 +61,7 @@ pub struct FilletPoint {
     pub dy: f64,
 }
 
-/// Largest rack tip radius that fits the tooth space (T2) \[m\]; may be <= 0
-/// when the rack tooth is pointed before it reaches the root circle.
-pub fn max_tip_radius(module: f64, pressure_angle: f64, thickness: f64, rack_depth: f64) -> f64 {
-    let (sa, ca) = pressure_angle.sin_cos();
-    ((PI * module - thickness) / 2.0 * ca - rack_depth * sa) / (1.0 - sa)
-}
+pub use super::rack::max_tip_radius;
 
 impl ToothForm {
     /// The form of a gear with reference radius `r`, tooth thickness `s` at r,
@@ -170,6 +164,7 @@ pub fn involute_point(g: &Gear, alpha: f64) -> FilletPoint {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f64::consts::PI;
 
     /// Example gear: r = 75 mm, s = 4.64 mm, r_f = 70 mm, 20 deg.
     fn example(rho: f64) -> ToothForm {

@@ -1,6 +1,6 @@
 //! The variable table of docs/parameters.md, rendered from the variable table.
 
-use super::{Start, VARIABLES, value_reference};
+use super::{Start, VARIABLES, format_real, value_reference};
 
 /// The variable table of docs/parameters.md (markdown), rendered from [`VARIABLES`].
 pub fn markdown_table() -> String {
@@ -9,7 +9,7 @@ pub fn markdown_table() -> String {
     );
     for (i, v) in VARIABLES.iter().enumerate() {
         let start = match v.start() {
-            Some(Start::Real(x)) => crate::fmi2::xml::format_real(x),
+            Some(Start::Real(x)) => format_real(x),
             Some(Start::Integer(n)) => n.to_string(),
             Some(Start::String(t)) => format!("\"{t}\""),
             None => String::new(),

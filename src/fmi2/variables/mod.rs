@@ -120,25 +120,12 @@ impl Initial {
 /// How a row reads and writes the core's structs.
 #[derive(Clone, Copy)]
 pub enum Access {
-    /// Real parameters (from the parameter specification,
-    /// `model::param_spec`): `set` rejects a value outside the parameter's
-    /// own range with the message `<allowed range>` and stores nothing;
+    /// Parameters: the accessors of the core's parameter specification
+    /// (`model::param_spec::ParamAccess`). Their `set` rejects a value
+    /// outside the parameter's own range (Real) or an unknown code
+    /// (Integer) with the message `<allowed ...>` and stores nothing;
     /// ranges that involve several parameters are checked at initialization.
-    ParamReal {
-        get: fn(&ModelParameters) -> f64,
-        set: fn(&mut ModelParameters, f64) -> Result<(), &'static str>,
-    },
-    /// Integer parameters: `set` rejects codes outside the allowed set with
-    /// the message `<allowed values>`.
-    ParamInteger {
-        get: fn(&ModelParameters) -> i32,
-        set: fn(&mut ModelParameters, i32) -> Result<(), &'static str>,
-    },
-    /// String parameters (file paths).
-    ParamString {
-        get: fn(&ModelParameters) -> &str,
-        set: fn(&mut ModelParameters, &str) -> Result<(), &'static str>,
-    },
+    Param(ParamAccess),
     /// Real inputs: `set` rejects a value outside the input's own range
     /// (oilTemperature > 0 K) with the message `<allowed range>`.
     InputReal {
@@ -148,6 +135,23 @@ pub enum Access {
     CalculatedReal(fn(&CalculatedParameters) -> f64),
     OutputReal(fn(&Outputs) -> f64),
     OutputInteger(fn(&Outputs) -> i32),
+}
+
+/// Range where a real is written in plain decimal notation (else exponent).
+const PLAIN_MIN: f64 = 1.0e-3;
+const PLAIN_MAX: f64 = 1.0e7;
+
+/// A real in a form xs:double accepts that round-trips exactly (Rust's
+/// shortest round-trip formatting): the start values of modelDescription.xml
+/// and of the variable table.
+pub fn format_real(x: f64) -> String {
+    let a = x.abs();
+    if a == 0.0 || (PLAIN_MIN..PLAIN_MAX).contains(&a) {
+        let s = format!("{x}");
+        if s.contains('.') { s } else { format!("{s}.0") }
+    } else {
+        format!("{x:e}")
+    }
 }
 
 /// A start value, typed.
@@ -180,11 +184,7 @@ impl From<&'static ParamSpec> for Variable {
             display_unit: p.display_unit,
             min: p.min,
             max: p.max,
-            access: match p.access {
-                ParamAccess::Real { get, set } => Access::ParamReal { get, set },
-                ParamAccess::Integer { get, set } => Access::ParamInteger { get, set },
-                ParamAccess::String { get, set } => Access::ParamString { get, set },
-            },
+            access: Access::Param(p.access),
         }
     }
 }
@@ -192,20 +192,20 @@ impl From<&'static ParamSpec> for Variable {
 impl Variable {
     pub fn var_type(&self) -> VarType {
         match self.access {
-            Access::ParamReal { .. }
+            Access::Param(ParamAccess::Real { .. })
             | Access::InputReal { .. }
             | Access::CalculatedReal(_)
             | Access::OutputReal(_) => VarType::Real,
-            Access::ParamInteger { .. } | Access::OutputInteger(_) => VarType::Integer,
-            Access::ParamString { .. } => VarType::String,
+            Access::Param(ParamAccess::Integer { .. }) | Access::OutputInteger(_) => {
+                VarType::Integer
+            }
+            Access::Param(ParamAccess::String { .. }) => VarType::String,
         }
     }
 
     pub fn causality(&self) -> Causality {
         match self.access {
-            Access::ParamReal { .. } | Access::ParamInteger { .. } | Access::ParamString { .. } => {
-                Causality::Parameter
-            }
+            Access::Param(_) => Causality::Parameter,
             Access::InputReal { .. } => Causality::Input,
             Access::CalculatedReal(_) => Causality::CalculatedParameter,
             Access::OutputReal(_) | Access::OutputInteger(_) => Causality::Output,
@@ -217,10 +217,7 @@ impl Variable {
     /// outputs change only at events of the contact state: discrete.
     pub fn variability(&self) -> Variability {
         match self.access {
-            Access::ParamReal { .. } | Access::ParamInteger { .. } | Access::ParamString { .. } => {
-                Variability::Fixed
-            }
-            Access::CalculatedReal(_) => Variability::Fixed,
+            Access::Param(_) | Access::CalculatedReal(_) => Variability::Fixed,
             Access::InputReal { .. } | Access::OutputReal(_) => Variability::Continuous,
             Access::OutputInteger(_) => Variability::Discrete,
         }
@@ -242,9 +239,11 @@ impl Variable {
     pub fn start(&self) -> Option<Start> {
         let p = ModelParameters::default_experiment();
         match self.access {
-            Access::ParamReal { get, .. } => Some(Start::Real(get(&p))),
-            Access::ParamInteger { get, .. } => Some(Start::Integer(get(&p))),
-            Access::ParamString { get, .. } => Some(Start::String(get(&p).to_string())),
+            Access::Param(ParamAccess::Real { get, .. }) => Some(Start::Real(get(&p))),
+            Access::Param(ParamAccess::Integer { get, .. }) => Some(Start::Integer(get(&p))),
+            Access::Param(ParamAccess::String { get, .. }) => {
+                Some(Start::String(get(&p).to_string()))
+            }
             Access::InputReal { get, .. } => Some(Start::Real(get(&start_inputs(&p)))),
             _ => None,
         }
@@ -422,7 +421,7 @@ mod tests {
     #[test]
     fn lubricant_set_is_an_override() {
         let (_, v) = by_name("eta0").unwrap();
-        let Access::ParamReal { get, set } = v.access else {
+        let Access::Param(ParamAccess::Real { get, set }) = v.access else {
             panic!()
         };
         let mut p = ModelParameters::default();
@@ -439,7 +438,7 @@ mod tests {
     #[test]
     fn lubricant_get_follows_the_oil_temperature() {
         let (_, v) = by_name("eta0").unwrap();
-        let Access::ParamReal { get, .. } = v.access else {
+        let Access::Param(ParamAccess::Real { get, .. }) = v.access else {
             panic!()
         };
         let p = ModelParameters {
@@ -452,7 +451,7 @@ mod tests {
     #[test]
     fn enum_codes_are_checked() {
         let (_, v) = by_name("dampingModel").unwrap();
-        let Access::ParamInteger { set, .. } = v.access else {
+        let Access::Param(ParamAccess::Integer { set, .. }) = v.access else {
             panic!()
         };
         let mut p = ModelParameters::default();
@@ -460,7 +459,7 @@ mod tests {
         assert!(set(&mut p, 0).is_ok());
         assert_eq!(p.damping_model, DampingModel::ConstantZeta);
         let (_, v) = by_name("ehlNodes").unwrap();
-        let Access::ParamInteger { set, .. } = v.access else {
+        let Access::Param(ParamAccess::Integer { set, .. }) = v.access else {
             panic!()
         };
         assert!(set(&mut p, -1).is_err());
