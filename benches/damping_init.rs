@@ -2,7 +2,7 @@
 //! what `fmi2Instantiate`/`Slave::new` runs for dampingModel 1 and 2):
 //! the load table plus one transient tooth pass at the default grid
 //! (129 nodes, Courant 2 after the load breaks graded to 8 elsewhere).
-//! Issue 5 aimed at under 1 s; the operating map (benches/operating_map.rs)
+//! The target was under 1 s; the operating map (benches/operating_map.rs)
 //! needs it far below.
 //!
 //! Run: `cargo bench --bench damping_init` (plain Instant loop, no criterion).

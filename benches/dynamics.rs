@@ -1,4 +1,4 @@
-//! Benchmarks of the physics core (issue 2, "Performance to report"):
+//! Benchmarks of the physics core:
 //! ns per right-hand-side evaluation, wall time of one do_step over a 1e-4 s
 //! communication step, CPU time to simulate 1 s of the baseline inside the
 //! core (target: >= 20x faster than real time on one core), Slave::new time.

@@ -1,4 +1,4 @@
-//! EHL benchmarks (issue 4 performance targets; plain std::time::Instant loops).
+//! EHL benchmarks (the solver's performance targets; plain std::time::Instant loops).
 //! `cargo bench --bench ehl` prints:
 //! 1. one steady solve at the example pitch point (300 N m, 500 rpm, ATF 50 degC,
 //!    w = 2.128e5 N/m, R = 12.826 mm, u_r = 1.343 m/s, E' = 226.4 GPa) at N = 1025

@@ -1,4 +1,4 @@
-//! Cost of the FMU-state functions through the C ABI (issue 9 item 3):
+//! Cost of the FMU-state functions through the C ABI:
 //! wall time and heap bytes allocated per fmi2GetFMUstate (into a fresh
 //! state and into an existing one, FMI 2.0.4 sec. 2.1.8), per
 //! fmi2SetFMUstate, and per fmi2SerializeFMUstate / fmi2DeSerializeFMUstate

@@ -1,4 +1,4 @@
-//! Run-time cost of the operating map (issue 10; docs/damping.md "Operating
+//! Run-time cost of the operating map (docs/damping.md "Operating
 //! map at run time"): one re-interpolation of the table in place
 //! (`Dynamics::refill`), the right-hand side with dampingLoad 0 and 1, and
 //! a 500 -> 4000 rpm run-up of 1 s through the slave with the map and with

@@ -1,5 +1,5 @@
 //! Timing of the mesh-table build that runs at FMU initialization
-//! (issue 3: well under 50 ms at the default 400 samples).
+//! (well under 50 ms at the default 400 samples).
 //!
 //! Run: `cargo bench --bench mesh_table` (plain Instant loop, no criterion).
 

@@ -1,5 +1,5 @@
 //! Build time and memory of the operating map (`mesh::operating_map`,
-//! issue 10) over the default range (500-4000 rpm, 50-450 N m, 25-75 degC),
+//! docs/operating_map.md) over the default range (500-4000 rpm, 50-450 N m, 25-75 degC),
 //! and the cost of one tooth pass at the default pass options, at the map's
 //! corners and centre.
 //!

@@ -1,4 +1,4 @@
-//! Benchmark of `gearpair sweep` (issue 13, "Speed"): a 41-point up-and-down
+//! Benchmark of `gearpair sweep`: a 41-point up-and-down
 //! sweep over 500-4500 rpm of the example pair at 300 N m, 50 degC, with
 //! constant zeta 0.05 and with the EHL damping (full model, the tables of
 //! one operating map over the sweep's speeds), on all available threads.

@@ -7,7 +7,7 @@ table of the zeta statistics into the output folder (default out/study).
 
     python examples/lk2011_figures.py [--bin target/release/gearpair] [--out out/study]
 
-Figures (issue 5; LK2011 sec. 3):
+Figures (LK2011 sec. 3):
   damping_vs_speed.png   sum D_n vs pinion roll angle, 300 N m, 50 degC, 500..2000 rpm
   zeta_vs_speed.png      zeta(t) for the same cases
   zeta_vs_temperature.png zeta at 2000 rpm, 300 N m, 25/50/75 degC

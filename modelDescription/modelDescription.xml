@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="gearpair" guid="{415553df-4643-5a1e-4bfb-e36248832c75}" description="Spur gear pair, two torsional degrees of freedom, with mesh damping from a transient EHL solution of each tooth contact (Li and Kahraman 2011)" version="0.1.0" generationTool="gearpair 0.1.0 (Rust, src/fmi2/xml.rs)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="gearpair" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="gearpair" guid="{7b310e76-959f-68d9-a814-ddeae2f73b1b}" description="Spur gear pair, two torsional degrees of freedom, with mesh damping from a transient EHL solution of each tooth contact (Li and Kahraman 2011)" version="0.1.0" generationTool="gearpair 0.1.0 (Rust, src/fmi2/xml.rs)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="gearpair" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -70,6 +70,10 @@
     </Unit>
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000.0"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -366,100 +370,105 @@
     <ScalarVariable name="driveDamping" valueReference="93" description="Damper c_d of the speed-held drive, 2 driveDampingRatio J_eff 2 pi driveFrequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N.m.s/rad"/>
     </ScalarVariable>
-    <ScalarVariable name="omega1" valueReference="94" description="Absolute speed of the pinion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="stableCommunicationStep" valueReference="94" description="Largest communication step at which the explicit coupling of the gear&apos;s shaft (loadMode 1: flangeAngle, flangeSpeed in, loadTorque out) stays stable, 2 shaftDamping / shaftStiffness (a far-end inertia of at least 0.1 of this pair&apos;s at the gear and a shaft damping ratio up to 0.1; docs/drivetrain.md)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="s" displayUnit="ms"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega1" valueReference="95" description="Absolute speed of the pinion" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="omega2" valueReference="95" description="Absolute speed of the gear" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="omega2" valueReference="96" description="Absolute speed of the gear" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="theta1" valueReference="96" description="Alternating rotation of the pinion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta1" valueReference="97" description="Alternating rotation of the pinion" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="theta2" valueReference="97" description="Alternating rotation of the gear" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta2" valueReference="98" description="Alternating rotation of the gear" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="dte" valueReference="98" description="Dynamic transmission error r1 theta1 - r2 theta2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dte" valueReference="99" description="Dynamic transmission error r1 theta1 - r2 theta2 along the line of action, with the backlash offset: b + ste + meshDeflection in drive-side contact (loadedTransmissionError removes b)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <ScalarVariable name="meshDeflection" valueReference="99" description="Mesh deflection delta of LK2011 eq. (2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="meshDeflection" valueReference="100" description="Mesh deflection delta of LK2011 eq. (2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <ScalarVariable name="meshForce" valueReference="100" description="Dynamic mesh force along the line of action (spring + damper)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="meshForce" valueReference="101" description="Dynamic mesh force along the line of action (spring + damper)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="meshStiffness" valueReference="101" description="Mesh stiffness k(t)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="meshStiffness" valueReference="102" description="Mesh stiffness k(t)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" displayUnit="N/um"/>
     </ScalarVariable>
-    <ScalarVariable name="ste" valueReference="102" description="Static transmission error e(t)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ste" valueReference="103" description="Unloaded geometric static transmission error e(t) of the profiles along the line of action (tip and root relief, pitch and profile errors; 0 for unmodified teeth); the loaded error is loadedTransmissionError" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <ScalarVariable name="meshDamping" valueReference="103" description="Mesh damping, the sum of D_n(t) over the pairs in contact (EHL models: from the operating map at the current operating point), plus the zetaAdditional dashpot as its eq. (14) equivalent" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="meshDamping" valueReference="104" description="Mesh damping, the sum of D_n(t) over the pairs in contact (EHL models: from the operating map at the current operating point), plus the zetaAdditional dashpot as its eq. (14) equivalent" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s/m"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta" valueReference="104" description="Damping ratio of LK2011 eq. (14) at the current operating point, plus zetaAdditional" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="zeta" valueReference="105" description="Damping ratio of LK2011 eq. (14) at the current operating point, plus zetaAdditional" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="rollAngle" valueReference="105" description="Pinion roll angle of the current mesh position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rollAngle" valueReference="106" description="Pinion roll angle of the current mesh position" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="toothPairs" valueReference="106" description="Number of tooth pairs in contact" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="toothPairs" valueReference="107" description="Number of tooth pairs in contact" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="contactState" valueReference="107" description="Contact state: 1 drive side, 0 separated, -1 back side" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="contactState" valueReference="108" description="Contact state: 1 drive side, 0 separated, -1 back side" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="frictionForce" valueReference="108" description="Sum of the friction forces of the pairs in contact" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="frictionForce" valueReference="109" description="Sum of the friction forces of the pairs in contact" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="meshPowerLoss" valueReference="109" description="Power dissipated in the mesh" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="meshPowerLoss" valueReference="110" description="Power dissipated in the mesh" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="centralFilm" valueReference="110" description="Central film thickness of the most loaded pair" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="centralFilm" valueReference="111" description="Central film thickness of the most loaded pair" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <ScalarVariable name="maxEffectiveViscosity" valueReference="111" description="Largest effective viscosity over the pairs in contact" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="maxEffectiveViscosity" valueReference="112" description="Largest effective viscosity over the pairs in contact" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <ScalarVariable name="phi1" valueReference="112" description="Absolute rotation angle of the pinion since the start (0 at the start)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi1" valueReference="113" description="Absolute rotation angle of the pinion since the start (0 at the start)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="phi2" valueReference="113" description="Absolute rotation angle of the gear since the start (0 at the start)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi2" valueReference="114" description="Absolute rotation angle of the gear since the start (0 at the start)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="angularAcceleration1" valueReference="114" description="Angular acceleration of the pinion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="angularAcceleration1" valueReference="115" description="Angular acceleration of the pinion" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="angularAcceleration2" valueReference="115" description="Angular acceleration of the gear" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="angularAcceleration2" valueReference="116" description="Angular acceleration of the gear" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="driveTorque" valueReference="116" description="Torque applied to the pinion: T1 (driveMode 0), or T1 plus the speed-held drive&apos;s spring-damper torque (driveMode 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="driveTorque" valueReference="117" description="Torque applied to the pinion: T1 (driveMode 0), or T1 plus the speed-held drive&apos;s spring-damper torque (driveMode 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="loadTorque" valueReference="117" description="Load torque on the gear: T2 (loadMode 0), or the shaft torque (loadMode 1), the next stage&apos;s T1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="loadTorque" valueReference="118" description="Load torque on the gear: T2 (loadMode 0), or the shaft torque (loadMode 1), the next stage&apos;s T1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="peakMeshForce" valueReference="118" description="Largest |meshForce| since the start, over every internal step (compare with the tooth-strength limit of the overload log)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="peakMeshForce" valueReference="119" description="Largest |meshForce| since the start, over every internal step (compare with the tooth-strength limit of the overload log)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="overload" valueReference="119" description="1 while the last step was overloaded (mesh force or input torque beyond the tooth strength: pitch Hertz pressure 2.5 GPa), else 0; information, not an error" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="overload" valueReference="120" description="1 while the last step was overloaded (mesh force or input torque beyond the tooth strength: pitch Hertz pressure 2.5 GPa), else 0; information, not an error" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="overloadCount" valueReference="120" description="Number of overload episodes (runs of overloaded steps) since the start" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="overloadCount" valueReference="121" description="Number of overload episodes (runs of overloaded steps) since the start" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="driveWork" valueReference="121" description="Work of driveTorque on the pinion since the start (its change over a window / the window = the exact mean input power)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="driveWork" valueReference="122" description="Work of driveTorque on the pinion since the start (its change over a window / the window = the exact mean input power)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="loadWork" valueReference="122" description="Work of loadTorque on the gear since the start (the exact mean output power over a window, as driveWork)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="loadWork" valueReference="123" description="Work of loadTorque on the gear since the start (the exact mean output power over a window, as driveWork)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="meshLossEnergy" valueReference="123" description="Energy dissipated in the mesh since the start, the integral of meshPowerLoss" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="meshLossEnergy" valueReference="124" description="Energy dissipated in the mesh since the start, the integral of meshPowerLoss" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="loadedTransmissionError" valueReference="125" description="Loaded transmission error along the line of action, dte - b: 0 where the drive flanks of rigid, unmodified teeth touch; positive when the gear lags the pinion (the mesh deflection plus ste in drive-side contact); in back-side contact the backlash 2b less the deflection, negative" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="95" dependencies=""/>
       <Unknown index="96" dependencies=""/>
       <Unknown index="97" dependencies=""/>
       <Unknown index="98" dependencies=""/>
@@ -489,6 +498,8 @@
       <Unknown index="122" dependencies=""/>
       <Unknown index="123" dependencies=""/>
       <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="81" dependencies="1" dependenciesKind="dependent"/>
@@ -505,7 +516,7 @@
       <Unknown index="92" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="93" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="94" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="95" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="95" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="96" dependencies="1 2" dependenciesKind="dependent dependent"/>
       <Unknown index="97" dependencies="1 2" dependenciesKind="dependent dependent"/>
       <Unknown index="98" dependencies="1 2" dependenciesKind="dependent dependent"/>
@@ -535,6 +546,8 @@
       <Unknown index="122" dependencies="1 2" dependenciesKind="dependent dependent"/>
       <Unknown index="123" dependencies="1 2" dependenciesKind="dependent dependent"/>
       <Unknown index="124" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="125" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="126" dependencies="1 2" dependenciesKind="dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -64,6 +64,24 @@
 //! map is rebuilt from the parameters (deterministic) or shared with a live
 //! slave of the same parameters (`restore`).
 //!
+//! **Input derivatives** (`set_input_rates`, fmi2SetRealInputDerivatives
+//! of order 1): the inputs change linearly over a step, u(t) = u(t_c) +
+//! u'(t_c) (t - t_c), and at its end they are u(t_c + h), where the next
+//! step starts. The step is then integrated in pieces of at most one
+//! integrator substep with the inputs at each piece's midpoint (second
+//! order in the substep, as the substep rule's own error); the flange's
+//! far end (`dynamics::flange`, F2) moves with the speed flangeSpeed(t),
+//! i.e. its angle follows a parabola. Zero rates (the default) hold the
+//! inputs constant. `output_rates` gives the first time derivatives of the
+//! coupling outputs (`Dynamics::output_rates`, fmi2GetRealOutputDerivatives).
+//! Feeding one FMU's output derivatives into the next one's input
+//! derivatives does not help the shaft of a gear chain: the rigid-body
+//! analysis promises four times the stable step, but the coupled signals
+//! carry the mesh vibration, which a first-order extrapolation amplifies
+//! (measured: docs/drivetrain.md, "Communication step"), so the FMU does
+//! not advertise its output derivatives (maxOutputDerivativeOrder 0). The
+//! rates are not part of a serialized state.
+//!
 //! **Communication points.** One rule, [`check_communication_point`], used
 //! by `do_step` and by the FMI layer: the host's current time must match
 //! the slave's within a relative 1e-9 (absolute 1e-12 s near 0). The step
@@ -212,6 +230,9 @@ pub struct Slave {
     overloads: Overloads,
     /// The operating point of the EHL table (`None` without a map).
     tracker: Option<MapTracker>,
+    /// The first time derivatives of the inputs (module docs, "Input
+    /// derivatives"); zero: the inputs are held over a step.
+    input_rates: Inputs,
 }
 
 fn calculated_parameters(dynamics: &Dynamics) -> CalculatedParameters {
@@ -233,6 +254,7 @@ fn calculated_parameters(dynamics: &Dynamics) -> CalculatedParameters {
         inertia2: dynamics.inertias().1,
         drive_stiffness: dynamics.drive().stiffness,
         drive_damping: dynamics.drive().damping,
+        stable_communication_step: dynamics.flange().stable_communication_step(),
     }
 }
 
@@ -368,6 +390,7 @@ impl Slave {
             ticks: 0,
             overloads: Overloads::default(),
             tracker: None,
+            input_rates: Inputs::zero(),
         }
     }
 
@@ -383,6 +406,45 @@ impl Slave {
 
     pub fn inputs(&self) -> Inputs {
         self.inputs
+    }
+
+    /// Sets the first time derivatives of the inputs (module docs, "Input
+    /// derivatives"): from the next step on the inputs change at these
+    /// rates, u(t) = u + u' (t - t_c), until this is called again
+    /// (`set_inputs` sets the values and keeps the rates). Rejects NaN or
+    /// infinite rates.
+    pub fn set_input_rates(&mut self, rates: Inputs) -> Result<(), ModelError> {
+        for (name, value) in [
+            ("the derivative of input T1", rates.t1),
+            ("the derivative of input T2", rates.t2),
+            (
+                "the derivative of input referenceSpeed",
+                rates.reference_speed,
+            ),
+            ("the derivative of input flangeAngle", rates.flange_angle),
+            ("the derivative of input flangeSpeed", rates.flange_speed),
+            (
+                "the derivative of input oilTemperature",
+                rates.oil_temperature,
+            ),
+        ] {
+            if !value.is_finite() {
+                return Err(ModelError::NonFinite { name, value });
+            }
+        }
+        self.input_rates = rates;
+        Ok(())
+    }
+
+    pub fn input_rates(&self) -> Inputs {
+        self.input_rates
+    }
+
+    /// The first time derivatives of the outputs that have one
+    /// (`Dynamics::output_rates`; the others NaN), at the physics time.
+    pub fn output_rates(&self) -> Outputs {
+        self.dynamics
+            .output_rates(&self.state, &self.inputs, &self.input_rates)
     }
 
     pub fn time(&self) -> f64 {
@@ -448,12 +510,29 @@ impl Slave {
         // at the start of each (module docs, "Operating map").
         let start_ticks = self.ticks;
         let mut tick = self.ticks;
+        // With input derivatives the step is cut into pieces of at most one
+        // integrator substep, each with the inputs at its midpoint (module
+        // docs, "Input derivatives"); without, the inputs are the held ones.
+        let rates = self.input_rates;
+        let interpolate = !rates.is_zero();
+        let held = self.inputs;
         while tick < target {
-            let end = if self.tracker.is_some() {
+            let mut end = if self.tracker.is_some() {
                 ((tick / MAP_UPDATE_TICKS + 1) * MAP_UPDATE_TICKS).min(target)
             } else {
                 target
             };
+            if interpolate {
+                let piece = crate::dynamics::integrator::max_substep(
+                    &self.dynamics,
+                    &self.state,
+                    &self.settings,
+                );
+                let piece_ticks = ((piece / TIME_QUANTUM).floor() as i64).max(1);
+                end = end.min(tick + piece_ticks);
+                let mid = 0.5 * (tick + end - 2 * start_ticks) as f64 * TIME_QUANTUM;
+                self.inputs = held.advanced(&rates, mid);
+            }
             if let Some(m) = self.follow_operating_point() {
                 excursion.get_or_insert(m);
             }
@@ -469,12 +548,24 @@ impl Slave {
                 let before = (tick - start_ticks) as f64 * TIME_QUANTUM;
                 self.time = current_time + before + failure.elapsed;
                 self.ticks = tick + (failure.elapsed / TIME_QUANTUM).round() as i64;
+                if interpolate {
+                    self.inputs = held.advanced(&rates, self.time - current_time);
+                }
+                let message = if failure.unphysical {
+                    format!("{}. {}", failure.message, self.runaway_cause(h))
+                } else {
+                    failure.message
+                };
                 return Err(StepError {
                     last_successful_time: self.time,
-                    message: failure.message,
+                    message,
                 });
             }
             tick = end;
+        }
+        if interpolate {
+            // The inputs at the end of the step, where the next one starts.
+            self.inputs = held.advanced(&rates, h);
         }
         self.time = current_time + h;
         self.ticks = target;
@@ -485,6 +576,48 @@ impl Slave {
         let mut report = self.record_overload(input_force, peak, h);
         report.map_excursion = excursion;
         Ok(report)
+    }
+
+    /// The likely cause of an unphysical state reached in a communication
+    /// step of `h` \[s\] (`dynamics` module docs, "Unphysical state"), with
+    /// the step that would be safe.
+    fn runaway_cause(&self, h: f64) -> String {
+        use crate::model::params::LoadMode;
+        let safe = self.calculated.stable_communication_step;
+        let (r1, r2) = self.dynamics.base_radii();
+        let input_force = (self.inputs.t1 / r1).abs().max((self.inputs.t2 / r2).abs());
+        if input_force > self.force_limit {
+            return format!(
+                "Likely cause: the input torques T1 = {} N m and T2 = {} N m (a force of {:.1} N \
+                 along the line of action, beyond the tooth strength {:.1} N) drive the pair \
+                 far beyond its strength",
+                self.inputs.t1, self.inputs.t2, input_force, self.force_limit
+            );
+        }
+        match self.dynamics.flange().mode {
+            LoadMode::Shaft if h > safe => format!(
+                "Likely cause: the explicit coupling of the shaft (loadMode 1: flangeAngle and \
+                 flangeSpeed in, loadTorque out) is unstable at this communication step, h = {h} \
+                 s: it is stable below stableCommunicationStep = 2 shaftDamping / shaftStiffness \
+                 = {safe:.3e} s for any far end (up to (1 + J_far/J_gear) times that; \
+                 docs/drivetrain.md, \"Communication step\"). Use a step below {safe:.3e} s, or \
+                 more shaft damping (shaftDamping)"
+            ),
+            LoadMode::Shaft => format!(
+                "Likely cause: the host's model at the far end of the shaft (flangeAngle, \
+                 flangeSpeed) or at the pinion (T1) is unstable or not a drivetrain; the shaft's \
+                 own coupling is stable at this step (h = {h} s <= stableCommunicationStep = \
+                 {safe:.3e} s)"
+            ),
+            LoadMode::Torque => format!(
+                "Likely cause: the torques T1 and T2 come from a host model that feeds the \
+                 speeds back explicitly and is unstable at this communication step, h = {h} s \
+                 (a shaft or a motor model on the other side of the coupling). Reduce the \
+                 communication step: if T1 is the shaft torque (loadTorque) of another gearpair \
+                 with loadMode 1, below that one's stableCommunicationStep; docs/drivetrain.md, \
+                 \"Communication step\""
+            ),
+        }
     }
 
     /// Updates the overload record after a step of length `h` whose input

@@ -1,4 +1,4 @@
-//! The drivetrain coupling outputs (issue 14): absolute angles phi1, phi2
+//! The drivetrain coupling outputs: absolute angles phi1, phi2
 //! since the start, angular accelerations, and no negative zero.
 
 use gearpair::cosim::Slave;
@@ -141,7 +141,7 @@ fn angular_accelerations_are_the_speed_derivatives() {
     assert!(worst <= 4.0 * bound + 1e-9 * scale, "{worst} vs {bound}");
 }
 
-/// Issue 14: the CSV showed "-0" for meshPowerLoss. At the start state the
+/// No "-0" in a host's CSV (it showed for meshPowerLoss). At the start state the
 /// LOA velocity is 0, so the damper torques are -r1 c 0 = -0 and r2 c 0 =
 /// +0 and the loss -(w1 (-0) + w2 (+0)) would be -0; every real output
 /// must be +0 where it is zero.
@@ -250,4 +250,70 @@ fn shaft_to_a_flange_at_constant_speed_carries_the_torque() {
     );
     assert!(dev < 0.02 * psi0, "twist deviation {dev}");
     assert!((mean_w2 - omega2).abs() <= 2.0 * dev / dt, "{mean_w2}");
+}
+
+/// loadedTransmissionError (`dynamics` module docs, "Transmission error"):
+/// dte - b at every output, and, in a quasi-static run (10 rpm: the mesh
+/// frequency 8.3 Hz is 1/350 of the mesh natural frequency; zeta 0.5), the
+/// loaded static transmission error e_hat(s) of the load distribution at
+/// the same mesh phase (`MeshTable`, the independent quasi-static
+/// solution; docs/load_distribution.md): the means within 0.5 % of e_hat's
+/// peak-to-peak and 95 % of the samples within 1 % of it (the rest lie
+/// next to the LPSTC/HPSTC jumps of e_hat, which the dynamics follows
+/// within a few natural periods, overshooting the jump by a few percent).
+#[test]
+fn loaded_transmission_error_is_the_loaded_ste_when_quasi_static() {
+    use gearpair::model::params::DriveMode;
+    let mut p = ModelParameters {
+        damping_model: DampingModel::ConstantZeta,
+        zeta_constant: 0.5,
+        nominal_speed: 10.0 * std::f64::consts::PI / 30.0,
+        ..Default::default()
+    };
+    p.drive.mode = DriveMode::SpeedHeld;
+    let inputs = Inputs {
+        t1: 300.0,
+        t2: 300.0,
+        reference_speed: p.nominal_speed,
+        ..Default::default()
+    };
+    let mut s = Slave::new(p.clone(), inputs, 0.0).unwrap();
+    let mesh = s.dynamics().mesh().clone();
+    let (r1, _) = s.dynamics().base_radii();
+    let mesh_period = 2.0 * std::f64::consts::PI / (p.z1 as f64 * p.nominal_speed);
+    let h = mesh_period / 400.0;
+    let (mut te, mut e_hat) = (Vec::new(), Vec::new());
+    for k in 0..1200 {
+        s.do_step(s.time(), h).unwrap();
+        let o = s.outputs();
+        assert_eq!(o.loaded_transmission_error, o.dte - mesh.backlash / 2.0);
+        if k >= 400 {
+            let phase = (o.roll_angle * r1 - mesh.sap_position).rem_euclid(mesh.base_pitch);
+            te.push(o.loaded_transmission_error);
+            e_hat.push(mesh.table.eval(phase).loaded_ste);
+        }
+    }
+    let pp = |x: &[f64]| {
+        x.iter().cloned().fold(f64::MIN, f64::max) - x.iter().cloned().fold(f64::MAX, f64::min)
+    };
+    let (pp_te, pp_hat) = (pp(&te), pp(&e_hat));
+    let close = te
+        .iter()
+        .zip(&e_hat)
+        .filter(|(a, b)| (*a - *b).abs() <= 0.01 * pp_hat)
+        .count();
+    println!(
+        "quasi-static loaded TE against e_hat (p-p {:.4} um): {close} of {} samples within 1 %",
+        pp_hat * 1e6,
+        te.len()
+    );
+    let mean = |x: &[f64]| x.iter().sum::<f64>() / x.len() as f64;
+    println!(
+        "means {:.5} um and {:.5} um (p-p including the jump transients {:.4} um)",
+        mean(&te) * 1e6,
+        mean(&e_hat) * 1e6,
+        pp_te * 1e6
+    );
+    assert!((mean(&te) - mean(&e_hat)).abs() < 0.005 * pp_hat);
+    assert!(close as f64 >= 0.95 * te.len() as f64);
 }

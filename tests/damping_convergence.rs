@@ -1,5 +1,5 @@
 //! Convergence of zeta's mean and first three harmonics with the EHL grid
-//! (nodes) and the tooth pass's time step (Courant number), issue 5:
+//! (nodes) and the tooth pass's time step (Courant number):
 //! "under 2% change on refinement".
 //!
 //! - `default_settings_are_converged_to_two_percent` (default suite): the
@@ -136,7 +136,7 @@ fn print_row(speed: f64, r: &Row, reference: &CycleStats) {
 
 const HEADER: &str = "| rpm | nodes | Courant fine/coarse | steps | pass [s] | zeta mean | a1 | a2 | a3 | zeta max | max change vs default [%] |\n|---|---|---|---|---|---|---|---|---|---|---|";
 
-/// Issue 5 criterion: < 2% change of zeta's mean and harmonics on
+/// Convergence criterion: < 2% change of zeta's mean and harmonics on
 /// refinement, at the default settings (see the module doc).
 #[test]
 fn default_settings_are_converged_to_two_percent() {
@@ -167,7 +167,7 @@ fn default_settings_are_converged_to_two_percent() {
     }
 }
 
-/// Issue 5's criterion applied to a printed row: mean, a1..a3 and the peak
+/// The convergence criterion applied to a printed row: mean, a1..a3 and the peak
 /// zeta within 2% of the default settings' values.
 fn assert_within_two_percent(label: &str, r: &Row, reference: &CycleStats) {
     let moved = change(reference, &r.stats);
@@ -184,7 +184,7 @@ fn assert_within_two_percent(label: &str, r: &Row, reference: &CycleStats) {
 
 /// The convergence table of docs/damping.md (long; see the module doc).
 /// Asserted: every refinement or coarsening of the table moves zeta's mean,
-/// harmonics and peak by less than issue 5's 2% from the default settings.
+/// harmonics and peak by less than the 2% criterion from the default settings.
 #[test]
 #[ignore]
 fn convergence_table() {
@@ -220,7 +220,7 @@ fn convergence_table() {
 
 /// The sharpest pitch-point peak of the study (25 degC, 2000 rpm, 300 N m:
 /// zeta max / mean ~ 120) at the default and refined settings (long).
-/// Asserted: each refinement within issue 5's 2% (mean, harmonics, peak).
+/// Asserted: each refinement within the 2% criterion (mean, harmonics, peak).
 #[test]
 #[ignore]
 fn convergence_cold_oil() {

@@ -47,8 +47,7 @@ fn pass_power(p: &MeshPoint, w1: f64, w2: f64) -> f64 {
 /// deflection change). The EHL tables do not depend on J.
 const HEAVY: f64 = 1000.0;
 
-/// meshPowerLoss = friction power of the pass (issue 5, "meshPowerLoss
-/// matches the friction work over a cycle").
+/// meshPowerLoss = friction power of the pass .
 /// 1. Pointwise, no vibration (w1 = Omega1, DTE rate 0), dampingModel 2: the
 ///    dynamics' power loss at every table knot equals sum_n P_n, tolerance
 ///    1e-12 relative (the same products, tabulated).

@@ -90,7 +90,7 @@ fn mean_speed(s: &mut Slave, h: f64, t_a: f64, t_b: f64) -> (f64, f64, f64, f64,
 
 /// The LK2011 baseline (EHL full damping, 2000 rpm, 300 N m balanced):
 /// torque-driven, the mesh losses and the free rigid-body mode let the speed
-/// wander (issue 14: 2000 -> 2064 -> 1916 rpm over 1 s); speed-held, over
+/// wander (2000 -> 2064 -> 1916 rpm over 1 s); speed-held, over
 /// 0.2 to 0.5 s (after 18 drive time constants of 11 ms):
 /// - the mean rigid-body speed W equals the reference to 1e-6 (the spring's
 ///   integral action leaves no steady-state error, drive D1, D2; the mesh
@@ -139,7 +139,7 @@ fn baseline_speed_is_held_at_the_reference() {
         mean_free * rpm
     );
     // The torque-driven run has left the operating point by more than
-    // 10 times the held run's bound (issue 14 saw -4 % within 1 s).
+    // 10 times the held run's bound (a run saw -4 % within 1 s).
     assert!(
         (mean_free - omega_n).abs() > 10.0 * bound,
         "free {mean_free}"

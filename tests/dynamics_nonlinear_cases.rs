@@ -418,7 +418,7 @@ fn check(name: &str, case: &Case, table: &[(f64, Option<f64>, f64)]) {
         "{name}: jump up at W = {wu:.4} ({a0:.3} -> {a1:.3}), down at W = {wd:.4} ({b0:.3} -> {b1:.3}); \
          independent RK4: up {ru:.4}, down {rd:.4}"
     );
-    // (2) Jump frequencies of the same protocol within 0.01 (issue 2).
+    // (2) Jump frequencies of the same protocol within 0.01.
     assert!(
         (wu - ru).abs() <= 0.01 && (wd - rd).abs() <= 0.01,
         "{name}: jumps differ from the independent RK4"

@@ -1,5 +1,5 @@
 //! Steady line-contact EHL: analytic limits, film formulas, properties, grid
-//! convergence (issue 4; docs/validation.md sec. 3; docs/validation.md sec. 3).
+//! convergence (docs/validation.md sec. 3; docs/validation.md sec. 3).
 //! Run with `cargo test --test ehl_steady -- --nocapture` to see the tables.
 
 use gearpair::ehl::film_formulas::*;
@@ -33,7 +33,7 @@ fn moes_case(m: f64, l: f64) -> (Lubricant, ContactConditions, f64, f64) {
 }
 
 /// docs/validation.md sec. 3: rigid, isoviscous, incompressible -> Martin w = 4.89 eta0 u_r R/h0.
-/// Tolerance 1% (issue 4). The domain is widened to -40..2 Hertz half-widths (about
+/// Tolerance 1%. The domain is widened to -40..2 Hertz half-widths (about
 /// -40..2 sqrt(2 R h0) here): Martin's inlet is at infinity and the pressure decays like
 /// 1/x^3 upstream, so the truncated load is below 0.1%.
 #[test]
@@ -116,7 +116,7 @@ fn film_thickness_vs_formulas_incompressible() {
 
 /// Pan and Hamrock (1989) fitted compressible (Dowson-Higginson) solutions: h_min and h_c
 /// printed on the same 24 points with the density model on; h_min asserted within 15% for
-/// L >= 5 (issue 4: "about 10-15% where the formulas are valid").
+/// L >= 5 ("about 10-15% where the formulas are valid").
 #[test]
 fn film_thickness_vs_pan_hamrock_compressible() {
     println!("compressible (Dowson-Higginson) Barus, N = {SWEEP_NODES}");
@@ -247,7 +247,7 @@ fn pressure_spike_near_the_outlet() {
     }
 }
 
-/// Grid convergence at the example pitch point (issue 4 criterion: h_c, h_min and D change
+/// Grid convergence at the example pitch point (criterion: h_c, h_min and D change
 /// by less than 1% from N to 2N at the default grid N = 257). The table shows the rest.
 #[test]
 fn grid_convergence_at_the_default_grid() {
@@ -426,7 +426,7 @@ fn failures_are_errors() {
     ));
 }
 
-/// Convergence over the whole required range at the default grid (issue 4: Moes M 5..200,
+/// Convergence over the whole required range at the default grid (Moes M 5..200,
 /// L 2..15): every point converges to the stated residual and load error. (Accuracy at
 /// N = 257 degrades for M >= 100: the film-formula tests use N = 1025; docs/ehl.md.)
 #[test]

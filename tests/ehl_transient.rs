@@ -1,5 +1,5 @@
 //! Transient line-contact EHL: squeeze response to a load step, a full tooth pass of
-//! the example pair, time-step convergence (issue 4; docs/model.md secs. 6, 8).
+//! the example pair, time-step convergence (docs/model.md secs. 6, 8).
 //! `cargo test --test ehl_transient -- --nocapture` prints the tables;
 //! `cargo test --release --test ehl_transient -- --ignored --nocapture` runs the long
 //! time-step study of the full pass.

@@ -310,7 +310,7 @@ fn variability_rules_and_bad_values() {
     assert!(i.real("contactRatio").is_finite());
 }
 
-/// Issue 6: a bad combination of parameters (a pinion tip circle of 140 mm,
+/// A bad combination of parameters (a pinion tip circle of 140 mm,
 /// not above its 140 mm root circle) gives fmi2Error at initialization, the
 /// call that can detect it, with a message naming a parameter of the
 /// combination; the instance can be reset, corrected, initialized and freed.
@@ -343,7 +343,7 @@ fn bad_parameter_fails_initialization_and_instance_recovers() {
     assert_eq!(i.step(0.0, H), OK);
 }
 
-/// Issue 6: "Each bad value gives fmi2Error from the call that can detect
+/// "Each bad value gives fmi2Error from the call that can detect
 /// it". A value outside a parameter's own range (> 0 for dimensions,
 /// inertias, moduli, lubricant constants and the absolute oil temperature;
 /// Poisson's ratio in [0, 0.5)) is rejected by fmi2SetReal itself, with a
@@ -366,7 +366,7 @@ fn out_of_range_parameter_is_rejected_by_set_real() {
         ("toothThickness1", 0.0, "> 0"),
         ("toothThickness2", -4.64e-3, "> 0"),
         ("youngsModulus", 0.0, "> 0"),
-        // J = 0 means "from the geometry" (issue 14): only < 0 is out of range.
+        // J = 0 means "from the geometry": only < 0 is out of range.
         ("J1", -1.0e-3, ">= 0"),
         ("J2", -1.0, ">= 0"),
         ("eta0", 0.0, "> 0"),
@@ -540,7 +540,7 @@ fn serialized_state_continues_identically_in_a_fresh_instance() {
     assert_eq!(i.free_state(&mut s), OK);
 }
 
-/// Issue 6: corrupt, truncated or foreign buffers give fmi2Error.
+/// Corrupt, truncated or foreign buffers give fmi2Error.
 #[test]
 fn corrupt_truncated_and_foreign_buffers_are_rejected() {
     let i = Instance::fast(api(), "corrupt");
@@ -630,15 +630,6 @@ fn unsupported_functions_log_why() {
             ERROR
         );
         assert!(i.env.last().contains("not supported"), "{}", i.env.last());
-        assert_eq!(
-            (a.fmi2SetRealInputDerivatives)(i.c, &v, 1, &order, &x),
-            ERROR
-        );
-        assert!(i.env.last().contains("not supported"));
-        assert_eq!(
-            (a.fmi2GetRealOutputDerivatives)(i.c, &v, 1, &order, &mut x),
-            ERROR
-        );
         assert_eq!((a.fmi2CancelStep)(i.c), ERROR);
         assert!(i.env.last().contains("not supported"));
         let mut b = 0;
@@ -647,6 +638,51 @@ fn unsupported_functions_log_why() {
         let s = c"x".as_ptr();
         assert_eq!((a.fmi2SetString)(i.c, &v, 1, &s), ERROR);
     }
+}
+
+/// canInterpolateInputs (`cosim` module docs, "Input derivatives"): first
+/// derivatives of Real inputs are taken; an output, order 2 or NaN is an
+/// error naming it. fmi2GetRealOutputDerivatives answers for the coupling
+/// outputs: d phi1/dt = omega1 exactly (the state's speed), and an error
+/// naming an output without one (meshForce).
+#[test]
+fn input_and_output_derivatives() {
+    let a = api();
+    let i = Instance::fast(a, "derivatives");
+    i.init(None);
+    assert_eq!(i.step(0.0, H), OK);
+    let (t1, omega1, phi1, force) = (vr("T1"), vr("omega1"), vr("phi1"), vr("meshForce"));
+    let (one, two) = (1, 2);
+    let mut x = 10.0;
+    unsafe {
+        assert_eq!((a.fmi2SetRealInputDerivatives)(i.c, &t1, 1, &one, &x), OK);
+        assert_eq!(
+            (a.fmi2SetRealInputDerivatives)(i.c, &omega1, 1, &one, &x),
+            ERROR
+        );
+        assert!(i.env.last().contains("omega1") && i.env.last().contains("not a Real input"));
+        assert_eq!(
+            (a.fmi2SetRealInputDerivatives)(i.c, &t1, 1, &two, &x),
+            ERROR
+        );
+        assert!(i.env.last().contains("order 2"));
+        let nan = f64::NAN;
+        assert_eq!(
+            (a.fmi2SetRealInputDerivatives)(i.c, &t1, 1, &one, &nan),
+            ERROR
+        );
+        assert_eq!(
+            (a.fmi2GetRealOutputDerivatives)(i.c, &phi1, 1, &one, &mut x),
+            OK
+        );
+        assert_eq!(x, i.real("omega1"));
+        assert_eq!(
+            (a.fmi2GetRealOutputDerivatives)(i.c, &force, 1, &one, &mut x),
+            ERROR
+        );
+        assert!(i.env.last().contains("meshForce has no derivative"));
+    }
+    assert_eq!(i.step(H, H), OK);
 }
 
 /// Checklist sec. 4: fmi2SetDebugLogging is honoured, unknown categories
@@ -692,7 +728,7 @@ fn debug_logging() {
     }
 }
 
-/// Issue 6: FreeInstance(NULL), freeing twice, calls on a freed instance.
+/// FreeInstance(NULL), freeing twice, calls on a freed instance.
 #[test]
 fn free_null_twice_and_after_free() {
     let a = api();
@@ -722,7 +758,7 @@ fn free_null_twice_and_after_free() {
 #[test]
 fn instances_on_threads_match_sequential_runs() {
     let a = api();
-    let torques = [50.0, 100.0, 150.0, 200.0, 250.0, 300.0, 350.0, 400.0]; // 8 instances (issue 6)
+    let torques = [50.0, 100.0, 150.0, 200.0, 250.0, 300.0, 350.0, 400.0]; // 8 instances
     let run = |t1: f64| -> Vec<f64> {
         let i = Instance::fast(a, &format!("thread-{t1}"));
         assert_eq!(i.set_real("T1", t1), OK);
@@ -743,7 +779,7 @@ fn instances_on_threads_match_sequential_runs() {
     assert_eq!(sequential, parallel);
 }
 
-/// Issue 6: a step the integrator cannot complete is fmi2Discard;
+/// A step the integrator cannot complete is fmi2Discard;
 /// fmi2GetRealStatus(fmi2LastSuccessfulTime) says where it stopped, the
 /// state there is readable and can be saved; the instance can be reset.
 /// A torque of 1e300 N m (finite, so accepted as an input) overflows the
@@ -801,7 +837,7 @@ fn start_time_of_setup_experiment_is_the_first_communication_point() {
     assert!((last - (1.5 + H)).abs() < 1e-12, "{last}"); // 1.5 + H up to round-off
 }
 
-/// Issues 6 and 14: an input torque beyond the tooth strength is still
+/// An input torque beyond the tooth strength is still
 /// stepped, and as information: the step returns fmi2OK (strict hosts such
 /// as fmusim stop at any status above fmi2OK), one logOverload line with
 /// status fmi2OK describes the first overload, later steps add no line, and
@@ -834,7 +870,7 @@ fn overload_is_stepped_as_information() {
     );
 }
 
-/// Issue 3 "per-tooth pitch and profile errors": the FMU takes
+/// The FMU takes
 /// profileSlopeError1/2 (M5 of gear::modifications). With f_H = 10 um on the
 /// pinion the unloaded STE output at the start (phase 0: a pair enters at
 /// the SAP, another is at s_A + p_b) differs from the error-free instance's
@@ -861,7 +897,7 @@ fn profile_slope_error_parameter_is_accepted() {
     assert!(i.real("dte").is_finite());
 }
 
-/// Issue 6 "Bad parameters": each bad combination (a value that is in its
+/// Each bad combination (a value that is in its
 /// own range but impossible with the others) gives fmi2Error from
 /// fmi2ExitInitializationMode (the call that can detect it, the core
 /// checking at construction) with a message naming the variable; the

@@ -1,4 +1,4 @@
-//! The operating map through the C ABI (issue 10; docs/fmu.md "Operating
+//! The operating map through the C ABI (docs/fmu.md "Operating
 //! map"): the input oilTemperature moves the EHL table during a run, an
 //! excursion outside the declared range is one logOperatingMap line with
 //! status fmi2OK (never an error), and a serialized state restores into the

@@ -1,6 +1,5 @@
 //! Seeded random sequences of FMI calls with random arguments through the
-//! exported C functions (issue 6, "fuzz target ... seeded random
-//! call-sequence test in CI"): asserts that no call crashes, that every
+//! exported C functions: asserts that no call crashes, that every
 //! status is one the standard defines (fmi2OK .. fmi2Fatal; fmi2Pending is
 //! never returned by a synchronous FMU), and that fmi2Fatal never occurs
 //! (it would mean a panic inside the FMU).

@@ -1,4 +1,4 @@
-//! Long runs without memory growth (issue 6 "Load and long runs"):
+//! Long runs without memory growth:
 //! - 10^6 doSteps in one instance;
 //! - 1,000 instantiate / initialize / step / free cycles.
 //!

@@ -1,6 +1,6 @@
 //! Geometry, kinematics and Hertz of the example pair against
 //! docs/validation.md sec. 1, and every invalid-geometry case with its named
-//! error (issue 3).
+//! error.
 
 use gearpair::gear::{GearPair, GeometryError, build_mesh_table, mesh_model_from_gear};
 use gearpair::model::params::{ModelParameters, Relief, ReliefShape};
@@ -98,7 +98,7 @@ fn backlash_grows_with_centre_distance() {
 }
 
 /// docs/validation.md sec. 1 Hertz table (single pair, W = T1/r_b, E = 207 GPa,
-/// nu = 0.3): pressures and half-widths within 1 % (issue 3).
+/// nu = 0.3): pressures and half-widths within 1 %.
 #[test]
 fn pitch_point_hertz_matches_validation() {
     let g = example();

@@ -1,6 +1,6 @@
 //! Tooth-pair stiffness, load distribution and the mesh table of the
 //! example pair: docs/validation.md sec. 2, docs/model.md
-//! sec. 5, and the properties listed in issue 3.
+//! sec. 5, and the properties of a load distribution (docs/load_distribution.md).
 //!
 //! Tests whose oracle is the simple PEM (independent pairs, linear Hertz:
 //! the notes' numbers, exact linearity in torque, closed forms of L1) run

@@ -1,4 +1,4 @@
-//! Issue 14: J1 and J2 follow the geometry unless the user sets them.
+//! J1 and J2 follow the geometry unless the user sets them.
 //! Tried as a new user would with a 25/50 pair (m = 3 mm, a = 112.5 mm),
 //! the FMU used to keep the LK2011 example's 7.66e-3 kg m^2 for both.
 
@@ -76,7 +76,7 @@ fn inertias_follow_the_geometry_unless_set() {
 
 /// The LK2011 example keeps its inertia, now derived rather than fixed:
 /// the 150 mm pitch circle and 50 mm bore give rho pi b (0.075^4 -
-/// 0.025^4)/2 = 7.707e-3 kg m^2 each (the "7.66e-3" of issue 14 was a
+/// 0.025^4)/2 = 7.707e-3 kg m^2 each (the earlier "7.66e-3" was a
 /// rounded reading; m_e = 0.776 kg is checked in model::params).
 #[test]
 fn example_pair_keeps_its_inertia() {

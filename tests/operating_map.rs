@@ -1,11 +1,11 @@
-//! The operating map of the EHL damping (src/operating_map.rs; issue 10).
+//! The operating map of the EHL damping (src/operating_map.rs).
 //!
 //! - `interpolation_error_against_direct_passes` (~3 s on an idle machine:
 //!   the map and 12 passes): the default map (500-4000 rpm, 50-450 N m, 25-75 degC)
 //!   against a direct tooth pass (`damping::tooth_pass` + `fill_table`,
 //!   the single-point table) at the issue's off-grid points: three in each
 //!   axis (the other two at the start values 2000 rpm / 300 N m / 50 degC)
-//!   and three on the diagonal. Tolerances (issue 10): zeta mean, max and
+//!   and three on the diagonal. Tolerances: zeta mean, max and
 //!   the first three harmonics within 3%; D_n along the cycle within 5% rms
 //!   (per pair slot, rms of the difference over the rms of the direct D_n,
 //!   2000 phases). Prints the table of docs/damping.md.
@@ -104,7 +104,7 @@ fn rel(a: f64, b: f64) -> f64 {
     (a - b) / b
 }
 
-/// Off-grid test points of the map (issue 10: at least three inside the
+/// Off-grid test points of the map (at least three inside the
 /// range in each axis and diagonally): three per axis (at 25%, 60% and 90%
 /// of the axis in its interpolation variable, ln w1, ln T1 or the
 /// temperature, which is never a node of the default axes; the other two
@@ -325,7 +325,7 @@ fn interpolation_error_against_direct_passes() {
     assert!(worst_d < 0.05, "D_n off by {worst_d} rms (limit 5%)");
 }
 
-/// The same tolerances (issue 10) at the middle of every cell and of the
+/// The same tolerances at the middle of every cell and of the
 /// corner cells of the map's own layout (`cell_points`), the off-grid
 /// points farthest from its nodes. Failed at the former default 3 x 7 x 5
 /// layout (zeta max 4.8% off in the corner cell at 841 rpm, 60 N m, 68.75

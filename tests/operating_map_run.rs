@@ -1,4 +1,4 @@
-//! The operating map at run time (issue 10; `cosim` and `dynamics` module
+//! The operating map at run time (`cosim` and `dynamics` module
 //! docs, "Operating map"): one co-simulation slave follows the pinion
 //! speed, the torque T1 and the oil temperature.
 //!
@@ -6,7 +6,7 @@
 //!   step 300 -> 150 N m and an oil-temperature step 50 -> 35 degC, zeta(t)
 //!   in drive-side contact equals the direct tooth pass at the new condition
 //!   (`gearpair study`'s computation: `pipeline::initialize` and eq. 14 /
-//!   the mesh-mode projection) at the same mesh phase. Tolerance (issue 10):
+//!   the mesh-mode projection) at the same mesh phase. Tolerance:
 //!   5% median of the relative error, 15% at its 10th and 90th percentiles.
 //! - `excursions_are_logged_once_and_the_run_continues`;
 //! - `run_from_standstill_does_not_fail`;

@@ -261,7 +261,7 @@ fn non_finite_inputs_and_bad_steps_are_rejected() {
     ));
 }
 
-/// Issue 14: an overload is information. The first one of a run is
+/// An overload is information. The first one of a run is
 /// described once in the step report; later steps and later episodes only
 /// count: overload = 1 while the steps are overloaded, overloadCount the
 /// episodes, peakMeshForce the largest |mesh force| so far (>= the limit

@@ -1,4 +1,4 @@
-//! FMU-state serialization with the EHL tables (issue 2: "a versioned byte
+//! FMU-state serialization with the EHL tables ("a versioned byte
 //! layout that a different instance, in another process, restores to
 //! continue bit-identically"). dampingModel 2 (the default) carries per-pair
 //! D_n and tractions in the mesh table; the restored slave must carry the

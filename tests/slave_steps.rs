@@ -97,3 +97,48 @@ fn non_finite_state_stops_the_step_at_the_last_good_point() {
     );
     assert!(after.omega1.is_finite());
 }
+
+/// A state beyond the physical bounds (`dynamics` module docs,
+/// "Unphysical state") ends the step as failed, at the first substep
+/// beyond them, with the cause: a pinion torque of 1e5 N m on the free pair
+/// (torque mode, no load) accelerates the pinion at T1 / (J1 + J2) = 6.5e6
+/// rad/s^2, so its base-circle speed r_b1 w1 passes BASE_SPEED_LIMIT =
+/// 500 m/s at w1 = 500 / r_b1 = 7094 rad/s, after (7094 - 209) / 6.5e6 =
+/// 1.06 ms. One step of 10 ms stops there; the state stays readable and
+/// within the bound.
+#[test]
+fn an_unphysical_state_fails_the_step_where_it_is_reached() {
+    use gearpair::dynamics::BASE_SPEED_LIMIT;
+    use gearpair::model::params::DriveMode;
+    let mut p = params(1.0 / 200.0);
+    p.drive.mode = DriveMode::Torque;
+    let inputs = Inputs {
+        t1: 1.0e5,
+        t2: 0.0,
+        ..Default::default()
+    };
+    let mut s = Slave::new(p, inputs, 0.0).unwrap();
+    let (j1, j2) = s.dynamics().inertias();
+    let (r1, r2) = s.dynamics().base_radii();
+    let alpha = 1.0e5 / (j1 + j2 * (r1 / r2).powi(2));
+    let w0 = s.outputs().omega1;
+    let expected = (BASE_SPEED_LIMIT / r1 - w0) / alpha;
+    let e = s.do_step(0.0, 1.0e-2).unwrap_err();
+    println!("{}", e.message);
+    assert!(e.message.contains("unphysical state"), "{}", e.message);
+    assert!(e.message.contains("base-circle speed"), "{}", e.message);
+    assert!(
+        e.message.contains("Likely cause: the input torques"),
+        "{}",
+        e.message
+    );
+    // Stopped at the crossing (within the mesh vibration's share of w1 and
+    // one substep), not at the end of the 10 ms step.
+    assert!(
+        (e.last_successful_time / expected - 1.0).abs() < 0.02,
+        "stopped at {} s, expected about {expected} s",
+        e.last_successful_time
+    );
+    let o = s.outputs();
+    assert!(o.omega1.is_finite() && r1 * o.omega1.abs() <= BASE_SPEED_LIMIT);
+}

@@ -1,4 +1,4 @@
-//! The sweep in the linear limit (issue 13): constant mesh stiffness k, a
+//! The sweep in the linear limit: constant mesh stiffness k, a
 //! small sinusoidal static transmission error e(s) = e0 cos(2 pi s / p_b),
 //! the backlash never reached. The relative coordinate of eqs. (10a,b) then
 //! obeys exactly m_e q'' + c q' + k q = k e(t) + const (eq. 12a; c = 2 zeta

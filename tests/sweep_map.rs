@@ -19,7 +19,7 @@
 //!   single-point table's own refined knots; docs/damping.md measures
 //!   < 0.08 % for the grid alone).
 //! - Between the nodes the damping is interpolated in speed: within the
-//!   3 % of issue 10's interpolation-error tolerance on zeta mean (the
+//!   3 % of the map's interpolation-error tolerance on zeta mean (the
 //!   measured errors are printed).
 //!
 //! `map_tables_between_the_nodes_of_the_default_sweep`: the sweep's default
@@ -27,7 +27,7 @@
 //! map's table against a direct tooth pass at the geometric midpoints of
 //! the node intervals (where the cubic's error peaks) and at two quarter
 //! points; zeta (eq. 14, the full model) mean, max and the first three
-//! harmonics within issue 10's 3 %, the errors printed.
+//! harmonics within the map's 3 %, the errors printed.
 
 use gearpair::commands::sweep::{
     Direction, Directions, PointModel, SteadyOptions, SweepConditions, direct_mesh_model,

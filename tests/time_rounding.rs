@@ -1,5 +1,5 @@
 //! Results do not depend on the host's rounding of communication points
-//! (issue 14). Two hosts that mean the same grid t0 + n h compute it in two
+//!. Two hosts that mean the same grid t0 + n h compute it in two
 //! ways: fmusim (Reference-FMUs 0.0.39, FMI2CSSimulation.c) takes
 //! t_n = t0 + n h and passes h_n = t_{n+1} - t_n (which varies by a few
 //! ulps), the FMU Compliance Checker accumulates t += h and passes h. At

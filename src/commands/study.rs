@@ -309,7 +309,7 @@ pub const PATH_SAMPLES: usize = 300;
 
 /// The contact-point study: Hertz pressure, |SRR| and the pass results along
 /// the path, and p(x), h(x), eta*(x) at the SAP, halfway SAP-LPSTC, LPSTC,
-/// the pitch point and HPSTC (issue 5, LK2011's contact-point figure).
+/// the pitch point and HPSTC (LK2011's contact-point figure).
 pub fn run_profiles(
     base: &ModelParameters,
     c: &StudyConditions,

@@ -74,7 +74,7 @@
 //!   ln w1 (cubic Lagrange, ln of D_n and the films): over 500-4500 rpm
 //!   zeta mean, max and a1..a3 are within 0.14 %, 0.41 % and 0.18 % of a
 //!   direct pass at the interval midpoints and quarter points
-//!   (tests/sweep_map.rs, 3 % asserted; the issue-10 error table of
+//!   (tests/sweep_map.rs, 3 % asserted; the map's error table of
 //!   docs/damping.md has <= 0.17 % / 0.53 % rms on D_n along its speed
 //!   axis). The load table (k(t), e(t), the pair loads, k_m, m_e) is the
 //!   sweep torque's, exactly as before.

@@ -126,6 +126,31 @@ impl Drive {
         self.weight1 * w1 + self.weight2 * w2
     }
 
+    /// The time derivative of T_p (D1) \[N m/s\] at the same arguments, with
+    /// the rates of the inputs T1 and w_ref and the angular accelerations
+    /// of both gears: T1' + k_d (w_ref - W) + c_d (w_ref' - W'). Torque
+    /// mode: T1'.
+    #[allow(clippy::too_many_arguments)] // the arguments of `torque` and their rates, named
+    pub fn torque_rate(
+        &self,
+        t1_rate: f64,
+        reference_speed: f64,
+        reference_rate: f64,
+        w1: f64,
+        w2: f64,
+        w1_dot: f64,
+        w2_dot: f64,
+    ) -> f64 {
+        match self.mode {
+            DriveMode::Torque => t1_rate,
+            DriveMode::SpeedHeld => {
+                t1_rate
+                    + self.stiffness * (reference_speed - self.rigid_body_speed(w1, w2))
+                    + self.damping * (reference_rate - self.rigid_body_speed(w1_dot, w2_dot))
+            }
+        }
+    }
+
     /// The pinion torque T_p (D1) [N m] and the twist rate psi' (D2)
     /// [rad/s] for the feed-forward torque T1 [N m], the reference speed
     /// w_ref \[rad/s\], the twist psi \[rad\] and the speeds w1, w2 \[rad/s\].

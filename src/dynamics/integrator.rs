@@ -39,8 +39,9 @@
 //! substeps). The physics is autonomous (the mesh phase is a state), so the
 //! substep time only affects where the step ends.
 //!
-//! The hot path allocates nothing; a non-finite state stops the step at the
-//! last good substep.
+//! The hot path allocates nothing; a non-finite state, or one beyond the
+//! physical bounds (`Dynamics::unphysical`), stops the step at the last good
+//! substep.
 
 use crate::dynamics::{Contact, DTE, DynState, Dynamics, OMEGA1, PHASE, STATE_LEN, StateVector};
 use crate::model::io::Inputs;
@@ -111,6 +112,9 @@ pub struct Statistics {
 pub struct Failure {
     pub elapsed: f64,
     pub message: String,
+    /// The state left the physical bounds (`Dynamics::unphysical`): the
+    /// caller names the likely cause (an unstable coupling).
+    pub unphysical: bool,
 }
 
 /// The largest substep at this state \[s\] (module docs).
@@ -370,6 +374,7 @@ pub fn advance(
         return Err(Failure {
             elapsed,
             message: format!("step size {duration} must be >= 0"),
+            unphysical: false,
         });
     }
     let h_first = max_substep(dynamics, state, settings);
@@ -392,6 +397,7 @@ pub fn advance(
                 return Err(Failure {
                     elapsed,
                     message: format!("internal step bound {h_max} s is not positive"),
+                    unphysical: false,
                 });
             }
             pieces = (remaining / h_max).ceil().max(1.0);
@@ -423,6 +429,17 @@ pub fn advance(
                      (last finite state kept): dte = {}, omega1 = {}",
                     state.y[DTE], state.y[OMEGA1]
                 ),
+                unphysical: false,
+            });
+        }
+        if let Some(what) = dynamics.unphysical(&trial) {
+            return Err(Failure {
+                elapsed,
+                message: format!(
+                    "unphysical state after a substep of {h:.3e} s at {elapsed:.6e} s into the \
+                     step (the last physical state is kept): {what}"
+                ),
+                unphysical: true,
             });
         }
         let detected = detect(dynamics, state, &trial, end_ste);
@@ -464,6 +481,7 @@ pub fn advance(
                     message: format!(
                         "more than {event_budget} contact/mesh events in one step (chattering)"
                     ),
+                    unphysical: false,
                 });
             }
         }

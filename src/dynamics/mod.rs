@@ -67,7 +67,7 @@
 //!
 //! **Mesh phase.** The table abscissa is s = r1 phi1 (mod p_b), the
 //! pinion's actual base-circle travel, so k, e, D_n follow the real
-//! rotation when the speed changes (issue 2). s = 0 at t_0 is the table's
+//! rotation when the speed changes. s = 0 at t_0 is the table's
 //! phase 0 (a new pair enters at the SAP). s is kept in [0, p_b] and
 //! wrapped by the integrator exactly at the period boundary.
 //!
@@ -169,6 +169,29 @@
 //! meshForce = k delta - tau1_d / r1: the LOA force that gives the pinion its
 //! spring + damper torque (= k delta + c v for ConstantZeta and EhlPitch;
 //! tractions are reported separately as frictionForce = sum F_sn).
+//!
+//! # Transmission error (outputs)
+//!
+//! All along the line of action, + where the gear lags the pinion: dte =
+//! r1 th1 - r2 th2 (the state q), which carries the backlash offset (the
+//! drive flanks touch at x = q - e = b); ste = e(s), the unloaded geometric
+//! error of the profiles (0 for unmodified teeth); the loaded transmission
+//! error is q - b = e + delta in drive-side contact (e plus the mesh
+//! deflection of eq. 2), what a transmission-error rig measures with the
+//! drive flanks as its zero.
+//!
+//! # Unphysical state
+//!
+//! A state no gear pair can reach means the host is feeding the FMU
+//! something that is not a drivetrain, most often an explicit coupling that
+//! has gone unstable at its communication step (`flange`, "Communication
+//! step"). The integrator stops a step at the first substep beyond either
+//! bound (`Dynamics::unphysical`): a base-circle speed of either gear above
+//! `BASE_SPEED_LIMIT` (the burst speed of a steel rim), or |q| beyond the
+//! backlash plus half a base pitch (the loaded teeth would have passed
+//! through each other: a mesh force of hundreds of times the tooth
+//! strength). The slave returns the step as failed (fmi2Discard) with the
+//! likely cause and the communication step that would be safe.
 
 pub mod drive;
 pub mod flange;
@@ -190,6 +213,13 @@ use std::sync::Arc;
 
 /// Number of reals in the state vector (see the module docs).
 pub const STATE_LEN: usize = 9;
+
+/// Largest base-circle speed of either gear a state may show \[m/s\]
+/// (module docs, "Unphysical state"): the hoop stress rho v^2 of a thin
+/// rotating steel ring (rho = 7850 kg/m^3) reaches 2 GPa, the tensile
+/// strength of the strongest gear steels, at sqrt(2e9 / 7850) = 505 m/s.
+/// The fastest gears in service run below 200 m/s at the pitch line.
+pub const BASE_SPEED_LIMIT: f64 = 500.0;
 /// q = r1 th1 - r2 th2, the DTE \[m\].
 pub const DTE: usize = 0;
 /// v = q' \[m/s\].
@@ -1236,6 +1266,7 @@ impl Dynamics {
             phi2: (self.r1 * phi1 - (y[DTE] - state.origin_dte)) * self.inv_r2,
             angular_acceleration1: w1_dot,
             angular_acceleration2: (self.r1 * w1_dot - dy[DTE_RATE]) * self.inv_r2,
+            loaded_transmission_error: y[DTE] - self.half_backlash,
             ..Outputs::default()
         }
         .without_negative_zero()
@@ -1252,6 +1283,89 @@ impl Dynamics {
         let st =
             crate::mesh::damping::cycle_stats(&self.mesh.table, |p| self.modal.zeta(self.model, p));
         (st.mean + za, st.max + za, st.min + za)
+    }
+
+    /// The first time derivatives of the outputs that have one (the angles,
+    /// speeds and transmission errors, the drive and load torques and the
+    /// works), in an `Outputs` whose other fields are NaN: at `state` with
+    /// the inputs `inputs` changing at the rates `rates`
+    /// (fmi2GetRealOutputDerivatives; `cosim` module docs, "Input
+    /// derivatives").
+    pub fn output_rates(&self, state: &DynState, inputs: &Inputs, rates: &Inputs) -> Outputs {
+        let y = &state.y;
+        let dy = self
+            .derivatives(y, state.contact, state.segment, inputs, None)
+            .dy;
+        let w1 = y[OMEGA1];
+        let w2 = (self.r1 * w1 - y[DTE_RATE]) * self.inv_r2;
+        let w1_dot = dy[OMEGA1];
+        let w2_dot = (self.r1 * w1_dot - dy[DTE_RATE]) * self.inv_r2;
+        let drive_torque = self.pinion_torque(y, inputs);
+        let load_torque = self.load_torque(y, inputs);
+        Outputs {
+            omega1: w1_dot,
+            omega2: w2_dot,
+            theta1: w1 - self.omega1_nominal,
+            theta2: w2 - self.omega1_nominal * self.r1 * self.inv_r2,
+            dte: y[DTE_RATE],
+            loaded_transmission_error: y[DTE_RATE],
+            phi1: w1,
+            phi2: w2,
+            drive_torque: self.drive.torque_rate(
+                rates.t1,
+                inputs.reference_speed,
+                rates.reference_speed,
+                w1,
+                w2,
+                w1_dot,
+                w2_dot,
+            ),
+            load_torque: self.flange.torque_rate(
+                rates.t2,
+                w2,
+                w2_dot,
+                inputs.flange_speed,
+                rates.flange_speed,
+            ),
+            drive_work: drive_torque * w1,
+            load_work: load_torque * w2,
+            mesh_loss_energy: dy[WORK_LOSS],
+            roll_angle: dy[PHASE] / self.r1,
+            ..Outputs::undefined()
+        }
+    }
+
+    /// Why the state `y` is unphysical (module docs, "Unphysical state"),
+    /// `None` while it is within the bounds. Cheap: three comparisons.
+    #[inline]
+    pub fn unphysical(&self, y: &StateVector) -> Option<String> {
+        let v1 = self.r1 * y[OMEGA1];
+        let v2 = v1 - y[DTE_RATE];
+        let deflection_limit = self.half_backlash + 0.5 * self.mesh.base_pitch;
+        if v1.abs() > BASE_SPEED_LIMIT || v2.abs() > BASE_SPEED_LIMIT {
+            let (which, v) = if v1.abs() >= v2.abs() {
+                ("pinion", v1)
+            } else {
+                ("gear", v2)
+            };
+            Some(format!(
+                "the {which}'s base-circle speed reached {:.0} m/s (omega1 = {:.6e} rad/s, \
+                 omega2 = {:.6e} rad/s), beyond the {BASE_SPEED_LIMIT} m/s at which the hoop \
+                 stress rho v^2 of a steel rim reaches 2 GPa",
+                v.abs(),
+                y[OMEGA1],
+                v2 * self.inv_r2
+            ))
+        } else if y[DTE].abs() > deflection_limit {
+            Some(format!(
+                "the dynamic transmission error reached {:.6e} m, beyond the backlash plus half a \
+                 base pitch ({deflection_limit:.6e} m): the teeth would have passed through each \
+                 other",
+                y[DTE]
+            ))
+        } else {
+            None
+        }
     }
 
     /// Kinetic energy J1 w1^2/2 + J2 w2^2/2 \[J\].

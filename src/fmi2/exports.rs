@@ -719,14 +719,18 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     order: *const fmi2Integer,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    let _ = (vr, nvr, order, value);
-    unsafe {
-        unsupported(
-            c,
-            Function::SetRealInputDerivatives,
-            "canInterpolateInputs = false: inputs are held constant over a step",
-        )
-    }
+    const F: Function = Function::SetRealInputDerivatives;
+    run(unsafe { instance(c) }, F, move |inst| {
+        // SAFETY: the host passes nvr elements in each array.
+        let (vrs, orders, values) = unsafe {
+            (
+                slice(vr, nvr, F, "vr")?,
+                slice(order, nvr, F, "order")?,
+                slice(value, nvr, F, "value")?,
+            )
+        };
+        inst.set_real_input_derivatives(vrs, orders, values)
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -737,14 +741,18 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     order: *const fmi2Integer,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    let _ = (vr, nvr, order, value);
-    unsafe {
-        unsupported(
-            c,
-            Function::GetRealOutputDerivatives,
-            "maxOutputDerivativeOrder = 0",
-        )
-    }
+    const F: Function = Function::GetRealOutputDerivatives;
+    run(unsafe { instance(c) }, F, move |inst| {
+        // SAFETY: the host passes nvr elements in each array.
+        let (vrs, orders, out) = unsafe {
+            (
+                slice(vr, nvr, F, "vr")?,
+                slice(order, nvr, F, "order")?,
+                slice_mut(value, nvr, F, "value")?,
+            )
+        };
+        inst.get_real_output_derivatives(vrs, orders, out)
+    })
 }
 
 // ------------------------------------------------------------- stepping

@@ -23,6 +23,11 @@ use crate::model::param_spec::{
 };
 use crate::model::params::ModelParameters;
 
+/// The outputs whose first derivative fmi2GetRealOutputDerivatives gives
+/// (`Dynamics::output_rates`).
+const OUTPUTS_WITH_RATES: &str = "omega1, omega2, theta1, theta2, dte, loadedTransmissionError, \
+    rollAngle, phi1, phi2, driveTorque, loadTorque, driveWork, loadWork, meshLossEnergy";
+
 /// What an FMU state (fmi2GetFMUstate) holds: everything but the logger.
 #[derive(Clone, Debug)]
 pub struct Snapshot {
@@ -33,6 +38,9 @@ pub struct Snapshot {
     pub stop_time: Option<f64>,
     pub last_successful_time: f64,
     pub slave: Option<Slave>,
+    /// The first time derivatives of the inputs (fmi2SetRealInputDerivatives;
+    /// `cosim` module docs, "Input derivatives"); not serialized.
+    pub input_rates: Inputs,
 }
 
 impl Snapshot {
@@ -47,6 +55,7 @@ impl Snapshot {
             stop_time: None,
             last_successful_time: 0.0,
             slave: None,
+            input_rates: Inputs::zero(),
         }
     }
 }
@@ -177,8 +186,11 @@ impl Instance {
             if !self.reference_speed_set {
                 self.s.inputs.reference_speed = self.s.params.nominal_speed;
             }
-            let slave = Slave::new(self.s.params.clone(), self.s.inputs, self.s.start_time)
+            let mut slave = Slave::new(self.s.params.clone(), self.s.inputs, self.s.start_time)
                 .map_err(|e| format!("{function}: initialization failed: {}", report(&e)))?;
+            slave
+                .set_input_rates(self.s.input_rates)
+                .map_err(|e| format!("{function}: {}", report(&e)))?;
             self.log(
                 Category::Events,
                 &format!(
@@ -297,6 +309,7 @@ impl Instance {
         const F: &str = "fmi2SetReal";
         let mut params = self.s.params.clone();
         let mut inputs = self.s.inputs;
+        let mut rates = self.s.input_rates;
         let mut params_changed = false;
         let mut reference_set = false;
         for (&vr, &x) in vrs.iter().zip(values) {
@@ -309,25 +322,113 @@ impl Instance {
             }
             match lookup(vr).map(|v| v.access) {
                 // A value outside the variable's own range is an error of
-                // this call (issue 6); nothing is stored (all or none).
+                // this call; nothing is stored (all or none).
                 Some(Access::Param(ParamAccess::Real { get, set })) => {
                     set(&mut params, x).map_err(|allowed| {
                         out_of_range(F, vr, x, allowed, "parameter", get(&self.s.params))
                     })?;
                     params_changed = true;
                 }
-                Some(Access::InputReal { get, set }) => {
+                Some(Access::InputReal { get, set, field }) => {
                     set(&mut inputs, x).map_err(|allowed| {
                         out_of_range(F, vr, x, allowed, "input", get(&self.s.inputs))
                     })?;
+                    // A new value without a derivative is held (the host sets
+                    // the derivative after the value).
+                    *field(&mut rates) = 0.0;
                     reference_set |= lookup(vr).is_some_and(|v| v.name == "referenceSpeed");
                 }
                 _ => return Err(unknown(F, vr, "Real")),
             }
         }
         let status = self.commit(F, params, params_changed, inputs)?;
+        self.set_rates(F, rates)?;
         self.reference_speed_set |= reference_set;
         Ok(status)
+    }
+
+    /// Stores the input derivatives (and gives them to the model, if built).
+    fn set_rates(&mut self, function: &str, rates: Inputs) -> Result<(), String> {
+        if let Some(slave) = self.s.slave.as_mut() {
+            slave
+                .set_input_rates(rates)
+                .map_err(|e| format!("{function}: {}", report(&e)))?;
+        }
+        self.s.input_rates = rates;
+        Ok(())
+    }
+
+    /// fmi2SetRealInputDerivatives: first derivatives (order 1) of Real
+    /// inputs (canInterpolateInputs; `cosim` module docs, "Input
+    /// derivatives"). Valid until the input's value or derivative is set
+    /// again; all or none are stored.
+    pub fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<fmi2Status, String> {
+        const F: &str = "fmi2SetRealInputDerivatives";
+        let mut rates = self.s.input_rates;
+        for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
+            let Some(Access::InputReal { field, .. }) = lookup(vr).map(|v| v.access) else {
+                return Err(format!(
+                    "{F}: value reference {vr} ({}) is not a Real input: derivatives can be set for the inputs only",
+                    name_of(vr)
+                ));
+            };
+            if order != 1 {
+                return Err(format!(
+                    "{F}: order {order} of {} is not supported: the FMU interpolates its inputs to first order (order 1)",
+                    name_of(vr)
+                ));
+            }
+            if !x.is_finite() {
+                return Err(format!(
+                    "{F}: the derivative of {} = {x} is not allowed: a finite number is required",
+                    name_of(vr)
+                ));
+            }
+            *field(&mut rates) = x;
+        }
+        self.set_rates(F, rates)?;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// fmi2GetRealOutputDerivatives: first derivatives (order 1) of the
+    /// outputs that have one (`Dynamics::output_rates`).
+    pub fn get_real_output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> Result<fmi2Status, String> {
+        const F: &str = "fmi2GetRealOutputDerivatives";
+        let rates = self.ensure_slave(F)?.output_rates();
+        for ((&vr, &order), o) in vrs.iter().zip(orders).zip(out.iter_mut()) {
+            let Some(Access::OutputReal(get)) = lookup(vr).map(|v| v.access) else {
+                return Err(format!(
+                    "{F}: value reference {vr} ({}) is not a Real output",
+                    name_of(vr)
+                ));
+            };
+            if order != 1 {
+                return Err(format!(
+                    "{F}: order {order} of {} is not supported (maxOutputDerivativeOrder = 1)",
+                    name_of(vr)
+                ));
+            }
+            let x = get(&rates);
+            if x.is_nan() {
+                return Err(format!(
+                    "{F}: {} has no derivative here; the outputs with one are {}",
+                    name_of(vr),
+                    OUTPUTS_WITH_RATES
+                ));
+            }
+            *o = x;
+        }
+        Ok(fmi2Status::fmi2OK)
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<fmi2Status, String> {
@@ -455,7 +556,10 @@ impl Instance {
             .slave
             .as_mut()
             .ok_or_else(|| format!("{F}: no model"))?;
-        match slave.do_step(now, h) {
+        let result = slave.do_step(now, h);
+        // With input derivatives the inputs moved with the step.
+        self.s.inputs = slave.inputs();
+        match result {
             Ok(report) => {
                 self.s.last_successful_time = slave.time();
                 // An overload is information, not a failure: fmi2OK, one
@@ -526,7 +630,7 @@ mod tests {
         assert_eq!(i.s.params.module, 3e-3, "nothing stored on error");
     }
 
-    /// Issue 6: a value outside a parameter's own range is rejected by
+    /// A value outside a parameter's own range is rejected by
     /// fmi2SetReal, naming the variable, the value and the range; the
     /// parameter keeps its value. Bounds: > 0 for dimensions, nu in [0, 0.5).
     #[test]

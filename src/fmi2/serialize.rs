@@ -85,6 +85,7 @@ pub fn deserialize(bytes: &[u8], reuse: Option<&Slave>) -> Result<Snapshot, Stri
         stop_time: body.stop_time,
         last_successful_time: body.last_successful_time,
         slave,
+        input_rates: Inputs::zero(),
     })
 }
 

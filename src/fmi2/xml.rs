@@ -86,7 +86,7 @@ fn render(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                 .with_attribute(("modelIdentifier", MODEL_IDENTIFIER))
                 .with_attribute(("needsExecutionTool", "false"))
                 .with_attribute(("canHandleVariableCommunicationStepSize", "true"))
-                .with_attribute(("canInterpolateInputs", "false"))
+                .with_attribute(("canInterpolateInputs", "true"))
                 .with_attribute(("maxOutputDerivativeOrder", "0"))
                 .with_attribute(("canRunAsynchronuously", "false"))
                 .with_attribute(("canBeInstantiatedOnlyOncePerProcess", "false"))

@@ -28,6 +28,38 @@ pub struct Inputs {
     pub oil_temperature: f64,
 }
 
+impl Inputs {
+    /// Every input 0: the time derivatives of inputs held constant.
+    pub const fn zero() -> Inputs {
+        Inputs {
+            t1: 0.0,
+            t2: 0.0,
+            reference_speed: 0.0,
+            flange_angle: 0.0,
+            flange_speed: 0.0,
+            oil_temperature: 0.0,
+        }
+    }
+
+    /// The inputs `dt` \[s\] later when they change at the rates `rate`
+    /// (their first time derivatives): u + u' dt.
+    pub fn advanced(&self, rate: &Inputs, dt: f64) -> Inputs {
+        Inputs {
+            t1: self.t1 + rate.t1 * dt,
+            t2: self.t2 + rate.t2 * dt,
+            reference_speed: self.reference_speed + rate.reference_speed * dt,
+            flange_angle: self.flange_angle + rate.flange_angle * dt,
+            flange_speed: self.flange_speed + rate.flange_speed * dt,
+            oil_temperature: self.oil_temperature + rate.oil_temperature * dt,
+        }
+    }
+
+    /// Are all six values 0?
+    pub fn is_zero(&self) -> bool {
+        *self == Inputs::zero()
+    }
+}
+
 impl Default for Inputs {
     fn default() -> Self {
         Inputs {
@@ -89,15 +121,37 @@ pub struct Outputs {
     pub overload: i32,
     /// Overload episodes since the start.
     pub overload_count: i32,
+    /// Loaded transmission error \[m\]: the dynamic transmission error
+    /// with the backlash offset removed, dte - b (`dynamics` module docs,
+    /// "Transmission error").
+    pub loaded_transmission_error: f64,
 }
 
 impl Outputs {
     /// Every real output with -0 replaced by +0 (x + 0 is +0 for x = -0 in
     /// IEEE 754 round-to-nearest and x otherwise): a sum of zero terms with
     /// a minus sign, e.g. meshPowerLoss = -(w1 0 + w2 0), must not show as
-    /// "-0" in a host's result file (issue 14).
+    /// "-0" in a host's result file.
     pub fn without_negative_zero(mut self) -> Outputs {
-        for x in [
+        for x in self.reals_mut() {
+            *x += 0.0;
+        }
+        self
+    }
+
+    /// Every real output NaN, the integers 0: the base of a set of output
+    /// derivatives of which only some are defined.
+    pub fn undefined() -> Outputs {
+        let mut o = Outputs::default();
+        for x in o.reals_mut() {
+            *x = f64::NAN;
+        }
+        o
+    }
+
+    /// Every real output (add a new real output here).
+    fn reals_mut(&mut self) -> impl Iterator<Item = &mut f64> {
+        [
             &mut self.omega1,
             &mut self.omega2,
             &mut self.theta1,
@@ -123,11 +177,10 @@ impl Outputs {
             &mut self.phi2,
             &mut self.angular_acceleration1,
             &mut self.angular_acceleration2,
+            &mut self.loaded_transmission_error,
             &mut self.peak_mesh_force,
-        ] {
-            *x += 0.0;
-        }
-        self
+        ]
+        .into_iter()
     }
 }
 
@@ -152,4 +205,8 @@ pub struct CalculatedParameters {
     /// (`dynamics::drive`, D5).
     pub drive_stiffness: f64,
     pub drive_damping: f64,
+    /// Largest communication step at which the explicit coupling of the
+    /// shaft (loadMode 1) stays stable, 2 c_s / k_s \[s\]
+    /// (`dynamics::flange`, "Communication step").
+    pub stable_communication_step: f64,
 }

@@ -574,7 +574,7 @@ pub struct ModelParameters {
     /// Polar inertias of pinion and gear [kg m^2]; 0 (the default) = derived
     /// from the geometry, the steel disk of `steel_disk_inertia` between the
     /// bore and the standard pitch circle m z (`inertias` gives the values in
-    /// use). Issue 14: a fixed default silently gave every pair the LK2011
+    /// use): a fixed default would give every pair the LK2011
     /// example's 7.66e-3 kg m^2.
     pub j1: f64,
     pub j2: f64,

@@ -1,5 +1,5 @@
 """Child process of test_fmpy_host.py's cross-process serialization test
-(issue 2: "a versioned byte layout that a different instance, in another
+("a versioned byte layout that a different instance, in another
 process, restores to continue bit-identically").
 
 Usage: python restore_state_child.py UNZIPDIR STATE_FILE T1 STEPS OUT_JSON

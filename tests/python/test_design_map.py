@@ -1,4 +1,4 @@
-"""examples/design_map_dask.py on a dask.distributed LocalCluster (issue 13):
+"""examples/design_map_dask.py on a dask.distributed LocalCluster:
 `--grid 2x2 --workers 2 --out DIR` writes DIR/design_map.json and
 DIR/design_map.png, one `gearpair sweep` per grid point.
 

@@ -1,4 +1,4 @@
-"""gearpair.fmu in fmpy (issue 2 "Python host tests", checklist sec. 7-9).
+"""gearpair.fmu in fmpy .
 
 Oracles: the FMI 2.0.4 standard; docs/fmu.md (start values, names); the moment
 balance T2 = T1 z2/z1 of the start values (no net acceleration, so omega1
@@ -90,7 +90,7 @@ def test_serialized_state_continues_identically_in_a_fresh_instance(model_descri
 @pytest.mark.parametrize("damping_model", [2, 1])
 def test_serialized_state_continues_identically_in_another_process(
         model_description, unzipdir, vrs, tmp_path, damping_model):
-    """Issue 2: "a versioned byte layout that a different instance, in
+    """"a versioned byte layout that a different instance, in
     another process, restores to continue bit-identically". With the EHL
     tables (dampingModel 2, the default: per-pair D_n and tractions; and 1,
     pitch-point radii) instance A runs to t1 and its serialized state goes

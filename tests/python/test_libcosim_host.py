@@ -1,5 +1,5 @@
 """gearpair.fmu in libcosim (libcosimpy 0.0.6, which bundles the engine),
-and the same steps in fmpy give the same outputs (issue 6 "Hosts").
+and the same steps in fmpy give the same outputs .
 
 libcosim works in integer nanoseconds: a step of 100000 ns is h = 1e-4 s
 up to the conversion to double, so the comparison allows 1e-9 relative

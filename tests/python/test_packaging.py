@@ -44,7 +44,7 @@ def test_shipped_library_is_stripped_and_small(fmu_path):
     """The FMU ships the `fmu` profile's library (Cargo.toml: fat LTO, one
     codegen unit, no debug info, stripped): no debug or symbol-table
     sections, the 34 exports kept in the dynamic symbol table, and the
-    sizes of issue 9 (library < 4 MB, .fmu < 2 MB; 12.5 MB and about 3.4 MB
+    size bounds (library < 4 MB, .fmu < 2 MB; 12.5 MB and about 3.4 MB
     with the release profile's debug info)."""
     import os
 

@@ -1,4 +1,4 @@
-"""A short run-up in fmpy (issue 10, "Showing it"): the EHL damping follows
+"""A short run-up in fmpy: the EHL damping follows
 the operating point through the map, the frozen single-point table does not.
 
 One FMU2Slave instance per case runs examples/run_up.py's drive: driveMode 1

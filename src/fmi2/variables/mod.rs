@@ -127,10 +127,13 @@ pub enum Access {
     /// ranges that involve several parameters are checked at initialization.
     Param(ParamAccess),
     /// Real inputs: `set` rejects a value outside the input's own range
-    /// (oilTemperature > 0 K) with the message `<allowed range>`.
+    /// (oilTemperature > 0 K) with the message `<allowed range>`; `field`
+    /// is the input's place in an `Inputs`, unchecked (for its time
+    /// derivative, fmi2SetRealInputDerivatives).
     InputReal {
         get: fn(&Inputs) -> f64,
         set: fn(&mut Inputs, f64) -> Result<(), &'static str>,
+        field: fn(&mut Inputs) -> &mut f64,
     },
     CalculatedReal(fn(&CalculatedParameters) -> f64),
     OutputReal(fn(&Outputs) -> f64),

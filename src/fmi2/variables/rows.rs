@@ -25,6 +25,7 @@ macro_rules! input {
                     i.$field = v;
                     Ok(())
                 },
+                field: |i| &mut i.$field,
             },
         }
     };
@@ -118,6 +119,7 @@ pub static INPUTS: &[Variable] = &[
                 i.oil_temperature = POSITIVE.check(v)?;
                 Ok(())
             },
+            field: |i| &mut i.oil_temperature,
         },
     },
 ];
@@ -216,6 +218,13 @@ pub static CALCULATED: &[Variable] = &[
         NONE,
         "Damper c_d of the speed-held drive, 2 driveDampingRatio J_eff 2 pi driveFrequency"
     ),
+    calculated!(
+        "stableCommunicationStep",
+        stable_communication_step,
+        Some("s"),
+        Some("ms"),
+        "Largest communication step at which the explicit coupling of the gear's shaft (loadMode 1: flangeAngle, flangeSpeed in, loadTorque out) stays stable, 2 shaftDamping / shaftStiffness (a far-end inertia of at least 0.1 of this pair's at the gear and a shaft damping ratio up to 0.1; docs/drivetrain.md)"
+    ),
 ];
 
 /// The outputs.
@@ -253,7 +262,7 @@ pub static OUTPUTS: &[Variable] = &[
         dte,
         M,
         UM,
-        "Dynamic transmission error r1 theta1 - r2 theta2"
+        "Dynamic transmission error r1 theta1 - r2 theta2 along the line of action, with the backlash offset: b + ste + meshDeflection in drive-side contact (loadedTransmissionError removes b)"
     ),
     output!(
         "meshDeflection",
@@ -276,7 +285,13 @@ pub static OUTPUTS: &[Variable] = &[
         Some("N/um"),
         "Mesh stiffness k(t)"
     ),
-    output!("ste", ste, M, UM, "Static transmission error e(t)"),
+    output!(
+        "ste",
+        ste,
+        M,
+        UM,
+        "Unloaded geometric static transmission error e(t) of the profiles along the line of action (tip and root relief, pitch and profile errors; 0 for unmodified teeth); the loaded error is loadedTransmissionError"
+    ),
     output!(
         "meshDamping",
         mesh_damping,
@@ -415,5 +430,12 @@ pub static OUTPUTS: &[Variable] = &[
         Some("J"),
         NONE,
         "Energy dissipated in the mesh since the start, the integral of meshPowerLoss"
+    ),
+    output!(
+        "loadedTransmissionError",
+        loaded_transmission_error,
+        M,
+        UM,
+        "Loaded transmission error along the line of action, dte - b: 0 where the drive flanks of rigid, unmodified teeth touch; positive when the gear lags the pinion (the mesh deflection plus ste in drive-side contact); in back-side contact the backlash 2b less the deflection, negative"
     ),
 ];

@@ -121,4 +121,9 @@ pub static UNITS: &[UnitDef] = &[
         base: base(1, 2, -3, 0, 0),
         display: &[],
     },
+    UnitDef {
+        name: "s",
+        base: base(0, 0, 1, 0, 0),
+        display: &[("ms", 1.0e3, 0.0)],
+    },
 ];
