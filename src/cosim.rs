@@ -569,10 +569,15 @@ impl Slave {
         }
         self.time = current_time + h;
         self.ticks = target;
-        let end = self
-            .dynamics
-            .outputs(self.physics_time(), &self.state, &self.inputs);
-        let peak = stats.max_abs_mesh_force.max(end.mesh_force.abs());
+        // The mesh force of the end state (the outputs' meshForce), for the
+        // peak: the forces alone, not every output.
+        let y = &self.state.y;
+        let end_force = self.dynamics.mesh_force(&self.dynamics.forces(
+            y,
+            self.state.contact,
+            self.state.segment,
+        ));
+        let peak = stats.max_abs_mesh_force.max(end_force.abs());
         let mut report = self.record_overload(input_force, peak, h);
         report.map_excursion = excursion;
         Ok(report)

@@ -622,7 +622,6 @@ fn unsupported_functions_log_why() {
     let i = Instance::fast(a, "unsupported");
     i.init(None);
     let v = vr("omega1");
-    let order = 1;
     let mut x = 0.0;
     unsafe {
         assert_eq!(

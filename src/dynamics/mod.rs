@@ -204,7 +204,7 @@ use crate::model::io::{Inputs, Outputs};
 use crate::model::mesh_model::MeshModel;
 use crate::model::mesh_table::MeshPoint;
 use crate::model::params::{DampingLoad, DampingModel, LoadMode, ModelParameters};
-use crate::numerics::periodic::{KnotError, PeriodicTable};
+use crate::numerics::periodic::{Knot, KnotError, PeriodicTable};
 use drive::Drive;
 use flange::Flange;
 use nalgebra::{Matrix2, Vector2};
@@ -907,13 +907,30 @@ impl Dynamics {
         {
             for k in [hint, hint + 1, hint.wrapping_sub(1)] {
                 if k >= first && k <= last && t.holds(k, phase) {
-                    return (Coefficients::from_array(t.eval_at(k, phase)), k);
+                    return (self.blend(k, phase), k);
                 }
             }
         }
         let clamped = self.clamp_phase(phase, segment);
         let k = t.interval(clamped);
-        (Coefficients::from_array(t.eval_at(k, clamped)), k)
+        (self.blend(k, clamped), k)
+    }
+
+    /// The coefficients of knot interval k at `phase`: all of them for the
+    /// EHL models, only k and e for the constant damping, which uses
+    /// nothing else (the same arithmetic, so bit-identical; the rest 0).
+    #[inline(always)]
+    fn blend(&self, k: usize, phase: f64) -> Coefficients {
+        let (a, b, f) = self.coefficients.parts_at(k, phase);
+        if self.model == DampingModel::ConstantZeta {
+            Coefficients {
+                stiffness: a[0] + f * (b[0] - a[0]),
+                ste: a[1] + f * (b[1] - a[1]),
+                ..Coefficients::default()
+            }
+        } else {
+            Coefficients::from_array(<[f64; N_COEF] as Knot>::lerp(a, b, f))
+        }
     }
 
     /// x = q - e(s) \[m\] in the given segment.

@@ -260,8 +260,17 @@ impl<T: Knot> PeriodicTable<T> {
     /// `interval(phase)`); a zero-width interval gives its left knot.
     #[inline(always)]
     pub fn eval_at(&self, k: usize, phase: f64) -> T {
+        let (a, b, f) = self.parts_at(k, phase);
+        T::lerp(a, b, f)
+    }
+
+    /// The knots of interval k and the blend fraction at `phase` (as
+    /// `eval_at` uses them), for a caller that needs only part of a knot:
+    /// `T::lerp(a, b, f)` is `eval_at(k, phase)`.
+    #[inline(always)]
+    pub fn parts_at(&self, k: usize, phase: f64) -> (&T, &T, f64) {
         let f = (phase - self.phases[k]) * self.inverse_widths[k];
-        T::lerp(&self.points[k], &self.points[k + 1], f)
+        (&self.points[k], &self.points[k + 1], f)
     }
 }
 
