@@ -104,6 +104,7 @@
 
 use crate::dynamics::integrator::{Settings, Statistics, advance};
 use crate::dynamics::{DynState, Dynamics};
+use crate::gear::{GearPair, GeometryNotes};
 use crate::mesh::operating_map::{MapTracker, OperatingPoint};
 use crate::mesh::pipeline;
 use crate::model::envelope::{self, Kind};
@@ -255,6 +256,9 @@ fn calculated_parameters(dynamics: &Dynamics) -> CalculatedParameters {
         drive_stiffness: dynamics.drive().stiffness,
         drive_damping: dynamics.drive().damping,
         stable_communication_step: dynamics.flange().stable_communication_step(),
+        // The dimensions come from the parameters, not the tables: set by
+        // `Slave::new` (and restored with the record).
+        geometry: Default::default(),
     }
 }
 
@@ -316,6 +320,7 @@ impl Slave {
                 value: start_time,
             });
         }
+        let geometry = GearPair::new(&params)?.in_use();
         let (mesh, map) = pipeline::initialize_mapped(&params)?;
         let mut dynamics = Dynamics::new(&params, mesh)?;
         let tracker = map.map(|map| {
@@ -329,7 +334,19 @@ impl Slave {
         let state = dynamics.initial_state(&inputs, start_time);
         let mut slave = Self::assemble(params, inputs, start_time, dynamics, state);
         slave.tracker = tracker;
+        slave.calculated.geometry = geometry;
         Ok(slave)
+    }
+
+    /// The summary of the geometry in use and the gear engineer's warnings
+    /// (`GearPair::notes`: nearly pointed tips, a backlash far beyond the
+    /// recommended minimum, the example's rack kept for another pair), for
+    /// the log at initialization; `None` if the parameters do not build a
+    /// pair (a slave always has parameters that do).
+    pub fn geometry_notes(&self) -> Option<GeometryNotes> {
+        GearPair::new(&self.params)
+            .ok()
+            .map(|g| g.notes(&self.params))
     }
 
     /// The operating point the EHL table follows (module docs, "Operating
