@@ -60,7 +60,22 @@
 //! checks).
 
 use super::GeometryError;
-use super::geometry::involute;
+
+/// Involute function inv(alpha) = tan(alpha) - alpha (G6 of `geometry`;
+/// here for B3, and re-exported by `geometry`).
+pub fn involute(alpha: f64) -> f64 {
+    alpha.tan() - alpha
+}
+
+/// Largest tip radius of the generating rack cutter that fits the tooth
+/// space (tooth_form.rs T2) \[m\]: module m, flank (pressure) angle alpha0,
+/// tooth thickness s at the reference circle, rack depth r - r_f below the
+/// reference line; may be <= 0 when the rack tooth is pointed before it
+/// reaches the root circle.
+pub fn max_tip_radius(module: f64, pressure_angle: f64, thickness: f64, rack_depth: f64) -> f64 {
+    let (sa, ca) = pressure_angle.sin_cos();
+    ((std::f64::consts::PI * module - thickness) / 2.0 * ca - rack_depth * sa) / (1.0 - sa)
+}
 use crate::model::params::ModelParameters;
 use std::f64::consts::PI;
 

@@ -58,10 +58,7 @@ pub const RACK_TIP_RADIUS_FACTOR: f64 = 0.38;
 /// `MAX_PAIRS` = 3 pairs, so eps must stay below 3).
 pub const MAX_CONTACT_RATIO: f64 = crate::model::mesh_table::MAX_PAIRS as f64;
 
-/// Involute function inv(alpha) = tan(alpha) - alpha (G6).
-pub fn involute(alpha: f64) -> f64 {
-    alpha.tan() - alpha
-}
+pub use super::basic_rack::involute;
 
 /// One gear of the pair: its own dimensions (SI).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -438,7 +435,7 @@ fn build_gear(
         ));
     }
     // (G8) form circle of the rack-generated flank, with the tool's tip radius.
-    let rho_max = super::rack::max_tip_radius(module, alpha0, s0, r - rf);
+    let rho_max = super::basic_rack::max_tip_radius(module, alpha0, s0, r - rf);
     if !(rho_max.is_finite() && rho_max > 0.0) {
         let (field, value) = thickness_field(index, dims);
         return Err(invalid(

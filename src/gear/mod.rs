@@ -1,11 +1,10 @@
 //! Involute geometry, kinematics along the line of action, tooth-pair
 //! stiffness and the quasi-static load distribution (docs/model.md secs. 4-5).
 //!
-//! - `basic_rack`: the dimensions in use from z, m, alpha, the profile shifts,
+//! - `basic_rack`: the involute function, the rack cutter's largest tip radius, the dimensions in use from z, m, alpha, the profile shifts,
 //!   the basic rack and the allowances (ISO 21771; B1-B8)
 //! - `geometry`: involute pair along the LOA, contact points, backlash, checks (G1-G8)
 //! - `kinematics`: radii of curvature, surface / sliding speeds, SRR, Hertz (K1-K5)
-//! - `rack`: the generating rack cutter (its largest tip radius)
 //! - `tooth_form`: the rack-generated tooth, trochoid fillet and form circle (T1-T5)
 //! - `pem`: the refined PEM on that tooth (the FMU default): beam, Sainsot
 //!   body, web torsion, Weber contact, cross-compliance of the loaded teeth (R1-R6)
@@ -25,7 +24,6 @@ pub mod kinematics;
 pub mod load_distribution;
 pub mod modifications;
 pub mod pem;
-pub mod rack;
 pub mod stiffness;
 pub mod tooth_form;
 

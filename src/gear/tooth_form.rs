@@ -61,7 +61,7 @@ pub struct FilletPoint {
     pub dy: f64,
 }
 
-pub use super::rack::max_tip_radius;
+pub use super::basic_rack::max_tip_radius;
 
 impl ToothForm {
     /// The form of a gear with reference radius `r`, tooth thickness `s` at r,
