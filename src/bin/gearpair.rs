@@ -61,6 +61,8 @@ enum Command {
     Stiffness(StiffnessArgs),
     /// One steady EHL line contact
     Ehl(EhlArgs),
+    /// Mesh power loss, efficiency and friction over one mesh cycle, beside ISO/TR 14179-2
+    Efficiency(EfficiencyArgs),
     /// The parameters by name: their values in use, types, units and meanings
     #[command(visible_alias = "parameters")]
     Params(ParamsArgs),
@@ -307,6 +309,17 @@ struct EhlArgs {
     /// Eyring stress [Pa] (the parameter tau0)
     #[arg(long, value_name = "PA", value_parser = finite)]
     tau0: Option<f64>,
+    #[command(flatten)]
+    pair: Pair,
+    #[command(flatten)]
+    output: Output,
+}
+
+#[derive(Args)]
+#[command(allow_negative_numbers = true)]
+struct EfficiencyArgs {
+    #[command(flatten)]
+    point: Point,
     #[command(flatten)]
     pair: Pair,
     #[command(flatten)]
@@ -719,6 +732,25 @@ impl Report for ParamsReport {
     }
 }
 
+/// `gearpair efficiency`: the parameters at the operating point (an EHL
+/// damping model: dampingModel 2 unless 1 is set), then
+/// `commands::efficiency::run_efficiency`.
+fn efficiency(a: &EfficiencyArgs) -> Result<(), Fail> {
+    use gearpair::commands::efficiency::{EfficiencyConditions, run_efficiency};
+    let (base, _) = a.pair.resolve(&POINT_OWNS)?;
+    // The checks of the EHL commands' operating point (speed, torque > 0).
+    a.point.conditions(DampingModel::EhlFull)?;
+    let c = EfficiencyConditions {
+        speed_rpm: a.point.speed_rpm,
+        torque_nm: a.point.torque,
+        oil_temp_c: a.point.oil_temp,
+    };
+    print(
+        &run_efficiency(&c.apply(&base)).map_err(|e| model_fail(&e))?,
+        &a.output,
+    )
+}
+
 fn params_command(a: &ParamsArgs) -> Result<(), Fail> {
     use gearpair::model::param_spec::ParamAccess;
     let (p, set) = a.pair.resolve(&[])?;
@@ -748,6 +780,7 @@ fn main() -> ExitCode {
         Command::Sweep(a) => ("sweep", sweep(a)),
         Command::Stiffness(a) => ("stiffness", stiffness(a)),
         Command::Ehl(a) => ("ehl", ehl_command(a)),
+        Command::Efficiency(a) => ("efficiency", efficiency(a)),
         Command::Params(a) => ("params", params_command(a)),
     };
     let (code, message) = match result {

@@ -22,6 +22,7 @@ use crate::model::param_spec::{
     ParamAccess, balancing_t2, out_of_range_integer, out_of_range_real, si_unit_hint, start_inputs,
 };
 use crate::model::params::ModelParameters;
+use crate::model::range::number;
 
 /// The outputs whose first derivative fmi2GetRealOutputDerivatives gives
 /// (`Dynamics::output_rates`).
@@ -105,9 +106,10 @@ fn out_of_range(
     kept: f64,
 ) -> String {
     format!(
-        "{function}: {}{}; the {kind} keeps its value {kept} (value reference {vr})",
+        "{function}: {}{}; the {kind} keeps its value {} (value reference {vr})",
         out_of_range_real(&name_of(vr), x, allowed),
-        hint.map(|h| format!("; {h}")).unwrap_or_default()
+        hint.map(|h| format!("; {h}")).unwrap_or_default(),
+        number(kept)
     )
 }
 
@@ -202,16 +204,29 @@ impl Instance {
                 }
             }
             // The tables are built at T1 (docs/fmu.md); the instance keeps
-            // the parameters the slave has, so an FMU state stores them once.
+            // the parameters the slave has (with a viscosity table's data),
+            // so an FMU state stores them once.
             self.s.params.nominal_torque = self.s.inputs.t1;
             if !self.s.set_by_host.reference_speed {
                 self.s.inputs.reference_speed = self.s.params.nominal_speed;
             }
-            let mut slave = Slave::new(self.s.params.clone(), self.s.inputs, self.s.start_time)
-                .map_err(|e| format!("{function}: initialization failed: {}", report(&e)))?;
+            let (mut slave, table_notes) = Slave::initialize(
+                self.s.params.clone(),
+                self.s.inputs,
+                self.s.start_time,
+                self.resource_location.as_deref(),
+            )
+            .map_err(|e| format!("{function}: initialization failed: {}", report(&e)))?;
             slave
                 .set_input_rates(self.s.input_rates)
                 .map_err(|e| format!("{function}: {}", report(&e)))?;
+            // A viscosity table's warnings, a table that is set but unused:
+            // advisories like the geometry's below (logStatusWarning, always
+            // sent; the call returns fmi2OK, since strict hosts stop at any
+            // status above it, docs/hosts.md).
+            for note in &table_notes {
+                self.log(Category::Warning, &format!("{function}: {note}"));
+            }
             // The geometry in use (one line with the initialization's, so a
             // run's log stays a handful of lines), and what a gear engineer
             // should be told about it (warnings, never errors: the pair runs).
@@ -234,6 +249,9 @@ impl Instance {
             for w in notes.iter().flat_map(|n| &n.warnings) {
                 self.log(Category::Warning, &format!("{function}: {w}"));
             }
+            // The parameters with the viscosity table's data (FMU states
+            // carry them, so a restore never reads the file).
+            self.s.params = slave.params().clone();
             self.s.slave = Some(slave);
         }
         // The branch above either set the slave or returned.
@@ -262,6 +280,9 @@ impl Instance {
     pub fn terminate(&mut self) -> Result<fmi2Status, String> {
         if let Some(summary) = self.s.slave.as_ref().and_then(Slave::overload_summary) {
             self.log(Category::Overload, &format!("fmi2Terminate: {summary}"));
+        }
+        if let Some(summary) = self.s.slave.as_ref().and_then(Slave::excursion_summary) {
+            self.log(Category::OperatingMap, &format!("fmi2Terminate: {summary}"));
         }
         self.s.state = ModelState::Terminated;
         Ok(fmi2Status::fmi2OK)
@@ -365,7 +386,7 @@ impl Instance {
                     set(&mut params, x).map_err(|allowed| {
                         let hint =
                             si_unit_hint(unit, x, |v| set(&mut self.s.params.clone(), v).is_ok());
-                        out_of_range(F, vr, x, allowed, hint, "parameter", get(&self.s.params))
+                        out_of_range(F, vr, x, &allowed, hint, "parameter", get(&self.s.params))
                     })?;
                     params_changed = true;
                 }
@@ -373,7 +394,7 @@ impl Instance {
                     set(&mut inputs, x).map_err(|allowed| {
                         let hint =
                             si_unit_hint(unit, x, |v| set(&mut { self.s.inputs }, v).is_ok());
-                        out_of_range(F, vr, x, allowed, hint, "input", get(&self.s.inputs))
+                        out_of_range(F, vr, x, &allowed, hint, "input", get(&self.s.inputs))
                     })?;
                     // A new value without a derivative is held (the host sets
                     // the derivative after the value).
@@ -482,10 +503,11 @@ impl Instance {
         for (&vr, &n) in vrs.iter().zip(values) {
             self.check_settable(F, vr)?;
             match lookup(vr).map(|v| v.access) {
-                Some(Access::Param(ParamAccess::Integer { set, .. })) => set(&mut params, n)
-                    .map_err(|allowed| {
-                        format!("{F}: {}", out_of_range_integer(&name_of(vr), n, allowed))
-                    })?,
+                Some(Access::Param(ParamAccess::Integer { set, .. })) => {
+                    set(&mut params, n).map_err(|allowed| {
+                        format!("{F}: {}", out_of_range_integer(&name_of(vr), n, &allowed))
+                    })?
+                }
                 _ => return Err(unknown(F, vr, "Integer")),
             }
         }
@@ -687,12 +709,30 @@ mod tests {
     fn set_real_rejects_values_outside_the_own_range() {
         let mut i = instance();
         for (name, bad, allowed) in [
-            ("faceWidth", 0.0, "> 0"),
-            ("J2", -1.0, ">= 0"),
-            ("eta0", -0.01, "> 0"),
-            ("oilTemperature", -10.0, "> 0"),
-            ("poissonRatio", 0.5, "[0, 0.5)"),
-            ("poissonRatio", -0.1, "[0, 0.5)"),
+            ("faceWidth", 0.0, "1e-5 m <= faceWidth <= 2 m"),
+            ("faceWidth", 1e300, "faceWidth <= 2 m"),
+            (
+                "J2",
+                -1.0,
+                "0 (derived from the geometry) or 1e-16 kg.m2 <= J2",
+            ),
+            ("J2", 1e-300, "1e-16 kg.m2 <= J2"),
+            ("eta0", -0.01, "eta0 <= 1000 Pa.s"),
+            (
+                "oilTemperature",
+                -10.0,
+                "173.15 K <= oilTemperature <= 673.15 K",
+            ),
+            ("poissonRatio", 0.5, "0 <= poissonRatio <= 0.49"),
+            ("poissonRatio", -0.1, "0 <= poissonRatio <= 0.49"),
+            ("youngsModulus", 1e300, "youngsModulus <= 1.2e12 Pa"),
+            (
+                "maxStepMeshFraction",
+                1e-300,
+                "1e-4 <= maxStepMeshFraction <= 1",
+            ),
+            ("speedMax", 1e300, "speedMax <= 10000 rad/s"),
+            ("oilTemperatureMax", 1e12, "oilTemperatureMax <= 673.15 K"),
         ] {
             let read = |i: &mut Instance| {
                 let mut out = [0.0];
@@ -702,13 +742,20 @@ mod tests {
             let before = read(&mut i);
             let err = i.set_real(&[vr(name)], &[bad]).unwrap_err();
             assert!(
-                err.contains(name) && err.contains(&bad.to_string()) && err.contains(allowed),
+                err.contains(name) && err.contains(&number(bad)) && err.contains(allowed),
                 "{err}"
             );
             assert_eq!(read(&mut i), before, "{name} unchanged");
         }
+        for (name, bad) in [("meshSamples", 100_000), ("ehlNodes", 65537), ("z1", 3)] {
+            let err = i.set_integer(&[vr(name)], &[bad]).unwrap_err();
+            assert!(
+                err.contains(name) && err.contains(&bad.to_string()),
+                "{err}"
+            );
+        }
         assert!(i.set_real(&[vr("poissonRatio")], &[0.0]).is_ok());
-        assert!(i.set_real(&[vr("faceWidth")], &[1e-9]).is_ok());
+        assert!(i.set_real(&[vr("faceWidth")], &[1e-4]).is_ok());
     }
 
     #[test]

@@ -49,8 +49,13 @@ pub const MAGIC: &[u8; 8] = b"GEARPAIR";
 /// parameters in the slave's record); 9: the basic rack (profile shifts,
 /// rack coefficients, tooth thickness allowances) in the parameters, the
 /// geometry in use in the calculated parameters, and which inputs the host
-/// has set in the FMU state).
-pub const LAYOUT_VERSION: u32 = 9;
+/// has set in the FMU state); 10: mixed lubrication (the surface and
+/// Eyring-stress-law parameters, the asperity load of each table slot);
+/// 11: the data of a viscosity table in the parameters and the rate limit
+/// of the excursion lines in the slave's record; 12: the calculated
+/// parameter stableCommunicationStep in the slave's record and the inputs'
+/// first time derivatives in the FMU state.
+pub const LAYOUT_VERSION: u32 = 12;
 
 /// Header bytes before the body.
 pub const HEADER_LEN: usize = 32;

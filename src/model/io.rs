@@ -124,7 +124,18 @@ pub struct Outputs {
     /// Loaded transmission error \[m\]: the dynamic transmission error
     /// with the backlash offset removed, dte - b (`dynamics` module docs,
     /// "Transmission error").
+    #[serde(default)]
     pub loaded_transmission_error: f64,
+    /// Film parameter lambda = central film / composite roughness at the
+    /// most loaded pair [-] (1000 for smooth flanks; `mesh::mixed`).
+    #[serde(default)]
+    pub film_parameter: f64,
+    /// Share of the mesh normal force the asperities carry [-].
+    #[serde(default)]
+    pub asperity_load_share: f64,
+    /// Mesh friction force over mesh normal force, sum abs(F_sn) / sum W_n [-].
+    #[serde(default)]
+    pub friction_coefficient: f64,
 }
 
 impl Outputs {
@@ -179,6 +190,9 @@ impl Outputs {
             &mut self.angular_acceleration2,
             &mut self.loaded_transmission_error,
             &mut self.peak_mesh_force,
+            &mut self.film_parameter,
+            &mut self.asperity_load_share,
+            &mut self.friction_coefficient,
         ]
         .into_iter()
     }

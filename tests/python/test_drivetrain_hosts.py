@@ -40,9 +40,10 @@ SIMPLE_PEM = 2
 
 
 def fmpy_run(model_description, unzipdir, vrs, damping, stop=1.0, stiffness_model=None,
-             zeta_additional=None):
+             zeta_additional=None, logging_on=False):
     rec = Recorder()
-    s = slave(model_description, unzipdir, f"drivetrain-{damping}", recorder=rec)
+    s = slave(model_description, unzipdir, f"drivetrain-{damping}", recorder=rec,
+              logging_on=logging_on)
     integers = {} if stiffness_model is None else {"stiffnessModel": stiffness_model}
     reals = {} if zeta_additional is None else {"zetaAdditional": zeta_additional}
     initialize(s, reals, vrs=vrs, damping_model=damping, integers=integers)
@@ -89,8 +90,11 @@ def test_libcosim_default_experiment_1s_is_quiet(fmu_path):
 
 
 def test_fmpy_lk2011_baseline_overload_is_information(model_description, unzipdir, vrs):
+    # loggingOn: the overload lines are information (status fmi2OK), sent only
+    # when the host turns logging on (FMI 2.0.4 sec. 2.1.5).
     messages, statuses, out = fmpy_run(model_description, unzipdir, vrs, damping=2,
-                                       stiffness_model=SIMPLE_PEM, zeta_additional=0.0)
+                                       stiffness_model=SIMPLE_PEM, zeta_additional=0.0,
+                                       logging_on=True)
     overload_lines = [m for m in messages if m[1] == "logOverload"]
     assert all(m[0] == 0 for m in overload_lines), overload_lines  # status fmi2OK
     assert len(overload_lines) == 2, overload_lines
@@ -106,5 +110,9 @@ def test_libcosim_lk2011_baseline_overload_is_information(fmu_path):
     overload_lines = [l for l in lines if "category=logOverload" in l]
     assert all("status=ok" in l for l in overload_lines), overload_lines
     assert len(overload_lines) == 2, overload_lines
-    assert len(lines) <= HANDFUL, lines
+    # libcosim at TRACE turns logging on, so the life-cycle lines (logEvents:
+    # instantiate, initialize, reset, a fixed few) are sent too; the lines
+    # of the run itself stay a handful.
+    run_lines = [l for l in lines if "category=logEvents" not in l]
+    assert len(run_lines) <= HANDFUL, lines
     assert out["overloadCount"] >= 1 and out["peakMeshForce"] > FORCE_LIMIT, out
