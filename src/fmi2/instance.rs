@@ -503,11 +503,10 @@ impl Instance {
         for (&vr, &n) in vrs.iter().zip(values) {
             self.check_settable(F, vr)?;
             match lookup(vr).map(|v| v.access) {
-                Some(Access::Param(ParamAccess::Integer { set, .. })) => {
-                    set(&mut params, n).map_err(|allowed| {
+                Some(Access::Param(ParamAccess::Integer { set, .. })) => set(&mut params, n)
+                    .map_err(|allowed| {
                         format!("{F}: {}", out_of_range_integer(&name_of(vr), n, &allowed))
-                    })?
-                }
+                    })?,
                 _ => return Err(unknown(F, vr, "Integer")),
             }
         }

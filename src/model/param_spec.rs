@@ -98,13 +98,9 @@ pub const MAP_TORQUE: RealRange = range(
     "1 mN m (instrument gears) to 1e7 N m (the largest mill and wind-turbine gear stages)",
 );
 
-/// Oil temperatures \[K\]: the input oilTemperature, the map's
-/// oilTemperatureMin/Max and the temperatures of a viscosity table.
-pub const OIL_TEMPERATURE: RealRange = range(
-    173.15,
-    673.15,
-    "-100 degC (below every lubricant's pour point) to 400 degC (above which every mineral or synthetic oil decomposes)",
-);
+/// Oil temperatures \[K\] (`range::OIL_TEMPERATURE`: a viscosity table's
+/// reader checks them too).
+pub use super::range::OIL_TEMPERATURE;
 
 /// RMS roughness Rq of a flank \[m\]: 0 = smooth (LK2011); ground gear
 /// flanks have 0.2-0.5 um, hobbed or shaved ones up to a few um (Ra 3.2 um

@@ -238,6 +238,16 @@ pub fn number(x: f64) -> String {
     }
 }
 
+/// Oil temperatures \[K\]: the input oilTemperature, the map's
+/// oilTemperatureMin/Max and the temperatures of a viscosity table. Here,
+/// not in `param_spec`, so that the table reader (`table_data`, which the
+/// parameters hold) needs no import of the parameter specification.
+pub const OIL_TEMPERATURE: RealRange = range(
+    173.15,
+    673.15,
+    "-100 degC (below every lubricant's pour point) to 400 degC (above which every mineral or synthetic oil decomposes)",
+);
+
 #[cfg(test)]
 mod tests {
     use super::*;

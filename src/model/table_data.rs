@@ -9,7 +9,7 @@
 //! [`TableData::validate`] before they are used.
 //!
 //! **Physical ranges** of the values (each with its reason):
-//! temperatures in `param_spec::OIL_TEMPERATURE` (173.15-673.15 K),
+//! temperatures in `range::OIL_TEMPERATURE` (173.15-673.15 K),
 //! gauge pressures in [`TABLE_PRESSURE`], viscosities in
 //! [`TABLE_VISCOSITY`]. A viscosity that falls with pressure along an
 //! isotherm is allowed (water below ~30 degC does so up to ~0.1 GPa) but
@@ -17,8 +17,7 @@
 //! lubricating oil it is a sign of a wrong column or unit.
 
 use super::error::{MIN_POINTS_PER_ISOTHERM, TableProblem};
-use super::param_spec::OIL_TEMPERATURE;
-use super::range::{RealRange, range};
+use super::range::{OIL_TEMPERATURE, RealRange, range};
 use serde::{Deserialize, Serialize};
 
 /// Gauge pressures of a table \[Pa\].
