@@ -19,10 +19,15 @@ use crate::cosim::{self, Slave};
 use crate::model::error::report;
 use crate::model::io::Inputs;
 use crate::model::param_spec::{
-    balancing_t2, out_of_range_integer, out_of_range_real, si_unit_hint, start_inputs,
+    ParamAccess, balancing_t2, out_of_range_integer, out_of_range_real, si_unit_hint, start_inputs,
 };
 use crate::model::params::ModelParameters;
 use crate::model::range::number;
+
+/// The outputs whose first derivative fmi2GetRealOutputDerivatives gives
+/// (`Dynamics::output_rates`).
+const OUTPUTS_WITH_RATES: &str = "omega1, omega2, theta1, theta2, dte, loadedTransmissionError, \
+    rollAngle, phi1, phi2, driveTorque, loadTorque, driveWork, loadWork, meshLossEnergy";
 
 /// What an FMU state (fmi2GetFMUstate) holds: everything but the logger.
 #[derive(Clone, Debug)]
@@ -34,6 +39,9 @@ pub struct Snapshot {
     pub stop_time: Option<f64>,
     pub last_successful_time: f64,
     pub slave: Option<Slave>,
+    /// The first time derivatives of the inputs (fmi2SetRealInputDerivatives;
+    /// `cosim` module docs, "Input derivatives"); not serialized.
+    pub input_rates: Inputs,
     /// Which inputs the host has set since fmi2Instantiate / fmi2Reset
     /// (an FMU state keeps them, so a restored state follows as before).
     pub set_by_host: SetByHost,
@@ -63,6 +71,7 @@ impl Snapshot {
             stop_time: None,
             last_successful_time: 0.0,
             slave: None,
+            input_rates: Inputs::zero(),
             set_by_host: SetByHost::default(),
         }
     }
@@ -201,13 +210,16 @@ impl Instance {
             if !self.s.set_by_host.reference_speed {
                 self.s.inputs.reference_speed = self.s.params.nominal_speed;
             }
-            let (slave, table_notes) = Slave::initialize(
+            let (mut slave, table_notes) = Slave::initialize(
                 self.s.params.clone(),
                 self.s.inputs,
                 self.s.start_time,
                 self.resource_location.as_deref(),
             )
             .map_err(|e| format!("{function}: initialization failed: {}", report(&e)))?;
+            slave
+                .set_input_rates(self.s.input_rates)
+                .map_err(|e| format!("{function}: {}", report(&e)))?;
             // A viscosity table's warnings, a table that is set but unused:
             // advisories like the geometry's below (logStatusWarning, always
             // sent; the call returns fmi2OK, since strict hosts stop at any
@@ -295,7 +307,7 @@ impl Instance {
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
             let v = lookup(vr).ok_or_else(|| unknown(F, vr, "Real"))?;
             *o = match v.access {
-                Access::ParamReal { get, .. } => get(&self.s.params),
+                Access::Param(ParamAccess::Real { get, .. }) => get(&self.s.params),
                 Access::InputReal { get, .. } => get(&self.s.inputs),
                 Access::OutputReal(get) => get(outputs.as_ref().ok_or("no model")?),
                 Access::CalculatedReal(get) => get(calculated.as_ref().ok_or("no model")?),
@@ -317,7 +329,7 @@ impl Instance {
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
             let v = lookup(vr).ok_or_else(|| unknown(F, vr, "Integer"))?;
             *o = match v.access {
-                Access::ParamInteger { get, .. } => get(&self.s.params),
+                Access::Param(ParamAccess::Integer { get, .. }) => get(&self.s.params),
                 Access::OutputInteger(get) => get(outputs.as_ref().ok_or("no model")?),
                 _ => return Err(unknown(F, vr, "Integer")),
             };
@@ -354,6 +366,7 @@ impl Instance {
         const F: &str = "fmi2SetReal";
         let mut params = self.s.params.clone();
         let mut inputs = self.s.inputs;
+        let mut rates = self.s.input_rates;
         let mut params_changed = false;
         let mut set_now = SetByHost::default();
         for (&vr, &x) in vrs.iter().zip(values) {
@@ -367,9 +380,9 @@ impl Instance {
             let unit = lookup(vr).and_then(|v| v.unit);
             match lookup(vr).map(|v| v.access) {
                 // A value outside the variable's own range is an error of
-                // this call (issue 6); nothing is stored (all or none). A
-                // value that reads as another unit gets the SI hint.
-                Some(Access::ParamReal { get, set }) => {
+                // this call; nothing is stored (all or none). A value that
+                // reads as another unit gets the SI hint.
+                Some(Access::Param(ParamAccess::Real { get, set })) => {
                     set(&mut params, x).map_err(|allowed| {
                         let hint =
                             si_unit_hint(unit, x, |v| set(&mut self.s.params.clone(), v).is_ok());
@@ -377,12 +390,15 @@ impl Instance {
                     })?;
                     params_changed = true;
                 }
-                Some(Access::InputReal { get, set }) => {
+                Some(Access::InputReal { get, set, field }) => {
                     set(&mut inputs, x).map_err(|allowed| {
                         let hint =
                             si_unit_hint(unit, x, |v| set(&mut { self.s.inputs }, v).is_ok());
                         out_of_range(F, vr, x, &allowed, hint, "input", get(&self.s.inputs))
                     })?;
+                    // A new value without a derivative is held (the host sets
+                    // the derivative after the value).
+                    *field(&mut rates) = 0.0;
                     let name = lookup(vr).map_or("", |v| v.name);
                     set_now.reference_speed |= name == "referenceSpeed";
                     set_now.t2 |= name == "T2";
@@ -392,7 +408,93 @@ impl Instance {
         }
         self.s.set_by_host.reference_speed |= set_now.reference_speed;
         self.s.set_by_host.t2 |= set_now.t2;
-        self.commit(F, params, params_changed, inputs)
+        let status = self.commit(F, params, params_changed, inputs)?;
+        self.set_rates(F, rates)?;
+        Ok(status)
+    }
+
+    /// Stores the input derivatives (and gives them to the model, if built).
+    fn set_rates(&mut self, function: &str, rates: Inputs) -> Result<(), String> {
+        if let Some(slave) = self.s.slave.as_mut() {
+            slave
+                .set_input_rates(rates)
+                .map_err(|e| format!("{function}: {}", report(&e)))?;
+        }
+        self.s.input_rates = rates;
+        Ok(())
+    }
+
+    /// fmi2SetRealInputDerivatives: first derivatives (order 1) of Real
+    /// inputs (canInterpolateInputs; `cosim` module docs, "Input
+    /// derivatives"). Valid until the input's value or derivative is set
+    /// again; all or none are stored.
+    pub fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<fmi2Status, String> {
+        const F: &str = "fmi2SetRealInputDerivatives";
+        let mut rates = self.s.input_rates;
+        for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
+            let Some(Access::InputReal { field, .. }) = lookup(vr).map(|v| v.access) else {
+                return Err(format!(
+                    "{F}: value reference {vr} ({}) is not a Real input: derivatives can be set for the inputs only",
+                    name_of(vr)
+                ));
+            };
+            if order != 1 {
+                return Err(format!(
+                    "{F}: order {order} of {} is not supported: the FMU interpolates its inputs to first order (order 1)",
+                    name_of(vr)
+                ));
+            }
+            if !x.is_finite() {
+                return Err(format!(
+                    "{F}: the derivative of {} = {x} is not allowed: a finite number is required",
+                    name_of(vr)
+                ));
+            }
+            *field(&mut rates) = x;
+        }
+        self.set_rates(F, rates)?;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// fmi2GetRealOutputDerivatives: first derivatives (order 1) of the
+    /// outputs that have one (`Dynamics::output_rates`).
+    pub fn get_real_output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> Result<fmi2Status, String> {
+        const F: &str = "fmi2GetRealOutputDerivatives";
+        let rates = self.ensure_slave(F)?.output_rates();
+        for ((&vr, &order), o) in vrs.iter().zip(orders).zip(out.iter_mut()) {
+            let Some(Access::OutputReal(get)) = lookup(vr).map(|v| v.access) else {
+                return Err(format!(
+                    "{F}: value reference {vr} ({}) is not a Real output",
+                    name_of(vr)
+                ));
+            };
+            if order != 1 {
+                return Err(format!(
+                    "{F}: order {order} of {} is not supported (maxOutputDerivativeOrder = 1)",
+                    name_of(vr)
+                ));
+            }
+            let x = get(&rates);
+            if x.is_nan() {
+                return Err(format!(
+                    "{F}: {} has no derivative here; the outputs with one are {}",
+                    name_of(vr),
+                    OUTPUTS_WITH_RATES
+                ));
+            }
+            *o = x;
+        }
+        Ok(fmi2Status::fmi2OK)
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<fmi2Status, String> {
@@ -401,11 +503,10 @@ impl Instance {
         for (&vr, &n) in vrs.iter().zip(values) {
             self.check_settable(F, vr)?;
             match lookup(vr).map(|v| v.access) {
-                Some(Access::ParamInteger { set, .. }) => {
-                    set(&mut params, n).map_err(|allowed| {
+                Some(Access::Param(ParamAccess::Integer { set, .. })) => set(&mut params, n)
+                    .map_err(|allowed| {
                         format!("{F}: {}", out_of_range_integer(&name_of(vr), n, &allowed))
-                    })?
-                }
+                    })?,
                 _ => return Err(unknown(F, vr, "Integer")),
             }
         }
@@ -420,7 +521,7 @@ impl Instance {
         let mut out = Vec::with_capacity(vrs.len());
         for &vr in vrs {
             let v = lookup(vr).ok_or_else(|| unknown(F, vr, "String"))?;
-            let Access::ParamString { get, .. } = v.access else {
+            let Access::Param(ParamAccess::String { get, .. }) = v.access else {
                 return Err(unknown(F, vr, "String"));
             };
             out.push(
@@ -443,7 +544,9 @@ impl Instance {
         let mut params = self.s.params.clone();
         for (&vr, value) in vrs.iter().zip(values) {
             self.check_settable(F, vr)?;
-            let Some(Access::ParamString { get, set }) = lookup(vr).map(|v| v.access) else {
+            let Some(Access::Param(ParamAccess::String { get, set })) =
+                lookup(vr).map(|v| v.access)
+            else {
                 return Err(unknown(F, vr, "String"));
             };
             let text = value.ok_or_else(|| {
@@ -524,7 +627,10 @@ impl Instance {
             .slave
             .as_mut()
             .ok_or_else(|| format!("{F}: no model"))?;
-        match slave.do_step(now, h) {
+        let result = slave.do_step(now, h);
+        // With input derivatives the inputs moved with the step.
+        self.s.inputs = slave.inputs();
+        match result {
             Ok(report) => {
                 self.s.last_successful_time = slave.time();
                 // An overload is information, not a failure: fmi2OK, one
@@ -595,7 +701,7 @@ mod tests {
         assert_eq!(i.s.params.module, 3e-3, "nothing stored on error");
     }
 
-    /// Issue 6: a value outside a parameter's own range is rejected by
+    /// A value outside a parameter's own range is rejected by
     /// fmi2SetReal, naming the variable, the value and the range; the
     /// parameter keeps its value. Bounds: > 0 for dimensions, nu in [0, 0.5).
     #[test]

@@ -11,6 +11,7 @@
 use super::MODEL_IDENTIFIER;
 use super::guid::guid;
 use super::logger::CATEGORIES;
+pub use super::variables::format_real;
 use super::variables::{
     Causality, Initial, Start, UNITS, VARIABLES, VarType, Variable, value_reference,
 };
@@ -22,27 +23,12 @@ use std::io;
 /// the checked-in file can be compared byte for byte.
 pub const GENERATION_DATE_AND_TIME: &str = "2026-12-12T00:00:00Z";
 
-/// DefaultExperiment: 0.05 s is about 83 mesh periods at the baseline
-/// 2000 rpm with 50 teeth (mesh frequency 2000/60*50 = 1667 Hz); 1e-4 s is
-/// about 6 communication steps per mesh period.
-pub const DEFAULT_STOP_TIME: f64 = 0.05;
-pub const DEFAULT_STEP_SIZE: f64 = 1.0e-4;
-
-/// Range where a real is written in plain decimal notation (else exponent).
-const PLAIN_MIN: f64 = 1.0e-3;
-const PLAIN_MAX: f64 = 1.0e7;
-
-/// A real in a form xs:double accepts that round-trips exactly
-/// (Rust's shortest round-trip formatting).
-pub fn format_real(x: f64) -> String {
-    let a = x.abs();
-    if a == 0.0 || (PLAIN_MIN..PLAIN_MAX).contains(&a) {
-        let s = format!("{x}");
-        if s.contains('.') { s } else { format!("{s}.0") }
-    } else {
-        format!("{x:e}")
-    }
-}
+/// DefaultExperiment: 0.015 s is 25 mesh periods at the baseline 2000 rpm
+/// with 50 teeth (mesh period 60/(2000 x 50) = 6e-4 s); 1.5e-5 s is 1/40
+/// of the mesh period, so the outputs resolve the mesh cycle. 1000 steps:
+/// fmpy doubles a DefaultExperiment step until stopTime/stepSize <= 1000.
+pub const DEFAULT_STOP_TIME: f64 = 0.015;
+pub const DEFAULT_STEP_SIZE: f64 = 1.5e-5;
 
 /// 1-based ScalarVariable index of every variable matching `pred`.
 fn indices(pred: impl Fn(&Variable) -> bool) -> Vec<usize> {
@@ -102,7 +88,7 @@ fn render(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                 .with_attribute(("modelIdentifier", MODEL_IDENTIFIER))
                 .with_attribute(("needsExecutionTool", "false"))
                 .with_attribute(("canHandleVariableCommunicationStepSize", "true"))
-                .with_attribute(("canInterpolateInputs", "false"))
+                .with_attribute(("canInterpolateInputs", "true"))
                 .with_attribute(("maxOutputDerivativeOrder", "0"))
                 .with_attribute(("canRunAsynchronuously", "false"))
                 .with_attribute(("canBeInstantiatedOnlyOncePerProcess", "false"))

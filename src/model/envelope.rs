@@ -54,8 +54,10 @@ pub const MAGIC: &[u8; 8] = b"GEARPAIR";
 /// 11: the data of a viscosity table in the parameters and the rate limit
 /// of the excursion lines in the slave's record; 12: the four quadrants
 /// (the mesh model's reverse table and back-flank phase, the tracked
-/// point's speed signed by the direction of rotation).
-pub const LAYOUT_VERSION: u32 = 12;
+/// point's speed signed by the direction of rotation); 13: the calculated
+/// parameter stableCommunicationStep in the slave's record and the inputs'
+/// first time derivatives in the FMU state.
+pub const LAYOUT_VERSION: u32 = 13;
 
 /// Header bytes before the body.
 pub const HEADER_LEN: usize = 32;

@@ -98,13 +98,9 @@ pub const MAP_TORQUE: RealRange = range(
     "1 mN m (instrument gears) to 1e7 N m (the largest mill and wind-turbine gear stages)",
 );
 
-/// Oil temperatures \[K\]: the input oilTemperature, the map's
-/// oilTemperatureMin/Max and the temperatures of a viscosity table.
-pub const OIL_TEMPERATURE: RealRange = range(
-    173.15,
-    673.15,
-    "-100 degC (below every lubricant's pour point) to 400 degC (above which every mineral or synthetic oil decomposes)",
-);
+/// Oil temperatures \[K\] (`range::OIL_TEMPERATURE`: a viscosity table's
+/// reader checks them too).
+pub use super::range::OIL_TEMPERATURE;
 
 /// RMS roughness Rq of a flank \[m\]: 0 = smooth (LK2011); ground gear
 /// flanks have 0.2-0.5 um, hobbed or shaved ones up to a few um (Ra 3.2 um
@@ -705,7 +701,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
         zeta_constant,
         NONE,
         NONE,
-        "Damping ratio used when dampingModel = 0",
+        "Damping ratio used when dampingModel = 0: the whole mesh damping (film, bearings, structure; zetaAdditional is not added)",
         range(
             0.0,
             1.0,
@@ -1171,7 +1167,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
         zeta_additional,
         NONE,
         NONE,
-        "Damping ratio on the line of action added to the mesh damping for bearings and structure (c = 2 zeta sqrt(k_m m_e) at the start values); 0 = the model's damping alone",
+        "Damping ratio on the line of action added to the EHL damping (dampingModel 1, 2) for bearings and structure (c = 2 zeta sqrt(k_m m_e) at the start values); 0 = the film alone; not added to dampingModel 0, whose zetaConstant is the whole mesh damping",
         range(
             0.0,
             1.0,
