@@ -35,6 +35,7 @@ pub mod deformation;
 pub mod film_formulas;
 pub mod grid;
 pub mod krylov;
+pub mod resolution;
 pub mod reynolds;
 pub mod steady;
 pub mod transient;

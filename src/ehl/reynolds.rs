@@ -319,6 +319,38 @@ impl EhlSystem {
         self.s_scale = COMPLEMENTARITY_WEIGHT * self.residual_scale;
     }
 
+    /// The smallest film H over the nodes for the current P and H0 (one
+    /// deformation product; H itself is not stored).
+    pub fn min_film(&mut self) -> f64 {
+        let inst = self.inst;
+        if inst.kappa != 0.0 {
+            self.deformation.apply(&self.p, &mut self.kv);
+        } else {
+            self.kv.iter_mut().for_each(|v| *v = 0.0);
+        }
+        self.grid
+            .x
+            .iter()
+            .zip(&self.kv)
+            .map(|(&x, &k)| self.h0 + inst.geometry * x * x / 2.0 + inst.kappa * k)
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// Makes a start point feasible: if the film H of the current P and H0
+    /// is <= 0 at some node (no Reynolds residual exists there), raises the
+    /// rigid-body film H0 until the smallest film is `floor` (> 0). The
+    /// pressure is kept; the load equation pulls H0 back in the Newton
+    /// iterations. Returns whether H0 was raised.
+    pub fn make_feasible(&mut self, floor: f64) -> bool {
+        let min = self.min_film();
+        if min.is_finite() && min <= 0.0 && floor > 0.0 {
+            self.h0 += floor - min;
+            true
+        } else {
+            false
+        }
+    }
+
     /// Fills H, node coefficients, F, Phi, the active set and the stencils.
     /// Returns ||Phi||_2 (infinite if some H <= 0 or a value is not finite).
     pub fn evaluate(&mut self) -> f64 {
@@ -617,6 +649,16 @@ impl EhlSystem {
                 merit = self.evaluate();
             }
             self.step = step;
+            if std::env::var("EHL_TRACE").map_or(false, |v| v == "2") {
+                let hmin = self.h.iter().cloned().fold(f64::INFINITY, f64::min);
+                let imin = self.h.iter().position(|&h| h == hmin).unwrap_or(0);
+                let pmax = self.p.iter().cloned().fold(0.0, f64::max);
+                let ipmax = self.p.iter().position(|&p| p == pmax).unwrap_or(0);
+                let (mut imax, mut vmax) = (0, 0.0);
+                for i in 1..n - 1 { let v = self.p[i].min(-self.residual_scale * self.f[i]).abs(); if v > vmax { vmax = v; imax = i; } }
+                eprintln!("  worst node {imax}: P {:.3e} -F/(dx hc) {:.3e} active {} H {:.3e} x {:.3}  neighbours P {:.3e} {:.3e}", self.p[imax], -self.residual_scale * self.f[imax], self.active[imax], self.h[imax], self.grid.x[imax], self.p[imax-1], self.p[imax+1]);
+                eprintln!("NEWTON n={n} it={it} merit={merit:.3e} res={:.3e} lerr={:.3e} hmin={hmin:.3e}@{imin} pmax={pmax:.3}@{ipmax} h0={:.4e} acc={accepted} alpha={:.3e} gmres={}", self.residual(), self.load_error(), self.h0, best.1, stats.iterations);
+            }
         }
         Err(EhlError::NotConverged {
             iterations: self.opts.max_iterations,

@@ -38,6 +38,17 @@ pub const DEFAULT_COURANT: f64 = 1.0;
 /// 2.77k. Zeta's statistics unchanged to < 0.005%.
 pub const PREDICTOR_KEEP_FRACTION: f64 = 0.1;
 
+/// A start point whose film is <= 0 at some node (the predictor, or the last
+/// state under the new conditions) is made feasible by raising H0 until its
+/// smallest film is this fraction of the last converged state's smallest
+/// film (`EhlSystem::make_feasible`). Without it such a step failed at
+/// Newton iteration 0: after a load jump at a thin film (500 rpm, 75 degC)
+/// the inlet rim of the widened contact constricts to ~5% of the central
+/// film, and the change of R(t) over one step alone (g x^2/2 falls by ~0.5%
+/// at x = -0.8 a) makes that node's film negative at the old pressure.
+/// Only infeasible starts are changed (a feasible one is taken as it is).
+pub const FEASIBLE_FILM_FRACTION: f64 = 0.5;
+
 /// Scalar results of one instant of a transient pass (SI, per unit face width).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StepSummary {
@@ -82,6 +93,10 @@ pub struct TransientSolver {
     /// Newton iterations over a tooth pass than starting from the last state).
     predictor: bool,
     dt_prev: Option<f64>,
+    /// Smallest film H of the last converged state.
+    min_film: f64,
+    /// Starts made feasible so far (`FEASIBLE_FILM_FRACTION`).
+    feasibility_lifts: usize,
     time: f64,
     conditions: ContactConditions,
     stats: NewtonStats,
@@ -103,7 +118,10 @@ impl TransientSolver {
         // Steady start on the pass's grid (nested iteration, see steady.rs).
         let (system, stats) = solve_system(lubricant, first, options, Scales::hertz(reference))?;
         let q_now = system.q.clone();
+        let min_film = system.h.iter().copied().fold(f64::INFINITY, f64::min);
         Ok(TransientSolver {
+            min_film,
+            feasibility_lifts: 0,
             q_prev: q_now.clone(),
             p_prev: system.p.clone(),
             p_saved: system.p.clone(),
@@ -140,6 +158,12 @@ impl TransientSolver {
     /// Current time \[s\].
     pub fn time(&self) -> f64 {
         self.time
+    }
+
+    /// How many step starts had a film <= 0 somewhere and were made
+    /// feasible by raising H0 (`FEASIBLE_FILM_FRACTION`).
+    pub fn feasibility_lifts(&self) -> usize {
+        self.feasibility_lifts
     }
 
     /// Advances to `t_next` with the conditions there (dt = t_next - time > 0).
@@ -196,11 +220,14 @@ impl TransientSolver {
             }
             self.system.h0 = h0_saved + w * (h0_saved - self.h0_prev);
         }
+        let floor = FEASIBLE_FILM_FRACTION * self.min_film;
+        self.feasibility_lifts += usize::from(self.system.make_feasible(floor));
         let result = match self.system.newton() {
             Err(_) if self.predictor && self.dt_prev.is_some() => {
                 // Retry from the last converged state (no extrapolation).
                 self.system.p.copy_from_slice(&self.p_saved);
                 self.system.h0 = h0_saved;
+                self.feasibility_lifts += usize::from(self.system.make_feasible(floor));
                 self.system.newton()
             }
             other => other,
@@ -221,6 +248,7 @@ impl TransientSolver {
         std::mem::swap(&mut self.q_prev, &mut self.q_now);
         self.q_now.copy_from_slice(&self.system.q);
         self.dt_prev = Some(dt);
+        self.min_film = self.system.h.iter().copied().fold(f64::INFINITY, f64::min);
         self.time = t_next;
         self.conditions = *conditions;
         self.stats = stats;

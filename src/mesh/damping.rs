@@ -39,6 +39,7 @@
 
 use crate::ehl::{
     ContactConditions, EhlError, EhlOptions, EhlSolution, StepSummary, TransientSolver,
+    resolution,
 };
 use crate::gear::GearPair;
 use crate::lubricant::Lubricant;
@@ -353,6 +354,23 @@ pub struct ToothPass {
     pub snapshots: Vec<(f64, EhlSolution)>,
     /// The load floor of the pass \[N\] (`MIN_LOAD_FRACTION` of the nominal load).
     pub load_floor: f64,
+    /// Steps whose Newton solve failed and that were split in halves
+    /// (`MAX_STEP_SPLITS`), and step starts made feasible by raising the
+    /// rigid-body film (`ehl::transient::FEASIBLE_FILM_FRACTION`).
+    pub step_splits: usize,
+    pub feasibility_lifts: usize,
+    /// Times the pass was run again on a grid with twice the nodes
+    /// (`MAX_PASS_REFINEMENTS`).
+    pub refinements: usize,
+    /// EHL grid nodes of the pass (the largest over its loaded intervals)
+    /// and its inlet in units of the largest Hertz half-width (`pass_grid`).
+    pub nodes: usize,
+    pub inlet: f64,
+    /// Largest final residual and load error of the pass's steps (each
+    /// within the pass tolerances `PASS_RESIDUAL_TOLERANCE`,
+    /// `PASS_LOAD_TOLERANCE`).
+    pub max_residual: f64,
+    pub max_load_error: f64,
 }
 
 impl ToothPass {
@@ -382,6 +400,20 @@ impl ToothPass {
 
     pub fn knots(&self) -> &[(f64, PassValues)] {
         &self.knots
+    }
+
+    /// Appends the pass over a later loaded interval (`tooth_pass`).
+    fn absorb(&mut self, part: ToothPass) {
+        self.knots.extend(part.knots);
+        self.steps += part.steps;
+        self.max_iterations = self.max_iterations.max(part.max_iterations);
+        self.newton_iterations += part.newton_iterations;
+        self.krylov_iterations += part.krylov_iterations;
+        self.snapshots.extend(part.snapshots);
+        self.step_splits += part.step_splits;
+        self.feasibility_lifts += part.feasibility_lifts;
+        self.max_residual = self.max_residual.max(part.max_residual);
+        self.max_load_error = self.max_load_error.max(part.max_load_error);
     }
 }
 
@@ -517,9 +549,13 @@ fn segment_points(
 /// the first step after it): a very short step next to a normal one would
 /// push the variable-step BDF2 ratio past its zero-stability limit
 /// 1 + sqrt(2) (Hairer, Norsett and Wanner, Solving ODEs I, sec. III.5).
-fn pass_stops(gear: &GearPair, ds: f64, extra: &[f64]) -> Vec<(f64, bool)> {
-    let (sa, se) = (gear.sap, gear.pinion_tip);
-    let mut stops: Vec<(f64, bool)> = load_breaks(gear).into_iter().map(|s| (s, true)).collect();
+fn pass_stops(gear: &GearPair, (sa, se): (f64, f64), ds: f64, extra: &[f64]) -> Vec<(f64, bool)> {
+    let tol = 1e-9 * gear.base_pitch;
+    let mut stops: Vec<(f64, bool)> = load_breaks(gear)
+        .into_iter()
+        .filter(|&s| s > sa + tol && s < se - tol)
+        .map(|s| (s, true))
+        .collect();
     stops.push((se, true));
     let mut candidates: Vec<f64> = std::iter::once(gear.pitch_point)
         .chain(extra.iter().copied())
@@ -568,10 +604,23 @@ fn conditions(gear: &GearPair, s: f64, load: f64, floor: f64, omega1: f64) -> Co
 /// keeps h continuous across the jump while p (and with it eta, eta*)
 /// follows the new load at once, which is what that first step resolves.
 ///
-/// **Load floor.** A pair's load is clamped below at `MIN_LOAD_FRACTION`
-/// of `nominal_load` (see there; `fill_table` scales the forces of a pair
-/// below it); without profile relief the loads of the example never come
-/// near it (> 40% of W along the whole path).
+/// **Unloaded positions.** The pass runs only where the pair carries at
+/// least the load floor `MIN_LOAD_FRACTION` of `nominal_load`
+/// (`loaded_intervals`; the whole path without relief): where relief
+/// unloads a pair there is no film to solve. `fill_table` scales the
+/// forces of a pair below the floor by load/floor from the nearest
+/// solved position, so an unloaded pair gets zero film forces.
+///
+/// **Domain and grid** (`pass_grid`): the inlet is widened where the film
+/// needs it and the node count raised where `options.ehl.nodes` would not
+/// resolve the film (`ehl::resolution`), judged a priori from the
+/// conditions along the path; `options.ehl.nodes` is the least.
+///
+/// **Globalization** (docs/ehl.md, "Robustness"): a step whose Newton
+/// solve fails is split in halves, up to `MAX_STEP_SPLITS` times, and the
+/// steps grow back by at most `GRADING_RATIO` (`PassStepper`); a pass that
+/// still fails is run again on a grid with twice the nodes, up to
+/// `MAX_PASS_REFINEMENTS` times. `ToothPass` counts both.
 pub fn tooth_pass(
     gear: &GearPair,
     table: &MeshTable,
@@ -598,7 +647,299 @@ pub fn tooth_pass(
         });
     }
     let floor = MIN_LOAD_FRACTION * nominal_load.abs().max(f64::MIN_POSITIVE);
-    let (sa, se) = (gear.sap, gear.pinion_tip);
+    let mut pass = ToothPass {
+        knots: Vec::new(),
+        steps: 0,
+        max_iterations: 0,
+        newton_iterations: 0,
+        krylov_iterations: 0,
+        snapshots: Vec::new(),
+        load_floor: floor,
+        step_splits: 0,
+        feasibility_lifts: 0,
+        refinements: 0,
+        nodes: 0,
+        inlet: options.ehl.inlet,
+        max_residual: 0.0,
+        max_load_error: 0.0,
+    };
+    let intervals = loaded_intervals(gear, table, floor);
+    if intervals.is_empty() {
+        // A pair that never carries the floor: no film anywhere.
+        pass.knots = vec![
+            (gear.sap, PassValues::default()),
+            (gear.pinion_tip, PassValues::default()),
+        ];
+        return Ok(pass);
+    }
+    for &interval in &intervals {
+        let (nodes, inlet) = pass_grid(gear, table, lubricant, omega1, floor, interval, options);
+        if std::env::var("EHL_TRACE").is_ok() { eprintln!("GRID interval {:?} nodes {nodes} inlet {inlet}", interval); }
+        let mut ehl = EhlOptions {
+            nodes,
+            inlet,
+            ..options.ehl
+        };
+        let mut refinements = 0;
+        let part = loop {
+            let opts = PassOptions { ehl, ..*options };
+            match pass_interval(
+                gear,
+                table,
+                lubricant,
+                omega1,
+                floor,
+                interval,
+                &opts,
+                snapshot_at,
+            ) {
+                Ok(part) => break part,
+                Err(DampingError::Ehl {
+                    source: EhlError::NotConverged { .. },
+                    ..
+                }) if refinements < MAX_PASS_REFINEMENTS => {
+                    if std::env::var("EHL_TRACE").is_ok() { eprintln!("REFINE nodes {} inlet {}", ehl.nodes, ehl.inlet); }
+                    refinements += 1;
+                    ehl.nodes = 2 * ehl.nodes - 1;
+                }
+                Err(e) => return Err(e),
+            }
+        };
+        pass.refinements += refinements;
+        pass.nodes = pass.nodes.max(ehl.nodes);
+        pass.inlet = pass.inlet.min(ehl.inlet);
+        pass.absorb(part);
+    }
+    Ok(pass)
+}
+
+/// Times a tooth pass that failed is run again on a grid with twice the
+/// nodes (129 -> 257 -> 513 by default; each costs about four times the
+/// pass, as the time step follows the grid).
+pub const MAX_PASS_REFINEMENTS: usize = 2;
+
+/// Times one planned step of the pass is halved when its Newton solve fails
+/// (down to 1/64 of it).
+pub const MAX_STEP_SPLITS: usize = 6;
+
+/// The largest relative central-film error the pass grid may have anywhere
+/// along the path by `ehl::resolution::film_grid_error` (judged a priori
+/// from the conditions). The discrete problem loses its positive-film
+/// solution near 1; at the map corners of the example pair the default
+/// grid is at most ~0.2 (no refinement there).
+pub const PASS_FILM_ERROR_TARGET: f64 = 0.25;
+
+/// Nodes and inlet of the pass grid over `interval` (`tooth_pass`): the
+/// inlet (in units of the largest Hertz half-width a_max) is
+/// `options.ehl.inlet` or farther, so that every position has the inlet
+/// `ehl::resolution::inlet_extent`; the nodes are `options.ehl.nodes` or
+/// more (2^k (N - 1) + 1), so that the spacing keeps the film error of
+/// every position within `PASS_FILM_ERROR_TARGET`.
+pub fn pass_grid(
+    gear: &GearPair,
+    table: &MeshTable,
+    lubricant: &Lubricant,
+    omega1: f64,
+    floor: f64,
+    (s_on, s_off): (f64, f64),
+    options: &PassOptions,
+) -> (usize, f64) {
+    let probes = path_conditions(gear, table, omega1, floor, (s_on, s_off));
+    let a_max = probes
+        .iter()
+        .map(ContactConditions::hertz_half_width)
+        .fold(0.0, f64::max);
+    let w_max = probes.iter().map(|c| c.load_per_length).fold(0.0, f64::max);
+    let mut inlet = options.ehl.inlet;
+    let mut dx_needed = f64::INFINITY;
+    for c in &probes {
+        if std::env::var("GP_XI").is_ok() && c.load_per_length >= INLET_LOAD_SHARE * w_max {
+            inlet = inlet.min(-resolution::inlet_extent(c, lubricant) / a_max);
+        }
+        dx_needed = dx_needed.min(resolution::spacing_for_film_error(
+            PASS_FILM_ERROR_TARGET,
+            c,
+            lubricant,
+        ));
+    }
+    let length = (options.ehl.outlet - inlet) * a_max;
+    let mut nodes = options.ehl.nodes;
+    while length / (nodes - 1) as f64 > dx_needed && 2 * nodes - 1 <= MAX_PASS_NODES {
+        nodes = 2 * nodes - 1;
+    }
+    (nodes, inlet)
+}
+
+/// The inlet of `pass_grid` serves the positions where the pair carries at
+/// least this share of its largest load along the path: a pair near the
+/// load floor (relief, the ends of the path) has a nearly rigid, thick film
+/// whose inlet would be many Hertz widths long, and it carries a small part
+/// of the mesh's film forces (scaled by load/floor below the floor).
+pub const INLET_LOAD_SHARE: f64 = 0.25;
+
+/// Largest grid the a-priori choice of `pass_grid` gives a pass (the
+/// refinements of `tooth_pass` may double it once more).
+pub const MAX_PASS_NODES: usize = 2049;
+
+/// The conditions at `n_probe + 1` positions of `interval` and at both
+/// limits of every load jump on the way (the grid reference takes the
+/// largest Hertz half-width among them).
+fn path_conditions(
+    gear: &GearPair,
+    table: &MeshTable,
+    omega1: f64,
+    floor: f64,
+    (s_on, s_off): (f64, f64),
+) -> Vec<ContactConditions> {
+    let n_probe = 64;
+    let mut out = Vec::with_capacity(2 * n_probe + 2);
+    for i in 0..=n_probe {
+        let s = s_on + (s_off - s_on) * i as f64 / n_probe as f64;
+        for side in [Side::Left, Side::Right] {
+            out.push(conditions(gear, s, pair_load(gear, table, s, side), floor, omega1));
+        }
+    }
+    out
+}
+
+/// The intervals of the path [s_A, s_E] on which the pair carries at least
+/// `floor` \[N\], from the load table (piecewise linear between its knots,
+/// jumps exact): each (s_on, s_off) with the load >= floor inside. The
+/// whole path when the pair never drops below the floor (no relief).
+pub fn loaded_intervals(gear: &GearPair, table: &MeshTable, floor: f64) -> Vec<(f64, f64)> {
+    let (sa, se, pb) = (gear.sap, gear.pinion_tip, gear.base_pitch);
+    let tol = 1e-9 * pb;
+    // The pair's load at every table knot along its path, in path order
+    // (a jump is two entries at one position, left limit first).
+    let mut samples: Vec<(f64, f64)> = Vec::new();
+    for j in 0..crate::model::mesh_table::MAX_PAIRS {
+        for (phase, point) in table.knots() {
+            let s = sa + phase + j as f64 * pb;
+            let pair = &point.pairs[j];
+            if pair.in_contact && s >= sa - tol && s <= se + tol {
+                samples.push((s.clamp(sa, se), pair.load.abs()));
+            }
+        }
+    }
+    samples.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut intervals = Vec::new();
+    let mut start: Option<f64> = None;
+    let mut previous: Option<(f64, f64)> = None;
+    for &(s, load) in &samples {
+        let loaded = load >= floor;
+        let crossing = |(s0, l0): (f64, f64)| {
+            if s > s0 && (load - l0).abs() > 0.0 {
+                s0 + (floor - l0) / (load - l0) * (s - s0)
+            } else {
+                s
+            }
+        };
+        match (start, loaded) {
+            (None, true) => start = Some(previous.map_or(s, crossing)),
+            (Some(on), false) => {
+                let off = previous.map_or(s, crossing);
+                if off > on + tol {
+                    intervals.push((on, off));
+                }
+                start = None;
+            }
+            _ => {}
+        }
+        previous = Some((s, load));
+    }
+    if let Some(on) = start {
+        if se > on + tol {
+            intervals.push((on, se));
+        }
+    }
+    intervals
+}
+
+/// One planned step of the pass with the globalization of `tooth_pass`:
+/// the solver's position `s` and the last step taken.
+struct PassStepper {
+    solver: TransientSolver,
+    /// Position of the solver \[m\] and of its time origin.
+    s: f64,
+    s0: f64,
+    v_loa: f64,
+    last_step: f64,
+    /// A step was split since the last planned step taken in one piece:
+    /// the next steps grow by at most `GRADING_RATIO` from the last one.
+    recovering: bool,
+    splits: usize,
+}
+
+impl PassStepper {
+    /// Advances to the planned position `s1` with `c1` there; `at(s)` gives
+    /// the conditions at an intermediate position. Appends every step taken
+    /// (position, summary): one unless the step had to be split.
+    fn advance(
+        &mut self,
+        s1: f64,
+        c1: &ContactConditions,
+        at: &dyn Fn(f64) -> ContactConditions,
+        out: &mut Vec<(f64, StepSummary)>,
+    ) -> Result<(), EhlError> {
+        let grown = |remaining: f64, last: f64| {
+            let h = GRADING_RATIO * last;
+            if remaining <= h {
+                remaining
+            } else if remaining < 2.0 * h {
+                0.5 * remaining
+            } else {
+                h
+            }
+        };
+        let mut h = s1 - self.s;
+        if self.recovering && h > GRADING_RATIO * self.last_step {
+            h = grown(h, self.last_step);
+        }
+        let whole = h >= s1 - self.s;
+        let mut splits = 0;
+        loop {
+            let land = h >= (s1 - self.s) * (1.0 - 1e-12);
+            let target = if land { s1 } else { self.s + h };
+            let c = if land { *c1 } else { at(target) };
+            match self.solver.step((target - self.s0) / self.v_loa, &c) {
+                Ok(summary) => {
+                    out.push((target, summary));
+                    self.last_step = target - self.s;
+                    self.s = target;
+                    if land {
+                        if splits == 0 && whole {
+                            self.recovering = false;
+                        }
+                        return Ok(());
+                    }
+                    h = grown(s1 - self.s, self.last_step);
+                }
+                Err(EhlError::NotConverged { .. }) if splits < MAX_STEP_SPLITS => {
+                    if std::env::var("EHL_TRACE").is_ok() { eprintln!("SPLIT s {:.6e} h {:.3e} target {:.6e}", self.s, h, target); }
+                    splits += 1;
+                    self.splits += 1;
+                    self.recovering = true;
+                    h *= 0.5;
+                }
+                Err(e) => return Err(e),
+            }
+        }
+    }
+}
+
+/// The pass over one loaded interval (`tooth_pass`) with the grid of
+/// `options`.
+#[allow(clippy::too_many_arguments)]
+fn pass_interval(
+    gear: &GearPair,
+    table: &MeshTable,
+    lubricant: &Lubricant,
+    omega1: f64,
+    floor: f64,
+    (s_on, s_off): (f64, f64),
+    options: &PassOptions,
+    snapshot_at: &[f64],
+) -> Result<ToothPass, DampingError> {
     let v_loa = gear.pinion.base_radius * omega1;
     let ehl_err = |s: f64| {
         move |e: EhlError| DampingError::Ehl {
@@ -607,48 +948,39 @@ pub fn tooth_pass(
         }
     };
     // Reference for the grid: the largest Hertz half-width along the path.
-    let n_probe = 64;
-    let mut reference = conditions(
-        gear,
-        sa,
-        pair_load(gear, table, sa, Side::Right),
-        floor,
-        omega1,
-    );
-    for i in 0..=n_probe {
-        let s = sa + (se - sa) * i as f64 / n_probe as f64;
-        for side in [Side::Left, Side::Right] {
-            let c = conditions(gear, s, pair_load(gear, table, s, side), floor, omega1);
-            if c.hertz_half_width() > reference.hertz_half_width() {
-                reference = c;
-            }
+    let probes = path_conditions(gear, table, omega1, floor, (s_on, s_off));
+    let mut reference = probes[0];
+    for c in &probes {
+        if c.hertz_half_width() > reference.hertz_half_width() {
+            reference = *c;
         }
     }
     let first = conditions(
         gear,
-        sa,
-        pair_load(gear, table, sa, Side::Right),
+        s_on,
+        pair_load(gear, table, s_on, Side::Right),
         floor,
         omega1,
     );
-    let mut solver = TransientSolver::new(lubricant, &reference, 0.0, &first, &options.ehl)
-        .map_err(ehl_err(sa))?;
+    let solver = TransientSolver::new(lubricant, &reference, 0.0, &first, &options.ehl)
+        .map_err(ehl_err(s_on))?;
     let ds_target = options.courant_number * solver.courant_time_step() * v_loa;
     let b = gear.face_width;
-    let mut knots = vec![(sa, PassValues::from_summary(&solver.summary(), b))];
+    let mut knots = vec![(s_on, PassValues::from_summary(&solver.summary(), b))];
     let mut wanted: Vec<f64> = snapshot_at.to_vec();
     wanted.sort_by(f64::total_cmp);
     let mut wanted = wanted.into_iter().peekable();
     let mut snapshots = Vec::new();
-    while wanted.peek().is_some_and(|&w| w <= sa) {
-        snapshots.push((sa, solver.solution()));
+    while wanted.peek().is_some_and(|&w| w <= s_on) {
+        snapshots.push((s_on, solver.solution()));
         wanted.next();
     }
     let mut steps = 0usize;
     let mut max_iterations = solver.summary().iterations;
     let (mut newton_iterations, mut krylov_iterations) = (0usize, 0usize);
-    let stops = pass_stops(gear, ds_target, snapshot_at);
-    let mut s_prev = sa;
+    let (mut max_residual, mut max_load_error) = (solver.summary().residual, solver.summary().load_error);
+    let stops = pass_stops(gear, (s_on, s_off), ds_target, snapshot_at);
+    let mut s_prev = s_on;
     let mut after_break = false;
     let tol = 1e-9 * gear.base_pitch;
     let to_pitch = |x: f64| (x - gear.pitch_point).abs() <= tol;
@@ -661,15 +993,26 @@ pub fn tooth_pass(
     let ds_far = ds_target * options.far_courant_number / options.courant_number;
     // One transit of the EHL domain: N - 1 Courant-1 steps, along the LOA.
     let transit = (options.ehl.nodes as f64 - 1.0) * solver.courant_time_step() * v_loa;
-    let mut last_break = sa;
+    let mut last_break = s_on;
     let mut last_step = ds_target / GRADING_RATIO;
+    let mut stepper = PassStepper {
+        solver,
+        s: s_on,
+        s0: s_on,
+        v_loa,
+        last_step,
+        recovering: false,
+        splits: 0,
+    };
+    let at = |x: f64| conditions(gear, x, pair_load(gear, table, x, Side::Right), floor, omega1);
+    let mut taken = Vec::new();
     for &(stop, is_break) in &stops {
-        let pitch_step = || {
+        let pitch_step = |solver: &TransientSolver| {
             let now = solver.summary();
             let width = eyring_width(lubricant, &now, gear, omega1);
             (PITCH_STEP_FRACTION * options.courant_number * width).min(ds_target)
         };
-        let mut h_start = if s_prev == sa {
+        let mut h_start = if s_prev == s_on {
             ds_target
         } else if after_break {
             BREAK_STEP_FRACTION * ds_target
@@ -677,7 +1020,7 @@ pub fn tooth_pass(
             ds_coarse
         };
         if to_pitch(s_prev) {
-            h_start = pitch_step();
+            h_start = pitch_step(&stepper.solver);
         }
         let h_start = h_start.min(last_step * GRADING_RATIO);
         let r_start = if to_pitch(s_prev) {
@@ -686,7 +1029,7 @@ pub fn tooth_pass(
             GRADING_RATIO
         };
         let end = if to_pitch(stop) {
-            (pitch_step(), PITCH_GRADING_RATIO)
+            (pitch_step(&stepper.solver), PITCH_GRADING_RATIO)
         } else if is_break {
             (BREAK_STEP_FRACTION * ds_target, GRADING_RATIO)
         } else {
@@ -712,23 +1055,28 @@ pub fn tooth_pass(
                 Side::Right
             };
             let c = conditions(gear, s, pair_load(gear, table, s, side), floor, omega1);
-            let summary = solver.step((s - sa) / v_loa, &c).map_err(ehl_err(s))?;
-            steps += 1;
-            max_iterations = max_iterations.max(summary.iterations);
-            newton_iterations += summary.iterations;
-            krylov_iterations += summary.krylov_iterations;
-            let values = PassValues::from_summary(&summary, b);
+            taken.clear();
+            stepper.advance(s, &c, &at, &mut taken).map_err(ehl_err(s))?;
+            for (x, summary) in &taken {
+                steps += 1;
+                max_iterations = max_iterations.max(summary.iterations);
+                newton_iterations += summary.iterations;
+                krylov_iterations += summary.krylov_iterations;
+                max_residual = max_residual.max(summary.residual);
+                max_load_error = max_load_error.max(summary.load_error);
+                let values = PassValues::from_summary(summary, b);
+                if after_break {
+                    // Right limit of the previous break: the first step after it.
+                    let s_break = knots[knots.len() - 1].0;
+                    knots.push((s_break, values));
+                    after_break = false;
+                }
+                knots.push((*x, values));
+            }
             while wanted.peek().is_some_and(|&w| w <= s) {
-                snapshots.push((s, solver.solution()));
+                snapshots.push((s, stepper.solver.solution()));
                 wanted.next();
             }
-            if after_break {
-                // Right limit of the previous break: the first step after it.
-                let s_break = knots[knots.len() - 1].0;
-                knots.push((s_break, values));
-                after_break = false;
-            }
-            knots.push((s, values));
         }
         after_break = is_break;
         s_prev = stop;
@@ -741,6 +1089,13 @@ pub fn tooth_pass(
         krylov_iterations,
         snapshots,
         load_floor: floor,
+        step_splits: stepper.splits,
+        feasibility_lifts: stepper.solver.feasibility_lifts(),
+        refinements: 0,
+        nodes: options.ehl.nodes,
+        inlet: options.ehl.inlet,
+        max_residual,
+        max_load_error,
     })
 }
 
