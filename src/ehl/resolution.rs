@@ -59,8 +59,7 @@ pub fn moes_load(c: &ContactConditions, lubricant: &Lubricant) -> f64 {
 /// Inlet length the contact needs upstream of x = 0 \[m\]:
 /// `INLET_FILM_LENGTHS` sqrt(2 R h_c).
 pub fn inlet_extent(c: &ContactConditions, lubricant: &Lubricant) -> f64 {
-    let xi = std::env::var("GP_XI").map(|v| v.parse().unwrap()).unwrap_or(INLET_FILM_LENGTHS);
-    xi * (2.0 * c.reduced_radius * estimated_film(c, lubricant)).sqrt()
+    INLET_FILM_LENGTHS * (2.0 * c.reduced_radius * estimated_film(c, lubricant)).sqrt()
 }
 
 /// The expected relative error of the central film on a grid of spacing

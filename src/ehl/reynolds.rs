@@ -319,6 +319,31 @@ impl EhlSystem {
         self.s_scale = COMPLEMENTARITY_WEIGHT * self.residual_scale;
     }
 
+    /// Starts this system from the solution `from` of the same contact on
+    /// another grid (other scales): p interpolated (cubic) onto these nodes,
+    /// zero outside `from`'s domain, and H0 such that the central film in
+    /// metres is `from`'s.
+    pub fn start_from(&mut self, from: &EhlSystem) {
+        let (a_to, a_from) = (self.scales.a, from.scales.a);
+        let (lo, hi) = (from.grid.x[0], from.grid.x[from.grid.len() - 1]);
+        let ratio = from.scales.ps / self.scales.ps;
+        for (p, &x) in self.p.iter_mut().zip(&self.grid.x) {
+            let xf = x * a_to / a_from;
+            *p = if xf > lo && xf < hi {
+                (ratio * from.grid.interpolate_cubic(&from.p, xf)).max(0.0)
+            } else {
+                0.0
+            };
+        }
+        let n = self.p.len();
+        self.p[0] = 0.0;
+        self.p[n - 1] = 0.0;
+        let hc = from.grid.interpolate(&from.h, 0.0) * from.scales.hs();
+        self.deformation.apply(&self.p, &mut self.kv);
+        let def0 = self.inst.kappa * self.grid.interpolate(&self.kv, 0.0);
+        self.h0 = hc / self.scales.hs() - def0;
+    }
+
     /// The smallest film H over the nodes for the current P and H0 (one
     /// deformation product; H itself is not stored).
     pub fn min_film(&mut self) -> f64 {
@@ -649,16 +674,6 @@ impl EhlSystem {
                 merit = self.evaluate();
             }
             self.step = step;
-            if std::env::var("EHL_TRACE").map_or(false, |v| v == "2") {
-                let hmin = self.h.iter().cloned().fold(f64::INFINITY, f64::min);
-                let imin = self.h.iter().position(|&h| h == hmin).unwrap_or(0);
-                let pmax = self.p.iter().cloned().fold(0.0, f64::max);
-                let ipmax = self.p.iter().position(|&p| p == pmax).unwrap_or(0);
-                let (mut imax, mut vmax) = (0, 0.0);
-                for i in 1..n - 1 { let v = self.p[i].min(-self.residual_scale * self.f[i]).abs(); if v > vmax { vmax = v; imax = i; } }
-                eprintln!("  worst node {imax}: P {:.3e} -F/(dx hc) {:.3e} active {} H {:.3e} x {:.3}  neighbours P {:.3e} {:.3e}", self.p[imax], -self.residual_scale * self.f[imax], self.active[imax], self.h[imax], self.grid.x[imax], self.p[imax-1], self.p[imax+1]);
-                eprintln!("NEWTON n={n} it={it} merit={merit:.3e} res={:.3e} lerr={:.3e} hmin={hmin:.3e}@{imin} pmax={pmax:.3}@{ipmax} h0={:.4e} acc={accepted} alpha={:.3e} gmres={}", self.residual(), self.load_error(), self.h0, best.1, stats.iterations);
-            }
         }
         Err(EhlError::NotConverged {
             iterations: self.opts.max_iterations,

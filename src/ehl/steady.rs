@@ -92,6 +92,57 @@ fn load_continuation(
     last.map(|stats| (state, stats))
 }
 
+/// Largest expected film error (`resolution::film_grid_error`) at which a
+/// coarser level of the nested iteration is solved first. Near 1 the
+/// coarse problem has no positive-film solution (docs/ehl.md,
+/// "Resolution"): its Newton iteration runs to the iteration limit before
+/// the finer level starts from the Hertz guess (measured: 200 + 120-200
+/// iterations at the SAP of a 25/50 pair, 500 rpm, 450 N m, 75 degC).
+const NESTED_FILM_ERROR_LIMIT: f64 = 0.5;
+
+/// The steady start of a transient pass on the pass's grid (`scales`, the
+/// largest Hertz half-width of the path; `conditions` the first instant,
+/// whose own contact may be much narrower). The nested iteration on that
+/// grid is tried first while its coarser level resolves the film; else,
+/// or if it fails, the contact is solved on its own Hertz grid (nested
+/// iteration, then load continuation), carried to the pass grid (cubic
+/// interpolation of p; H0 from the central film) and Newton finishes it
+/// there.
+pub(crate) fn solve_on_grid(
+    lubricant: &Lubricant,
+    conditions: &ContactConditions,
+    options: &EhlOptions,
+    scales: Scales,
+) -> Result<(EhlSystem, NewtonStats), EhlError> {
+    let dx = (options.outlet - options.inlet) * scales.a / (options.nodes - 1) as f64;
+    let coarse_error = super::resolution::film_grid_error(2.0 * dx, conditions, lubricant);
+    let nested = if options.nodes <= COARSEST_NODES || coarse_error <= NESTED_FILM_ERROR_LIMIT {
+        match solve_system(lubricant, conditions, options, scales) {
+            Ok(ok) => return Ok(ok),
+            Err(e) => Some(e),
+        }
+    } else {
+        None
+    };
+    let own = Scales::hertz(conditions);
+    let started = match solve_system(lubricant, conditions, options, own) {
+        Ok((system, _)) => Some(system),
+        Err(_) => load_continuation(lubricant, conditions, options).map(|(system, _)| system),
+    };
+    if let Some(from) = started {
+        let mut system = EhlSystem::new(lubricant, options, scales);
+        system.initialize(conditions);
+        system.start_from(&from);
+        if let Ok(stats) = system.newton() {
+            return Ok((system, stats));
+        }
+    }
+    match nested {
+        Some(e) => Err(e),
+        None => solve_system(lubricant, conditions, options, scales),
+    }
+}
+
 /// Nested-iteration solve of the steady problem on the scales given; returns the
 /// converged system (state and workspace) and the Newton statistics of the finest level.
 pub(crate) fn solve_system(

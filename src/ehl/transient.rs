@@ -14,7 +14,7 @@
 //! first instant; each step is a Newton solve started from the previous state.
 
 use super::reynolds::{EhlSystem, NewtonStats, Scales, Squeeze};
-use super::steady::solve_system;
+use super::steady::solve_on_grid;
 use super::{ContactConditions, EhlError, EhlOptions, EhlSolution, TimeScheme};
 use crate::lubricant::Lubricant;
 
@@ -88,6 +88,8 @@ pub struct TransientSolver {
     q_prev: Vec<f64>,
     p_prev: Vec<f64>,
     p_saved: Vec<f64>,
+    /// The predictor's pressure (workspace).
+    p_start: Vec<f64>,
     h0_prev: f64,
     /// Extrapolate P and H0 linearly in time for the first Newton iterate (3x fewer
     /// Newton iterations over a tooth pass than starting from the last state).
@@ -97,6 +99,8 @@ pub struct TransientSolver {
     min_film: f64,
     /// Starts made feasible so far (`FEASIBLE_FILM_FRACTION`).
     feasibility_lifts: usize,
+    /// Steps taken with implicit Euler after BDF2 failed (`step`).
+    euler_fallbacks: usize,
     time: f64,
     conditions: ContactConditions,
     stats: NewtonStats,
@@ -116,15 +120,17 @@ impl TransientSolver {
         first.validate()?;
         options.validate()?;
         // Steady start on the pass's grid (nested iteration, see steady.rs).
-        let (system, stats) = solve_system(lubricant, first, options, Scales::hertz(reference))?;
+        let (system, stats) = solve_on_grid(lubricant, first, options, Scales::hertz(reference))?;
         let q_now = system.q.clone();
         let min_film = system.h.iter().copied().fold(f64::INFINITY, f64::min);
         Ok(TransientSolver {
             min_film,
             feasibility_lifts: 0,
+            euler_fallbacks: 0,
             q_prev: q_now.clone(),
             p_prev: system.p.clone(),
             p_saved: system.p.clone(),
+            p_start: system.p.clone(),
             h0_prev: system.h0,
             predictor: true,
             q_now,
@@ -167,10 +173,40 @@ impl TransientSolver {
     }
 
     /// Advances to `t_next` with the conditions there (dt = t_next - time > 0).
+    ///
+    /// With BDF2, a step whose Newton solves fail from every start is tried
+    /// once more with implicit Euler (`euler_fallbacks`): right after a load
+    /// jump BDF2 extrapolates the film's jump response (q^n - q^(n-1)) into
+    /// the next step, and at a thin film (500 rpm, 75 degC, after the HPSTC
+    /// load drop) no Newton iteration found that state, at any step size;
+    /// the one-step method, without that memory, converges.
     pub fn step(
         &mut self,
         t_next: f64,
         conditions: &ContactConditions,
+    ) -> Result<StepSummary, EhlError> {
+        match self.step_with(t_next, conditions, self.scheme) {
+            Err(EhlError::NotConverged { .. })
+                if self.scheme == TimeScheme::Bdf2 && self.dt_prev.is_some() =>
+            {
+                self.euler_fallbacks += 1;
+                self.step_with(t_next, conditions, TimeScheme::ImplicitEuler)
+            }
+            other => other,
+        }
+    }
+
+    /// How many steps were taken with implicit Euler after BDF2 failed
+    /// (`step`).
+    pub fn euler_fallbacks(&self) -> usize {
+        self.euler_fallbacks
+    }
+
+    fn step_with(
+        &mut self,
+        t_next: f64,
+        conditions: &ContactConditions,
+        scheme: TimeScheme,
     ) -> Result<StepSummary, EhlError> {
         conditions.validate()?;
         let dt = t_next - self.time;
@@ -188,7 +224,7 @@ impl TransientSolver {
             Some(sq) => sq.hist,
             None => vec![0.0; n],
         };
-        let beta0 = match (self.scheme, self.dt_prev) {
+        let beta0 = match (scheme, self.dt_prev) {
             (TimeScheme::Bdf2, Some(dtp)) => {
                 let w = dt / dtp;
                 for ((hi, now), prev) in hist.iter_mut().zip(&self.q_now).zip(&self.q_prev) {
@@ -210,28 +246,56 @@ impl TransientSolver {
         // Predictor: linear extrapolation of P and H0 from the last two instants.
         self.p_saved.copy_from_slice(&self.system.p);
         let h0_saved = self.system.h0;
-        if let (Some(dtp), true) = (self.dt_prev, self.predictor) {
-            let w = dt / dtp;
-            for i in 0..n {
-                let extrapolated = self.p_saved[i] + w * (self.p_saved[i] - self.p_prev[i]);
-                self.system.p[i] = extrapolated
-                    .max(PREDICTOR_KEEP_FRACTION * self.p_saved[i])
-                    .max(0.0);
+        let predicted = match (self.dt_prev, self.predictor) {
+            (Some(dtp), true) => {
+                let w = dt / dtp;
+                for i in 0..n {
+                    let extrapolated = self.p_saved[i] + w * (self.p_saved[i] - self.p_prev[i]);
+                    self.p_start[i] = extrapolated
+                        .max(PREDICTOR_KEEP_FRACTION * self.p_saved[i])
+                        .max(0.0);
+                }
+                Some(h0_saved + w * (h0_saved - self.h0_prev))
             }
-            self.system.h0 = h0_saved + w * (h0_saved - self.h0_prev);
-        }
-        let floor = FEASIBLE_FILM_FRACTION * self.min_film;
-        self.feasibility_lifts += usize::from(self.system.make_feasible(floor));
-        let result = match self.system.newton() {
-            Err(_) if self.predictor && self.dt_prev.is_some() => {
-                // Retry from the last converged state (no extrapolation).
-                self.system.p.copy_from_slice(&self.p_saved);
-                self.system.h0 = h0_saved;
-                self.feasibility_lifts += usize::from(self.system.make_feasible(floor));
-                self.system.newton()
-            }
-            other => other,
+            _ => None,
         };
+        // Starts, in order: the predictor, then the last converged state
+        // (3x fewer Newton iterations over a pass start from the predictor);
+        // a start whose film is <= 0 somewhere fails at once, and only if
+        // every start failed are the infeasible ones tried again, made
+        // feasible (`FEASIBLE_FILM_FRACTION`).
+        let floor = FEASIBLE_FILM_FRACTION * self.min_film;
+        let mut result = Err(EhlError::NotConverged {
+            iterations: 0,
+            residual: f64::INFINITY,
+            load_error: f64::INFINITY,
+        });
+        let mut infeasible = [false; 2];
+        'starts: for lift in [false, true] {
+            for (k, start) in [predicted, Some(h0_saved)].into_iter().enumerate() {
+                let Some(h0) = start else { continue };
+                if lift && !infeasible[k] {
+                    continue;
+                }
+                if k == 0 {
+                    self.system.p.copy_from_slice(&self.p_start);
+                } else {
+                    self.system.p.copy_from_slice(&self.p_saved);
+                }
+                self.system.h0 = h0;
+                if lift {
+                    self.system.make_feasible(floor);
+                    self.feasibility_lifts += 1;
+                } else if self.system.min_film() <= 0.0 {
+                    infeasible[k] = true;
+                    continue;
+                }
+                result = self.system.newton();
+                if result.is_ok() {
+                    break 'starts;
+                }
+            }
+        }
         let stats = match result {
             Ok(s) => s,
             Err(e) => {

@@ -38,8 +38,7 @@
 //! at the pitch point both forms equal eta.
 
 use crate::ehl::{
-    ContactConditions, EhlError, EhlOptions, EhlSolution, StepSummary, TransientSolver,
-    resolution,
+    ContactConditions, EhlError, EhlOptions, EhlSolution, StepSummary, TransientSolver, resolution,
 };
 use crate::gear::GearPair;
 use crate::lubricant::Lubricant;
@@ -359,13 +358,15 @@ pub struct ToothPass {
     /// rigid-body film (`ehl::transient::FEASIBLE_FILM_FRACTION`).
     pub step_splits: usize,
     pub feasibility_lifts: usize,
+    /// Steps taken with implicit Euler after BDF2 failed
+    /// (`ehl::TransientSolver::step`).
+    pub euler_fallbacks: usize,
     /// Times the pass was run again on a grid with twice the nodes
     /// (`MAX_PASS_REFINEMENTS`).
     pub refinements: usize,
-    /// EHL grid nodes of the pass (the largest over its loaded intervals)
-    /// and its inlet in units of the largest Hertz half-width (`pass_grid`).
+    /// EHL grid nodes of the pass (the largest over its loaded intervals;
+    /// `pass_nodes`, then the refinements).
     pub nodes: usize,
-    pub inlet: f64,
     /// Largest final residual and load error of the pass's steps (each
     /// within the pass tolerances `PASS_RESIDUAL_TOLERANCE`,
     /// `PASS_LOAD_TOLERANCE`).
@@ -412,6 +413,7 @@ impl ToothPass {
         self.snapshots.extend(part.snapshots);
         self.step_splits += part.step_splits;
         self.feasibility_lifts += part.feasibility_lifts;
+        self.euler_fallbacks += part.euler_fallbacks;
         self.max_residual = self.max_residual.max(part.max_residual);
         self.max_load_error = self.max_load_error.max(part.max_load_error);
     }
@@ -611,10 +613,10 @@ fn conditions(gear: &GearPair, s: f64, load: f64, floor: f64, omega1: f64) -> Co
 /// forces of a pair below the floor by load/floor from the nearest
 /// solved position, so an unloaded pair gets zero film forces.
 ///
-/// **Domain and grid** (`pass_grid`): the inlet is widened where the film
-/// needs it and the node count raised where `options.ehl.nodes` would not
-/// resolve the film (`ehl::resolution`), judged a priori from the
-/// conditions along the path; `options.ehl.nodes` is the least.
+/// **Grid** (`pass_nodes`): the node count is raised where
+/// `options.ehl.nodes` would not resolve the film (`ehl::resolution`),
+/// judged a priori from the conditions along the path; `options.ehl.nodes`
+/// is the least.
 ///
 /// **Globalization** (docs/ehl.md, "Robustness"): a step whose Newton
 /// solve fails is split in halves, up to `MAX_STEP_SPLITS` times, and the
@@ -657,9 +659,9 @@ pub fn tooth_pass(
         load_floor: floor,
         step_splits: 0,
         feasibility_lifts: 0,
+        euler_fallbacks: 0,
         refinements: 0,
         nodes: 0,
-        inlet: options.ehl.inlet,
         max_residual: 0.0,
         max_load_error: 0.0,
     };
@@ -673,11 +675,9 @@ pub fn tooth_pass(
         return Ok(pass);
     }
     for &interval in &intervals {
-        let (nodes, inlet) = pass_grid(gear, table, lubricant, omega1, floor, interval, options);
-        if std::env::var("EHL_TRACE").is_ok() { eprintln!("GRID interval {:?} nodes {nodes} inlet {inlet}", interval); }
+        let nodes = pass_nodes(gear, table, lubricant, omega1, floor, interval, options);
         let mut ehl = EhlOptions {
             nodes,
-            inlet,
             ..options.ehl
         };
         let mut refinements = 0;
@@ -698,7 +698,6 @@ pub fn tooth_pass(
                     source: EhlError::NotConverged { .. },
                     ..
                 }) if refinements < MAX_PASS_REFINEMENTS => {
-                    if std::env::var("EHL_TRACE").is_ok() { eprintln!("REFINE nodes {} inlet {}", ehl.nodes, ehl.inlet); }
                     refinements += 1;
                     ehl.nodes = 2 * ehl.nodes - 1;
                 }
@@ -707,7 +706,6 @@ pub fn tooth_pass(
         };
         pass.refinements += refinements;
         pass.nodes = pass.nodes.max(ehl.nodes);
-        pass.inlet = pass.inlet.min(ehl.inlet);
         pass.absorb(part);
     }
     Ok(pass)
@@ -729,55 +727,37 @@ pub const MAX_STEP_SPLITS: usize = 6;
 /// grid is at most ~0.2 (no refinement there).
 pub const PASS_FILM_ERROR_TARGET: f64 = 0.25;
 
-/// Nodes and inlet of the pass grid over `interval` (`tooth_pass`): the
-/// inlet (in units of the largest Hertz half-width a_max) is
-/// `options.ehl.inlet` or farther, so that every position has the inlet
-/// `ehl::resolution::inlet_extent`; the nodes are `options.ehl.nodes` or
-/// more (2^k (N - 1) + 1), so that the spacing keeps the film error of
-/// every position within `PASS_FILM_ERROR_TARGET`.
-pub fn pass_grid(
+/// Nodes of the pass grid over `interval` (`tooth_pass`):
+/// `options.ehl.nodes` or more (2^k (N - 1) + 1), so that the spacing keeps
+/// the expected film error (`ehl::resolution::film_grid_error`) of every
+/// position of the path within `PASS_FILM_ERROR_TARGET`.
+pub fn pass_nodes(
     gear: &GearPair,
     table: &MeshTable,
     lubricant: &Lubricant,
     omega1: f64,
     floor: f64,
-    (s_on, s_off): (f64, f64),
+    interval: (f64, f64),
     options: &PassOptions,
-) -> (usize, f64) {
-    let probes = path_conditions(gear, table, omega1, floor, (s_on, s_off));
+) -> usize {
+    let probes = path_conditions(gear, table, omega1, floor, interval);
     let a_max = probes
         .iter()
         .map(ContactConditions::hertz_half_width)
         .fold(0.0, f64::max);
-    let w_max = probes.iter().map(|c| c.load_per_length).fold(0.0, f64::max);
-    let mut inlet = options.ehl.inlet;
-    let mut dx_needed = f64::INFINITY;
-    for c in &probes {
-        if std::env::var("GP_XI").is_ok() && c.load_per_length >= INLET_LOAD_SHARE * w_max {
-            inlet = inlet.min(-resolution::inlet_extent(c, lubricant) / a_max);
-        }
-        dx_needed = dx_needed.min(resolution::spacing_for_film_error(
-            PASS_FILM_ERROR_TARGET,
-            c,
-            lubricant,
-        ));
-    }
-    let length = (options.ehl.outlet - inlet) * a_max;
+    let dx_needed = probes
+        .iter()
+        .map(|c| resolution::spacing_for_film_error(PASS_FILM_ERROR_TARGET, c, lubricant))
+        .fold(f64::INFINITY, f64::min);
+    let length = (options.ehl.outlet - options.ehl.inlet) * a_max;
     let mut nodes = options.ehl.nodes;
     while length / (nodes - 1) as f64 > dx_needed && 2 * nodes - 1 <= MAX_PASS_NODES {
         nodes = 2 * nodes - 1;
     }
-    (nodes, inlet)
+    nodes
 }
 
-/// The inlet of `pass_grid` serves the positions where the pair carries at
-/// least this share of its largest load along the path: a pair near the
-/// load floor (relief, the ends of the path) has a nearly rigid, thick film
-/// whose inlet would be many Hertz widths long, and it carries a small part
-/// of the mesh's film forces (scaled by load/floor below the floor).
-pub const INLET_LOAD_SHARE: f64 = 0.25;
-
-/// Largest grid the a-priori choice of `pass_grid` gives a pass (the
+/// Largest grid the a-priori choice of `pass_nodes` gives a pass (the
 /// refinements of `tooth_pass` may double it once more).
 pub const MAX_PASS_NODES: usize = 2049;
 
@@ -796,7 +776,13 @@ fn path_conditions(
     for i in 0..=n_probe {
         let s = s_on + (s_off - s_on) * i as f64 / n_probe as f64;
         for side in [Side::Left, Side::Right] {
-            out.push(conditions(gear, s, pair_load(gear, table, s, side), floor, omega1));
+            out.push(conditions(
+                gear,
+                s,
+                pair_load(gear, table, s, side),
+                floor,
+                omega1,
+            ));
         }
     }
     out
@@ -847,10 +833,8 @@ pub fn loaded_intervals(gear: &GearPair, table: &MeshTable, floor: f64) -> Vec<(
         }
         previous = Some((s, load));
     }
-    if let Some(on) = start {
-        if se > on + tol {
-            intervals.push((on, se));
-        }
+    if let Some(on) = start.filter(|&on| se > on + tol) {
+        intervals.push((on, se));
     }
     intervals
 }
@@ -915,7 +899,6 @@ impl PassStepper {
                     h = grown(s1 - self.s, self.last_step);
                 }
                 Err(EhlError::NotConverged { .. }) if splits < MAX_STEP_SPLITS => {
-                    if std::env::var("EHL_TRACE").is_ok() { eprintln!("SPLIT s {:.6e} h {:.3e} target {:.6e}", self.s, h, target); }
                     splits += 1;
                     self.splits += 1;
                     self.recovering = true;
@@ -978,7 +961,8 @@ fn pass_interval(
     let mut steps = 0usize;
     let mut max_iterations = solver.summary().iterations;
     let (mut newton_iterations, mut krylov_iterations) = (0usize, 0usize);
-    let (mut max_residual, mut max_load_error) = (solver.summary().residual, solver.summary().load_error);
+    let (mut max_residual, mut max_load_error) =
+        (solver.summary().residual, solver.summary().load_error);
     let stops = pass_stops(gear, (s_on, s_off), ds_target, snapshot_at);
     let mut s_prev = s_on;
     let mut after_break = false;
@@ -1004,7 +988,15 @@ fn pass_interval(
         recovering: false,
         splits: 0,
     };
-    let at = |x: f64| conditions(gear, x, pair_load(gear, table, x, Side::Right), floor, omega1);
+    let at = |x: f64| {
+        conditions(
+            gear,
+            x,
+            pair_load(gear, table, x, Side::Right),
+            floor,
+            omega1,
+        )
+    };
     let mut taken = Vec::new();
     for &(stop, is_break) in &stops {
         let pitch_step = |solver: &TransientSolver| {
@@ -1056,7 +1048,9 @@ fn pass_interval(
             };
             let c = conditions(gear, s, pair_load(gear, table, s, side), floor, omega1);
             taken.clear();
-            stepper.advance(s, &c, &at, &mut taken).map_err(ehl_err(s))?;
+            stepper
+                .advance(s, &c, &at, &mut taken)
+                .map_err(ehl_err(s))?;
             for (x, summary) in &taken {
                 steps += 1;
                 max_iterations = max_iterations.max(summary.iterations);
@@ -1091,9 +1085,9 @@ fn pass_interval(
         load_floor: floor,
         step_splits: stepper.splits,
         feasibility_lifts: stepper.solver.feasibility_lifts(),
+        euler_fallbacks: stepper.solver.euler_fallbacks(),
         refinements: 0,
         nodes: options.ehl.nodes,
-        inlet: options.ehl.inlet,
         max_residual,
         max_load_error,
     })
