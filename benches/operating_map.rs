@@ -13,7 +13,8 @@
 use gearpair::gear::{self, GearPair};
 use gearpair::lubricant::Lubricant;
 use gearpair::mesh::damping::{PassOptions, tooth_pass};
-use gearpair::mesh::operating_map::{MapOptions, MapRange, OperatingMap};
+use gearpair::mesh::operating_map::{MapOptions, OperatingMap};
+use gearpair::mesh::pipeline;
 use gearpair::model::params::ModelParameters;
 use std::time::Instant;
 
@@ -70,6 +71,9 @@ fn main() {
             w0.elapsed().as_secs_f64() / reps as f64 * 1e3
         );
     }
+    // The map the FMU builds for the example: its range derived from the
+    // start point (pipeline::map_range: 500-4000 rpm, 45-450 N m, 25-75 degC).
+    let range = pipeline::map_range(&params).unwrap();
     println!("default map:");
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     // One build on one thread, then REPEATS on all threads: the wall time of
@@ -86,7 +90,7 @@ fn main() {
             ..MapOptions::default()
         };
         let (c0, w0) = (process_cpu(), Instant::now());
-        let map = OperatingMap::build(&params, &MapRange::default(), &options).unwrap();
+        let map = OperatingMap::build(&params, &range, &options).unwrap();
         let wall = w0.elapsed().as_secs_f64();
         let cpu = process_cpu() - c0;
         let used = if threads == 0 { cores } else { threads };

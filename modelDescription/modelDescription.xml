@@ -300,23 +300,23 @@
     <ScalarVariable name="roelandsReferenceViscosity" valueReference="71" description="Ambient viscosity of the Roelands fluid at roelandsReferenceTemperature (viscosityModel = 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa.s" start="0.0178"/>
     </ScalarVariable>
-    <ScalarVariable name="speedMin" valueReference="72" description="Lowest pinion speed of the EHL operating map (widened to include nominalSpeed; below it the map&apos;s edge is used)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="rpm" start="52.35987755982988"/>
+    <ScalarVariable name="speedMin" valueReference="72" description="Lowest pinion speed of the EHL operating map; 0 = 0.25 x nominalSpeed (widened to include nominalSpeed; below it the map&apos;s edge is used)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="speedMax" valueReference="73" description="Highest pinion speed of the EHL operating map (widened to include nominalSpeed)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="rpm" start="418.87902047863906"/>
+    <ScalarVariable name="speedMax" valueReference="73" description="Highest pinion speed of the EHL operating map; 0 = 2 x nominalSpeed (widened to include nominalSpeed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="torqueMin" valueReference="74" description="Lowest pinion torque abs(T1) of the EHL operating map (widened to include the start value of T1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="50.0"/>
+    <ScalarVariable name="torqueMin" valueReference="74" description="Lowest pinion torque abs(T1) of the EHL operating map; 0 = 0.15 x abs(T1) (widened to include the start value of T1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="torqueMax" valueReference="75" description="Highest pinion torque abs(T1) of the EHL operating map (widened to include the start value of T1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="450.0"/>
+    <ScalarVariable name="torqueMax" valueReference="75" description="Highest pinion torque abs(T1) of the EHL operating map; 0 = 1.5 x abs(T1) (widened to include the start value of T1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="oilTemperatureMin" valueReference="76" description="Lowest oil temperature of the EHL operating map (widened to include the start value of oilTemperature)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="K" displayUnit="degC" start="298.15"/>
+    <ScalarVariable name="oilTemperatureMin" valueReference="76" description="Lowest oil temperature of the EHL operating map; 0 = oilTemperature - 25 K within the lubricant data (widened to include the start value of oilTemperature)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" displayUnit="degC" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="oilTemperatureMax" valueReference="77" description="Highest oil temperature of the EHL operating map (widened to include the start value of oilTemperature)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="K" displayUnit="degC" start="348.15"/>
+    <ScalarVariable name="oilTemperatureMax" valueReference="77" description="Highest oil temperature of the EHL operating map; 0 = oilTemperature + 25 K within the lubricant data (widened to include the start value of oilTemperature)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" displayUnit="degC" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="dampingLoad" valueReference="78" description="Pair loads of the EHL damping look-up: 0 the quasi-static pair loads at the current torque T1 (LK2011), 1 each pair&apos;s share of the instantaneous dynamic mesh force" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>

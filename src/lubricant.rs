@@ -542,6 +542,39 @@ impl LubricantModel {
         self.table.as_ref().map(|t| t.temperature_range())
     }
 
+    /// Whether the lubricant takes constants from the ATF rows (25, 50,
+    /// 75 degC), i.e. the two-slope or Barus law without all of its
+    /// temperature-dependent constants given (`at`).
+    fn needs_atf_rows(&self) -> bool {
+        let o = &self.overrides;
+        match self.viscosity.model {
+            ViscosityModel::TwoSlope => {
+                !(o.eta0.is_some() && o.rho0.is_some() && o.alpha1.is_some() && o.alpha2.is_some())
+            }
+            ViscosityModel::Barus => {
+                let alpha = self.viscosity.barus_alpha.or(o.alpha1);
+                !(o.eta0.is_some() && o.rho0.is_some() && alpha.is_some())
+            }
+            ViscosityModel::Roelands | ViscosityModel::Table => false,
+        }
+    }
+
+    /// The oil temperatures \[K\] the lubricant data cover, where they
+    /// are limited: a measured table's first and last temperature, or the
+    /// ATF rows' 25-75 degC for a law that takes its constants from them
+    /// (`needs_atf_rows`); `None` for a law valid at any temperature (the
+    /// Roelands temperature term, or all constants given).
+    pub fn data_temperature_range(&self) -> Option<(f64, f64)> {
+        self.temperature_range().or_else(|| {
+            self.needs_atf_rows().then(|| {
+                (
+                    ATF_TABLE[0].temperature,
+                    ATF_TABLE[ATF_TABLE.len() - 1].temperature,
+                )
+            })
+        })
+    }
+
     /// The lubricant at oil temperature `temperature` \[K\].
     ///
     /// - two-slope: the ATF row at T (`Lubricant::atf_row`), overridden by
@@ -578,10 +611,7 @@ impl LubricantModel {
         };
         match v.model {
             ViscosityModel::TwoSlope => {
-                let all_given = o.eta0.is_some()
-                    && o.rho0.is_some()
-                    && o.alpha1.is_some()
-                    && o.alpha2.is_some();
+                let all_given = !self.needs_atf_rows();
                 let row = match row {
                     Ok(row) => row,
                     Err(e) if !all_given => return Err(e),
@@ -603,7 +633,7 @@ impl LubricantModel {
             }
             ViscosityModel::Barus => {
                 let alpha = v.barus_alpha.or(o.alpha1);
-                let all_given = o.eta0.is_some() && o.rho0.is_some() && alpha.is_some();
+                let all_given = !self.needs_atf_rows();
                 let row = match row {
                     Ok(row) => row,
                     Err(e) if !all_given => return Err(e),

@@ -30,10 +30,23 @@ const CELSIUS: f64 = 273.15;
 /// zetaAdditional = 0.02 (bearings and structure: without it the film
 /// alone lets the pair rattle near 900-1000 rpm during the run-up, README
 /// "Frequency response"), starting at `rpm`.
+/// The scenarios' parameters. The map range is set explicitly to
+/// 500-4000 rpm, 50-450 N m, 25-75 degC (set values win over the range
+/// derived from the start point, `pipeline::map_range`): the run-up from
+/// 500 rpm leaves the derived 125-1000 rpm, and the standstill start has no
+/// start speed to derive a range from.
 fn params(rpm: f64) -> ModelParameters {
     ModelParameters {
         damping_model: DampingModel::EhlFull,
         zeta_additional: 0.02,
+        map: MapParameters {
+            speed_min: 500.0 * RPM,
+            speed_max: 4000.0 * RPM,
+            torque_min: 50.0,
+            torque_max: 450.0,
+            oil_temperature_min: 298.15,
+            oil_temperature_max: 348.15,
+        },
         nominal_speed: rpm * RPM,
         drive: DriveParameters {
             mode: DriveMode::SpeedHeld,

@@ -6,7 +6,7 @@ use serde::Serialize;
 
 use crate::gear::GearPair;
 use crate::mesh::damping::{self, DampingError, ModalData, Side, ToothPass};
-use crate::mesh::operating_map::{MapOptions, MapRange, OperatingMap, OperatingPoint};
+use crate::mesh::operating_map::{MapOptions, OperatingMap, OperatingPoint};
 use crate::mesh::pipeline;
 use crate::model::error::ModelError;
 use crate::model::mesh_model::MeshModel;
@@ -150,8 +150,8 @@ pub fn study_report(
 }
 
 /// The study through the operating map (`gearpair study --map`): the
-/// default map range (`MapRange::default`, widened to include the
-/// conditions) is built with the default options, and the report comes
+/// map range of the conditions (`pipeline::map_range`: derived from the
+/// start point unless the parameters set it) is built with the default options, and the report comes
 /// from the map's interpolated table at the conditions, with k_m from that
 /// table; the "pitch" film and viscosity are the table's at the pitch
 /// point. At a map node this equals `run_study` to the table's accuracy
@@ -162,11 +162,7 @@ pub fn run_study_map(c: &StudyConditions) -> Result<StudyReport, ModelError> {
         return Err(ehl_model_required(c.model));
     }
     let params = c.parameters();
-    let range = MapRange::default().including(
-        params.nominal_speed,
-        params.nominal_torque,
-        params.oil_temperature,
-    );
+    let range = crate::mesh::pipeline::map_range(&params)?;
     let map = OperatingMap::build(&params, &range, &MapOptions::default())?;
     let op = OperatingPoint {
         speed: params.nominal_speed,

@@ -419,6 +419,36 @@ impl ToothPass {
     }
 }
 
+/// Where `s` \[m\] lies on the path of contact, for messages: its distance
+/// from the nearest of the SAP, LPSTC, pitch point, HPSTC and pinion tip,
+/// and the pinion diameter there.
+pub fn describe_position(gear: &GearPair, s: f64) -> String {
+    let points = [
+        (gear.sap, "the SAP"),
+        (gear.lpstc, "the LPSTC"),
+        (gear.pitch_point, "the pitch point"),
+        (gear.hpstc, "the HPSTC"),
+        (gear.pinion_tip, "the pinion tip"),
+    ];
+    let (at, name) = points
+        .iter()
+        .min_by(|a, b| (a.0 - s).abs().total_cmp(&(b.0 - s).abs()))
+        .copied()
+        .unwrap_or((gear.sap, "the SAP"));
+    let d = (s - at) * 1e3;
+    let relative = if d.abs() < 5e-4 {
+        format!("at {name}")
+    } else if d > 0.0 {
+        format!("{d:.3} mm after {name}")
+    } else {
+        format!("{:.3} mm before {name}", -d)
+    };
+    format!(
+        "{relative}, pinion diameter {:.2} mm",
+        gear.pinion_diameter_at(s) * 1e3
+    )
+}
+
 /// Load W_n \[N\] of the pair at contact position `s` from the load table
 /// (slot j at phase s - s_A - j p_b; see `mesh_table`), one-sided at jumps.
 pub fn pair_load(gear: &GearPair, table: &MeshTable, s: f64, side: Side) -> f64 {

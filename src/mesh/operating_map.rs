@@ -97,6 +97,26 @@ impl MapRange {
         }
     }
 
+    /// This range with every axis narrower than `COLLAPSE_TOLERANCE`
+    /// (relative) collapsed to its upper value (one node): a range one
+    /// rounding step wide (speedMin = speedMax typed with one digit less
+    /// than nominalSpeed) would otherwise give two nodes 1e-16 apart, whose
+    /// Lagrange weights are not finite.
+    pub fn collapsed(&self) -> Self {
+        let c = |(a, b): (f64, f64)| {
+            if (b - a).abs() <= COLLAPSE_TOLERANCE * b.abs() {
+                (b, b)
+            } else {
+                (a, b)
+            }
+        };
+        MapRange {
+            speed: c(self.speed),
+            torque: c(self.torque),
+            oil_temperature: c(self.oil_temperature),
+        }
+    }
+
     fn check(&self) -> Result<(), DampingError> {
         let bad = |field: &'static str, value: f64, reason: &str| {
             Err(DampingError::Parameter {
@@ -125,6 +145,12 @@ impl MapRange {
         Ok(())
     }
 }
+
+/// An axis of the range narrower than this, relative to its upper bound,
+/// is one node (`MapRange::collapsed`): far above round-off (1e-16) and far
+/// below any spacing of operating points that matters (a 1e-9 change of
+/// speed, torque or temperature moves no result).
+pub const COLLAPSE_TOLERANCE: f64 = 1.0e-9;
 
 /// Node counts and threads of the map.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -195,24 +221,126 @@ fn parallel_map<T: Send>(
             });
         }
     });
-    let results = results.into_inner().map_err(|_| DampingError::Parameter {
-        field: "operating map",
-        value: 0.0,
-        reason: "a worker thread panicked".into(),
+    let results = results.into_inner().map_err(|_| {
+        DampingError::Internal("a worker thread of the operating map panicked".into())
     })?;
     results
         .into_iter()
         .map(|r| {
             r.unwrap_or_else(|| {
-                Err(DampingError::Parameter {
-                    field: "operating map",
-                    value: 0.0,
-                    reason: "a map node was not computed".into(),
-                })
+                Err(DampingError::Internal(
+                    "a node of the operating map was not computed".into(),
+                ))
             })
         })
         .collect()
 }
+
+/// Where a node sits in the map: its indices and the node counts of the
+/// speed, torque and temperature axes.
+#[derive(Clone, Copy)]
+struct NodeIndex {
+    index: (usize, usize, usize),
+    counts: (usize, usize, usize),
+}
+
+/// The error of a map node whose tooth pass failed, named by the map
+/// parameter the user can change: the bound at whose edge the node sits,
+/// the thin-film edges first (speedMin, oilTemperatureMax, torqueMax: the
+/// film is thinnest at low speed, hot oil and high load, where the passes
+/// of real pairs failed), then the others; `ehlNodes` for a node inside
+/// the range (or a one-node map at the start point). The reason names the
+/// node's operating point, where along the path the pass failed and what
+/// to change.
+fn node_failure(
+    gear: &GearPair,
+    range: &MapRange,
+    point: &OperatingPoint,
+    at: NodeIndex,
+    nodes: usize,
+    error: &DampingError,
+) -> DampingError {
+    let ((i, j, k), (ni, nj, nk)) = (at.index, at.counts);
+    let edges = [
+        (
+            ni > 1 && i == 0,
+            "speedMin",
+            range.speed.0,
+            "raise speedMin",
+        ),
+        (
+            nk > 1 && k == nk - 1,
+            "oilTemperatureMax",
+            range.oil_temperature.1,
+            "lower oilTemperatureMax",
+        ),
+        (
+            nj > 1 && j == nj - 1,
+            "torqueMax",
+            range.torque.1,
+            "lower torqueMax",
+        ),
+        (
+            ni > 1 && i == ni - 1,
+            "speedMax",
+            range.speed.1,
+            "lower speedMax",
+        ),
+        (
+            nk > 1 && k == 0,
+            "oilTemperatureMin",
+            range.oil_temperature.0,
+            "raise oilTemperatureMin",
+        ),
+        (
+            nj > 1 && j == 0,
+            "torqueMin",
+            range.torque.0,
+            "raise torqueMin",
+        ),
+    ];
+    let at_edges: Vec<&str> = edges.iter().filter(|e| e.0).map(|e| e.1).collect();
+    let (field, value, change) = edges
+        .iter()
+        .find(|e| e.0)
+        .map_or(("ehlNodes", nodes as f64, "raise ehlNodes"), |e| {
+            (e.1, e.2, e.3)
+        });
+    let place = match error {
+        DampingError::Ehl { position, .. } => {
+            format!(" ({})", damping::describe_position(gear, *position))
+        }
+        DampingError::Parameter { .. } | DampingError::Internal(_) => String::new(),
+    };
+    let node = if at_edges.is_empty() {
+        "a node inside the map's range".to_string()
+    } else {
+        format!("the map's node at {}", at_edges.join(", "))
+    };
+    DampingError::Parameter {
+        field,
+        value,
+        reason: format!(
+            "the EHL tooth pass of {node} ({:.1} rpm, {:.1} N m, {:.2} degC) failed{place}: {}. \
+             The film is thinnest at low speed, hot oil and high torque: {change} \
+             (the map's range is {:.1}-{:.1} rpm, {:.1}-{:.1} N m, {:.2}-{:.2} degC), \
+             or raise ehlNodes (now {nodes}), or use dampingModel 0",
+            point.speed / RPM,
+            point.torque,
+            point.oil_temperature - CELSIUS,
+            crate::model::error::report(error),
+            range.speed.0 / RPM,
+            range.speed.1 / RPM,
+            range.torque.0,
+            range.torque.1,
+            range.oil_temperature.0 - CELSIUS,
+            range.oil_temperature.1 - CELSIUS,
+        ),
+    }
+}
+
+/// 0 degC \[K\].
+const CELSIUS: f64 = 273.15;
 
 /// One axis of the map: node coordinates in the interpolation variable,
 /// the physical values, and the pieces (index ranges) a stencil may not
@@ -449,6 +577,7 @@ impl OperatingMap {
         options: &MapOptions,
     ) -> Result<OperatingMap, DampingError> {
         range.check()?;
+        let range = &range.collapsed();
         let temperature_independent = lubricant_kinks(params).is_empty();
         let speed = Axis::new(range.speed.0, range.speed.1, true, options.speed_ratio, &[]);
         let torque = Axis::new(
@@ -535,10 +664,25 @@ impl OperatingMap {
                     oil_temperature: th,
                     ..params.clone()
                 };
-                Lubricant::from_params(&p).map_err(|e| DampingError::Parameter {
-                    field: "oilTemperatureMin",
-                    value: th,
-                    reason: e.to_string(),
+                Lubricant::from_params(&p).map_err(|e| {
+                    let (lo, hi) = range.oil_temperature;
+                    let (field, value) = if th <= lo {
+                        ("oilTemperatureMin", lo)
+                    } else {
+                        ("oilTemperatureMax", hi)
+                    };
+                    DampingError::Parameter {
+                        field,
+                        value,
+                        reason: format!(
+                            "the map's oil temperatures {:.2}-{:.2} degC reach beyond the \
+                             lubricant data at {:.2} degC ({e}); set oilTemperatureMin and \
+                             oilTemperatureMax inside the data (0 = derived within it)",
+                            lo - CELSIUS,
+                            hi - CELSIUS,
+                            th - CELSIUS
+                        ),
+                    }
                 })
             })
             .collect::<Result<_, _>>()?;
@@ -557,15 +701,17 @@ impl OperatingMap {
                 &options.pass,
                 &[],
             )
-            .map_err(|e| DampingError::Parameter {
-                field: "operating map",
-                value: idx as f64,
-                reason: format!(
-                    "the tooth pass at {:.1} rpm, {:.1} N m, {:.2} degC failed: {e}",
-                    speed.nodes[i] / RPM,
-                    torque.nodes[j],
-                    temperature.nodes[k] - 273.15
-                ),
+            .map_err(|e| {
+                let point = OperatingPoint {
+                    speed: speed.nodes[i],
+                    torque: torque.nodes[j],
+                    oil_temperature: temperature.nodes[k],
+                };
+                let at = NodeIndex {
+                    index: (i, j, k),
+                    counts: (ni, nj, nk),
+                };
+                node_failure(&gear, range, &point, at, options.pass.ehl.nodes, &e)
             })
         })?;
         // Common phase grid: load-table knots plus the pitch cluster.
@@ -598,11 +744,7 @@ impl OperatingMap {
         // torque; every node of that torque fills a copy).
         let grids: Vec<MeshTable> = parallel_map(nj, threads, |j| {
             damping::insert_knots(&load_tables[j], extra.clone()).map_err(|e| {
-                DampingError::Parameter {
-                    field: "operating map",
-                    value: 0.0,
-                    reason: e.to_string(),
-                }
+                DampingError::Internal(format!("the common phase grid of the map: {e}"))
             })
         })?;
         let template = grids[0].clone();
@@ -949,5 +1091,76 @@ impl OperatingMap {
             "operating map: {}; the EHL damping uses the nearest edge of the map (logged once per excursion)",
             parts.join(", ")
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ehl::EhlError;
+
+    /// A failed node is named by the map parameter at whose thin-film edge
+    /// it sits (speedMin before oilTemperatureMax before torqueMax), with
+    /// the node's operating point, the place on the path, the cause and
+    /// what to change; a node inside the range names ehlNodes. Oracle: the
+    /// rule of `node_failure`.
+    #[test]
+    fn a_failed_node_names_the_map_parameter_to_change() {
+        let params = ModelParameters::default();
+        let gear = GearPair::new(&params).unwrap();
+        let range = MapRange::default();
+        let point = OperatingPoint {
+            speed: range.speed.0,
+            torque: range.torque.1,
+            oil_temperature: range.oil_temperature.1,
+        };
+        let cause = DampingError::Ehl {
+            position: gear.lpstc + 0.4e-3,
+            source: EhlError::NotConverged {
+                iterations: 200,
+                residual: 1.5,
+                load_error: 1e-6,
+            },
+        };
+        let corner = NodeIndex {
+            index: (0, 6, 4),
+            counts: (4, 7, 5),
+        };
+        let e = node_failure(&gear, &range, &point, corner, 129, &cause);
+        let DampingError::Parameter {
+            field,
+            value,
+            reason,
+        } = &e
+        else {
+            panic!("{e:?}")
+        };
+        assert_eq!((*field, *value), ("speedMin", range.speed.0));
+        for part in [
+            "speedMin, oilTemperatureMax, torqueMax",
+            "500.0 rpm, 450.0 N m, 75.00 degC",
+            "0.400 mm after the LPSTC",
+            "did not converge after 200 iterations",
+            "raise speedMin",
+            "ehlNodes (now 129)",
+        ] {
+            assert!(reason.contains(part), "{part:?} missing in: {reason}");
+        }
+        let inside = NodeIndex {
+            index: (1, 3, 2),
+            counts: (4, 7, 5),
+        };
+        let e = node_failure(&gear, &range, &point, inside, 129, &cause);
+        assert!(
+            matches!(
+                e,
+                DampingError::Parameter {
+                    field: "ehlNodes",
+                    ..
+                }
+            ),
+            "{e:?}"
+        );
+        assert!(!e.to_string().contains("operating map ="), "{e}");
     }
 }

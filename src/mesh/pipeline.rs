@@ -99,30 +99,110 @@ fn require_start_torque(params: &ModelParameters) -> Result<(), ModelError> {
     .into())
 }
 
-/// The declared map range of `params` (speedMin .. oilTemperatureMax),
-/// with the temperatures limited to those of a measured viscosity table
-/// (`viscosityModel` 3), then widened to include the start values:
-/// nominalSpeed (when > 0: a start from standstill uses the map's lowest
-/// speed, `MapTracker`), the start value of T1 (its magnitude) and
-/// oilTemperature.
+/// Speed range of the map derived from the start point: speedMin and
+/// speedMax left at 0 are these multiples of abs(nominalSpeed)
+/// (docs/fmu.md, "Operating map"). A run-up from a quarter of the start
+/// speed to twice it stays inside the map; for the example pair (2000 rpm)
+/// it is the former fixed range 500-4000 rpm.
+pub const DERIVED_SPEED_FACTORS: (f64, f64) = (0.25, 2.0);
+/// Torque range derived from the start point: torqueMin and torqueMax left
+/// at 0 are these multiples of abs(T1) (the example's 300 N m: 45-450 N m,
+/// the former fixed range was 50-450 N m).
+pub const DERIVED_TORQUE_FACTORS: (f64, f64) = (0.15, 1.5);
+/// Oil temperature range derived from the start point: oilTemperatureMin
+/// and oilTemperatureMax left at 0 are oilTemperature -/+ this \[K\]
+/// (the example's 50 degC: 25-75 degC, the ATF data of LK2011 Table 2),
+/// clipped to the lubricant data (`LubricantModel::data_temperature_range`).
+pub const DERIVED_TEMPERATURE_SPAN: f64 = 25.0;
+/// The speed range when there is no start speed to derive it from
+/// (nominalSpeed = 0, a start from standstill) and speedMin/speedMax are
+/// left at 0: the example's 500-4000 rpm. A pair that runs elsewhere should
+/// set speedMin and speedMax (docs/fmu.md).
+pub const STANDSTILL_SPEED_RANGE: (f64, f64) = (500.0 * RPM, 4000.0 * RPM);
+/// rpm -> rad/s.
+const RPM: f64 = std::f64::consts::PI / 30.0;
+
+/// One bound of the map range: the user's value when set (> 0), else the
+/// rule's (0 = derived).
+fn bound(set: f64, derived: f64) -> f64 {
+    if set > 0.0 { set } else { derived }
+}
+
+/// A range from two bounds of which either may be derived: a derived bound
+/// that would cross the user's other bound takes its value (the user's
+/// bounds win).
+fn bounds((set_lo, set_hi): (f64, f64), (lo, hi): (f64, f64)) -> (f64, f64) {
+    let (mut a, mut b) = (bound(set_lo, lo), bound(set_hi, hi));
+    if a > b {
+        if set_lo > 0.0 && set_hi <= 0.0 {
+            b = a;
+        } else if set_hi > 0.0 && set_lo <= 0.0 {
+            a = b;
+        }
+    }
+    (a, b)
+}
+
+/// The map range of `params` (docs/fmu.md, "Operating map"):
+///
+/// - each of speedMin .. oilTemperatureMax the user set (> 0) is taken as
+///   it is; one left at 0 is derived from the start point: speed
+///   `DERIVED_SPEED_FACTORS` x abs(nominalSpeed) (`STANDSTILL_SPEED_RANGE`
+///   when nominalSpeed = 0), torque `DERIVED_TORQUE_FACTORS` x abs(T1),
+///   oil temperature oilTemperature -/+ `DERIVED_TEMPERATURE_SPAN`;
+/// - the temperatures are clipped to the lubricant data
+///   (`LubricantModel::data_temperature_range`: the ATF's 25-75 degC, or a
+///   measured table's range); an oilTemperature outside the data is an
+///   error that names it and the data's range;
+/// - then the range is widened to include the start values (nominalSpeed
+///   when > 0, abs(T1), oilTemperature). `OperatingMap::build` collapses an
+///   axis narrower than `operating_map::COLLAPSE_TOLERANCE` to one node.
 pub fn map_range(params: &ModelParameters) -> Result<MapRange, ModelError> {
     let m = &params.map;
-    let mut temperatures = (m.oil_temperature_min, m.oil_temperature_max);
-    if let Some((lo, hi)) = LubricantModel::from_params(params)?.temperature_range() {
+    let w = params.nominal_speed.abs();
+    let t = params.nominal_torque.abs();
+    let th = params.oil_temperature;
+    let speed_rule = if w > 0.0 {
+        (DERIVED_SPEED_FACTORS.0 * w, DERIVED_SPEED_FACTORS.1 * w)
+    } else {
+        STANDSTILL_SPEED_RANGE
+    };
+    let torque_rule = (DERIVED_TORQUE_FACTORS.0 * t, DERIVED_TORQUE_FACTORS.1 * t);
+    let temperature_rule = (th - DERIVED_TEMPERATURE_SPAN, th + DERIVED_TEMPERATURE_SPAN);
+    let mut temperatures = bounds(
+        (m.oil_temperature_min, m.oil_temperature_max),
+        temperature_rule,
+    );
+    if let Some((lo, hi)) = LubricantModel::from_params(params)?.data_temperature_range() {
+        if !(th >= lo && th <= hi) {
+            return Err(DampingError::Parameter {
+                field: "oilTemperature",
+                value: th,
+                reason: format!(
+                    "oilTemperature = {th} K ({:.2} degC) is outside the lubricant data, \
+                     {lo} .. {hi} K ({:.2} .. {:.2} degC): set oilTemperature inside it, \
+                     or give eta0, rho0, alpha1 and alpha2 (valid at any temperature), \
+                     or a viscosity table that covers it (viscosityModel 3)",
+                    th - CELSIUS,
+                    lo - CELSIUS,
+                    hi - CELSIUS
+                ),
+            }
+            .into());
+        }
         temperatures = (temperatures.0.clamp(lo, hi), temperatures.1.clamp(lo, hi));
     }
     let declared = MapRange {
-        speed: (m.speed_min, m.speed_max),
-        torque: (m.torque_min, m.torque_max),
+        speed: bounds((m.speed_min, m.speed_max), speed_rule),
+        torque: bounds((m.torque_min, m.torque_max), torque_rule),
         oil_temperature: temperatures,
     };
-    let speed = if params.nominal_speed.abs() > 0.0 {
-        params.nominal_speed.abs()
-    } else {
-        m.speed_min
-    };
-    Ok(declared.including(speed, params.nominal_torque, params.oil_temperature))
+    let speed = if w > 0.0 { w } else { declared.speed.0 };
+    Ok(declared.including(speed, params.nominal_torque, th))
 }
+
+/// 0 degC \[K\].
+const CELSIUS: f64 = 273.15;
 
 /// The start operating point of `params` (nominalSpeed, T1, oilTemperature).
 pub fn start_point(params: &ModelParameters) -> OperatingPoint {

@@ -315,6 +315,9 @@ pub enum DampingError {
     },
     /// The EHL solver failed at a contact position s along the LOA \[m\].
     Ehl { position: f64, source: EhlError },
+    /// A failure of the implementation, not of an input (a worker thread
+    /// that panicked, a table the map built itself that is inconsistent).
+    Internal(String),
 }
 
 impl fmt::Display for DampingError {
@@ -335,6 +338,11 @@ impl fmt::Display for DampingError {
                 "EHL solution failed at contact position s = {:.4} mm along the line of action",
                 position * 1e3
             ),
+            DampingError::Internal(reason) => write!(
+                f,
+                "internal error of the EHL damping ({reason}); please report it; \
+                 dampingModel 0 runs without the EHL tables"
+            ),
         }
     }
 }
@@ -342,7 +350,7 @@ impl fmt::Display for DampingError {
 impl StdError for DampingError {
     fn source(&self) -> Option<&(dyn StdError + 'static)> {
         match self {
-            DampingError::Parameter { .. } => None,
+            DampingError::Parameter { .. } | DampingError::Internal(_) => None,
             DampingError::Ehl { source, .. } => Some(source),
         }
     }

@@ -84,6 +84,13 @@ pub const STEP_FRACTION: RealRange = RealRange {
     contains: |x| x > 0.0 && x <= 1.0,
 };
 
+/// The bounds of the EHL operating map: > 0 as set, or 0 = derived from
+/// the start point (`mesh::pipeline::map_range`, docs/fmu.md).
+pub const MAP_BOUND: RealRange = RealRange {
+    allowed: ">= 0 (0 = derived from the start point)",
+    contains: |x| x >= 0.0,
+};
+
 /// J1, J2: > 0 as set, or 0 = derived from the geometry
 /// (`ModelParameters::inertias`).
 pub const INERTIA: RealRange = RealRange {
@@ -817,48 +824,48 @@ pub static PARAMETERS: &[ParamSpec] = &[
         map.speed_min,
         Some("rad/s"),
         Some("rpm"),
-        "Lowest pinion speed of the EHL operating map (widened to include nominalSpeed; below it the map's edge is used)",
-        POSITIVE
+        "Lowest pinion speed of the EHL operating map; 0 = 0.25 x nominalSpeed (widened to include nominalSpeed; below it the map's edge is used)",
+        MAP_BOUND
     ),
     param_real!(
         "speedMax",
         map.speed_max,
         Some("rad/s"),
         Some("rpm"),
-        "Highest pinion speed of the EHL operating map (widened to include nominalSpeed)",
-        POSITIVE
+        "Highest pinion speed of the EHL operating map; 0 = 2 x nominalSpeed (widened to include nominalSpeed)",
+        MAP_BOUND
     ),
     param_real!(
         "torqueMin",
         map.torque_min,
         Some("N.m"),
         NONE,
-        "Lowest pinion torque abs(T1) of the EHL operating map (widened to include the start value of T1)",
-        POSITIVE
+        "Lowest pinion torque abs(T1) of the EHL operating map; 0 = 0.15 x abs(T1) (widened to include the start value of T1)",
+        MAP_BOUND
     ),
     param_real!(
         "torqueMax",
         map.torque_max,
         Some("N.m"),
         NONE,
-        "Highest pinion torque abs(T1) of the EHL operating map (widened to include the start value of T1)",
-        POSITIVE
+        "Highest pinion torque abs(T1) of the EHL operating map; 0 = 1.5 x abs(T1) (widened to include the start value of T1)",
+        MAP_BOUND
     ),
     param_real!(
         "oilTemperatureMin",
         map.oil_temperature_min,
         Some("K"),
         Some("degC"),
-        "Lowest oil temperature of the EHL operating map (widened to include the start value of oilTemperature)",
-        POSITIVE
+        "Lowest oil temperature of the EHL operating map; 0 = oilTemperature - 25 K within the lubricant data (widened to include the start value of oilTemperature)",
+        MAP_BOUND
     ),
     param_real!(
         "oilTemperatureMax",
         map.oil_temperature_max,
         Some("K"),
         Some("degC"),
-        "Highest oil temperature of the EHL operating map (widened to include the start value of oilTemperature)",
-        POSITIVE
+        "Highest oil temperature of the EHL operating map; 0 = oilTemperature + 25 K within the lubricant data (widened to include the start value of oilTemperature)",
+        MAP_BOUND
     ),
     param_code!(
         "dampingLoad",

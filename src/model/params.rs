@@ -498,13 +498,12 @@ impl DampingLoad {
     }
 }
 
-/// rpm -> rad/s.
-const RPM: f64 = std::f64::consts::PI / 30.0;
-
 /// The declared operating range of the EHL map (FMU `speedMin` ..
-/// `oilTemperatureMax`; `mesh::operating_map`), SI units. The start values
-/// cover the example pair's useful range: 500-4000 rpm, 50-450 N m and
-/// 25-75 degC (the ATF data of LK2011 Table 2, docs/model.md sec. 7).
+/// `oilTemperatureMax`; `mesh::operating_map`), SI units. A bound left at
+/// 0 (the start value) is derived from the start point
+/// (`mesh::pipeline::map_range`: 0.25-2 x nominalSpeed, 0.15-1.5 x abs(T1),
+/// oilTemperature -/+ 25 K within the lubricant data; for the example pair
+/// 500-4000 rpm, 45-450 N m, 25-75 degC); a value > 0 is used as set.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct MapParameters {
     /// Pinion speed range \[rad/s\].
@@ -521,12 +520,12 @@ pub struct MapParameters {
 impl Default for MapParameters {
     fn default() -> Self {
         MapParameters {
-            speed_min: 500.0 * RPM,
-            speed_max: 4000.0 * RPM,
-            torque_min: 50.0,
-            torque_max: 450.0,
-            oil_temperature_min: 298.15,
-            oil_temperature_max: 348.15,
+            speed_min: 0.0,
+            speed_max: 0.0,
+            torque_min: 0.0,
+            torque_max: 0.0,
+            oil_temperature_min: 0.0,
+            oil_temperature_max: 0.0,
         }
     }
 }
