@@ -415,9 +415,11 @@ impl Axis {
         self.nodes.is_empty()
     }
 
-    /// Weights at physical value `x`, clamped into the axis; the flag tells
-    /// whether `x` was outside.
-    fn weights(&self, x: f64) -> (AxisWeights, bool) {
+    /// Weights at physical value `x`, clamped into the axis: the Lagrange
+    /// weights (up to four nodes), the linear weights of the interval
+    /// holding `x` (two nonnegative weights: a positivity-preserving
+    /// interpolation), and whether `x` was outside.
+    fn weights_both(&self, x: f64) -> (AxisWeights, AxisWeights, bool) {
         let n = self.nodes.len();
         let (lo, hi) = (self.nodes[0], self.nodes[n - 1]);
         let outside = !(x >= lo && x <= hi);
@@ -427,7 +429,7 @@ impl Axis {
             w: [1.0, 0.0, 0.0, 0.0],
         };
         if n == 1 {
-            return (out, outside && x.is_finite() || x.is_nan());
+            return (out, out, outside && x.is_finite() || x.is_nan());
         }
         let xc = if x.is_nan() { lo } else { x.clamp(lo, hi) };
         let t = if self.log { xc.ln() } else { xc };
@@ -439,6 +441,19 @@ impl Axis {
         let first = i.saturating_sub(1).max(p0);
         let last = (i + 2).min(p1);
         let count = last - first + 1;
+        let mut linear = AxisWeights {
+            first: i,
+            count: 2,
+            w: [1.0, 0.0, 0.0, 0.0],
+        };
+        let span = self.coords[i + 1] - self.coords[i];
+        let f = if span > 0.0 {
+            ((t - self.coords[i]) / span).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        linear.w[0] = 1.0 - f;
+        linear.w[1] = f;
         out.first = first;
         out.count = count;
         for a in 0..count {
@@ -452,7 +467,7 @@ impl Axis {
             }
             out.w[a] = w;
         }
-        (out, outside)
+        (out, linear, outside)
     }
 }
 
@@ -475,6 +490,20 @@ fn fields_of(p: &MeshPoint) -> [f64; FIELDS] {
         f[o + 5] = q.max_effective_viscosity;
     }
     f
+}
+
+/// The fields of a slot (offsets in its block of 6) that are one-signed by
+/// nature: load, D_n, F_sn (with the sliding sign), central film, max eta*
+/// (`OperatingMap::multilinear`); F_rn changes sign along the path.
+const ONE_SIGNED_FIELDS: [usize; 5] = [0, 1, 2, 4, 5];
+
+/// sign(x), or 0 where abs(x) <= tolerance.
+fn sign_or_zero(x: f64, tolerance: f64) -> f64 {
+    if x.abs() <= tolerance {
+        0.0
+    } else {
+        x.signum()
+    }
 }
 
 /// Writes the interpolated fields into a knot (geometric fields kept; a
@@ -526,6 +555,9 @@ impl Clamped {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Lookup {
     axes: [AxisWeights; 3],
+    /// The linear weights of each axis (`Axis::weights_both`), for the
+    /// fields interpolated positivity-preserving (`OperatingMap::multilinear`).
+    linear: [AxisWeights; 3],
     pub clamped: Clamped,
 }
 
@@ -544,6 +576,18 @@ pub struct OperatingMap {
     template_points: Vec<MeshPoint>,
     /// Per (knot, field): interpolate ln abs(v) (with this sign) or v.
     log_sign: Vec<[f64; FIELDS]>,
+    /// Per knot: the fields of the slots that are one-signed by nature
+    /// (load, D_n, central film, max eta* >= 0; F_sn with the sign of the
+    /// sliding speed u2 - u1 there) but not strictly so at every node (a
+    /// pair that relief unloads at low torque): interpolated multilinearly
+    /// (nonnegative weights, so never beyond the nodes' values) instead of
+    /// by Lagrange, which overshot below zero (D_n -0.94 N s/m, loads
+    /// -53 N with 20 um pinion tip relief). `None` for a knot without such
+    /// a field.
+    multilinear: Vec<Option<[bool; FIELDS]>>,
+    /// Per knot and slot: the sign of the sliding speed u2 - u1 at forward
+    /// rotation (F_sn = sum dx eta* (u2 - u1)/h has it), 0 at pure rolling.
+    sliding_sign: Vec<[f64; MAX_PAIRS]>,
     /// values[node][knot]: the fields, ln abs(v) where `log_sign` != 0.
     values: Vec<Vec<[f64; FIELDS]>>,
     /// Tooth passes run and their wall-clock-independent cost figures.
@@ -769,6 +813,28 @@ impl OperatingMap {
                 };
             }
         }
+        // Sliding direction per knot and slot: u2 - u1 = w1 (R2 z1/z2 - R1).
+        let ratio = f64::from(params.z1) / f64::from(params.z2);
+        let sliding_sign: Vec<[f64; MAX_PAIRS]> = template
+            .knots()
+            .map(|(_, p)| {
+                p.pairs
+                    .map(|q| sign_or_zero(q.radius2 * ratio - q.radius1, 1e-9 * q.radius1.abs()))
+            })
+            .collect();
+        let multilinear: Vec<Option<[bool; FIELDS]>> = log_sign
+            .iter()
+            .map(|ls| {
+                let mut m = [false; FIELDS];
+                for j in 0..MAX_PAIRS {
+                    for f in ONE_SIGNED_FIELDS {
+                        let f = 3 + 6 * j + f;
+                        m[f] = ls[f] == 0.0;
+                    }
+                }
+                m.iter().any(|&x| x).then_some(m)
+            })
+            .collect();
         for v in raw.iter_mut() {
             for (row, ls) in v.iter_mut().zip(&log_sign) {
                 for (x, &l) in row.iter_mut().zip(ls) {
@@ -789,6 +855,8 @@ impl OperatingMap {
             template_points: template.knots().map(|(_, p)| *p).collect(),
             template,
             log_sign,
+            multilinear,
+            sliding_sign,
             values: raw,
         })
     }
@@ -813,11 +881,12 @@ impl OperatingMap {
 
     /// The interpolation weights at `op` (clamped to the range).
     pub fn lookup(&self, op: &OperatingPoint) -> Lookup {
-        let (ws, cs) = self.speed.weights(op.speed);
-        let (wt, ct) = self.torque.weights(op.torque.abs());
-        let (wo, co) = self.temperature.weights(op.oil_temperature);
+        let (ws, ls, cs) = self.speed.weights_both(op.speed);
+        let (wt, lt, ct) = self.torque.weights_both(op.torque.abs());
+        let (wo, lo, co) = self.temperature.weights_both(op.oil_temperature);
         Lookup {
             axes: [ws, wt, wo],
+            linear: [ls, lt, lo],
             clamped: Clamped {
                 speed: cs,
                 torque: ct,
@@ -879,6 +948,29 @@ impl OperatingMap {
                 }
             }
         }
+        if let Some(m) = &self.multilinear[kn] {
+            let [a, b, c] = lookup.linear;
+            for &o in slots {
+                for f in (o..o + 6).filter(|&f| m[f]) {
+                    acc[f] = 0.0;
+                }
+            }
+            for ia in 0..a.count {
+                for ib in 0..b.count {
+                    let wab = a.w[ia] * b.w[ib];
+                    for ic in 0..c.count {
+                        let w = wab * c.w[ic];
+                        let node = node_index(a.first + ia, b.first + ib, c.first + ic, nj, nk);
+                        let v = &self.values[node][kn];
+                        for &o in slots {
+                            for f in (o..o + 6).filter(|&f| m[f]) {
+                                acc[f] += w * v[f];
+                            }
+                        }
+                    }
+                }
+            }
+        }
         let ls = &self.log_sign[kn];
         let mut back = |f: usize| {
             if ls[f] != 0.0 {
@@ -892,6 +984,19 @@ impl OperatingMap {
             for f in o..o + 6 {
                 back(f);
             }
+        }
+        for &o in slots {
+            // A pair without load has no film forces; the one-signed
+            // fields keep their sign (the multilinear form already does;
+            // this also covers round-off).
+            let sliding = self.sliding_sign[kn][(o - 3) / 6];
+            if !(acc[o] > 0.0) {
+                acc[o..o + 4].iter_mut().for_each(|x| *x = 0.0);
+            }
+            acc[o + 1] = acc[o + 1].max(0.0);
+            acc[o + 2] = sliding * (sliding * acc[o + 2]).max(0.0);
+            acc[o + 4] = acc[o + 4].max(0.0);
+            acc[o + 5] = acc[o + 5].max(0.0);
         }
         acc
     }
