@@ -28,13 +28,12 @@ const CELSIUS: f64 = 273.15;
 
 /// The example pair with the full EHL model, the speed-held drive and
 /// zetaAdditional = 0.02 (bearings and structure: without it the film
-/// alone lets the pair rattle near 900-1000 rpm during the run-up, README
-/// "Frequency response"), starting at `rpm`.
-/// The scenarios' parameters. The map range is set explicitly to
-/// 500-4000 rpm, 50-450 N m, 25-75 degC (set values win over the range
-/// derived from the start point, `pipeline::map_range`): the run-up from
-/// 500 rpm leaves the derived 125-1000 rpm, and the standstill start has no
-/// start speed to derive a range from.
+/// alone lets the pair rattle near 900-1000 rpm during the run-up,
+/// docs/frequency_response.md), starting at `rpm`. The map range is set
+/// explicitly to 500-4000 rpm, 50-450 N m, 25-75 degC (set values win over
+/// the range derived from the start point, `pipeline::map_range`): the
+/// run-up from 500 rpm leaves the derived 125-1000 rpm, and the standstill
+/// start has no start speed to derive a range from.
 fn params(rpm: f64) -> ModelParameters {
     ModelParameters {
         damping_model: DampingModel::EhlFull,
