@@ -374,7 +374,49 @@ pub struct ToothPass {
     pub max_load_error: f64,
 }
 
+/// The convergence record of one tooth pass: its cost, the grid it ran on,
+/// the globalization it needed (`tooth_pass`) and the largest final
+/// residual and load error of its steps.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PassReport {
+    pub steps: usize,
+    pub newton_iterations: usize,
+    /// Largest Newton iteration count of a step.
+    pub max_iterations: usize,
+    pub nodes: usize,
+    pub refinements: usize,
+    pub step_splits: usize,
+    pub feasibility_lifts: usize,
+    pub euler_fallbacks: usize,
+    pub max_residual: f64,
+    pub max_load_error: f64,
+}
+
+impl PassReport {
+    /// Whether the pass needed any of the retries of `tooth_pass` (a
+    /// feasible start, implicit Euler, a step split or a finer grid).
+    pub fn retried(&self) -> bool {
+        self.refinements + self.step_splits + self.feasibility_lifts + self.euler_fallbacks > 0
+    }
+}
+
 impl ToothPass {
+    /// The pass's convergence record.
+    pub fn report(&self) -> PassReport {
+        PassReport {
+            steps: self.steps,
+            newton_iterations: self.newton_iterations,
+            max_iterations: self.max_iterations,
+            nodes: self.nodes,
+            refinements: self.refinements,
+            step_splits: self.step_splits,
+            feasibility_lifts: self.feasibility_lifts,
+            euler_fallbacks: self.euler_fallbacks,
+            max_residual: self.max_residual,
+            max_load_error: self.max_load_error,
+        }
+    }
+
     /// The pass values at contact position `s` (clamped to the path).
     pub fn eval(&self, s: f64, side: Side) -> PassValues {
         let k = &self.knots;

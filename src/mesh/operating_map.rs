@@ -593,6 +593,9 @@ pub struct OperatingMap {
     /// Tooth passes run and their wall-clock-independent cost figures.
     pub passes: usize,
     pub steps: usize,
+    /// The convergence record of every node's pass, in node order
+    /// (`node_point`).
+    pub reports: Vec<damping::PassReport>,
 }
 
 /// Node index of (speed i, torque j, temperature k).
@@ -848,6 +851,7 @@ impl OperatingMap {
             range: *range,
             steps: passes.iter().map(|p| p.steps).sum(),
             passes: count,
+            reports: passes.iter().map(damping::ToothPass::report).collect(),
             speed,
             torque,
             temperature,
@@ -864,6 +868,17 @@ impl OperatingMap {
     /// Number of map nodes (tooth passes).
     pub fn node_count(&self) -> usize {
         self.values.len()
+    }
+
+    /// The operating point of node `index` (the order of `reports`).
+    pub fn node_point(&self, index: usize) -> OperatingPoint {
+        let (nj, nk) = (self.torque.len(), self.temperature.len());
+        let (i, rest) = (index / (nj * nk), index % (nj * nk));
+        OperatingPoint {
+            speed: self.speed.nodes[i],
+            torque: self.torque.nodes[rest / nk],
+            oil_temperature: self.temperature.nodes[rest % nk],
+        }
     }
 
     /// Knots of the common phase grid.
