@@ -8,6 +8,7 @@
 //!
 //! Top layer: builds on everything below.
 
+pub mod efficiency;
 pub mod ehl;
 pub mod params;
 pub mod sensitivity;

@@ -15,10 +15,16 @@
 //! FMU (a module of 4 mm is `module = 0.004`).
 
 use crate::model::param_spec::{
-    ANY, PARAMETERS, POSITIVE, ParamAccess, ParamSpec, out_of_range_integer, out_of_range_real,
+    MAP_TORQUE, OIL_TEMPERATURE, PARAMETERS, ParamAccess, ParamSpec, Range, out_of_range_integer,
+    out_of_range_real, range,
 };
 use crate::model::params::ModelParameters;
+use crate::model::range::RealRange;
 use std::path::Path;
+
+/// The start value of T1 (the torque the tables are built at): |T1| within
+/// the map's torque bound (`ModelParameters::check_ranges`).
+const START_TORQUE: RealRange = range(-1.0e7, 1.0e7, MAP_TORQUE.reason);
 
 /// The inputs settable by name (module docs): their value at initialization.
 pub static INPUTS: &[ParamSpec] = &[
@@ -27,12 +33,11 @@ pub static INPUTS: &[ParamSpec] = &[
         description: "Pinion torque at which the load and EHL tables are built (the start value of the FMU's input T1)",
         unit: Some("N.m"),
         display_unit: None,
-        min: None,
-        max: None,
+        range: Range::Real(START_TORQUE),
         access: ParamAccess::Real {
             get: |p| p.nominal_torque,
             set: |p, v| {
-                p.nominal_torque = ANY.check(v)?;
+                p.nominal_torque = START_TORQUE.check(v, "T1", Some("N.m"))?;
                 Ok(())
             },
         },
@@ -42,12 +47,11 @@ pub static INPUTS: &[ParamSpec] = &[
         description: "Oil temperature at which the lubricant data and the tables are taken (the start value of the FMU's input oilTemperature)",
         unit: Some("K"),
         display_unit: Some("degC"),
-        min: None,
-        max: None,
+        range: Range::Real(OIL_TEMPERATURE),
         access: ParamAccess::Real {
             get: |p| p.oil_temperature,
             set: |p, v| {
-                p.oil_temperature = POSITIVE.check(v)?;
+                p.oil_temperature = OIL_TEMPERATURE.check(v, "oilTemperature", Some("K"))?;
                 Ok(())
             },
         },
@@ -368,7 +372,7 @@ fn set_value(p: &mut ModelParameters, spec: &ParamSpec, value: &Value) -> Result
                     .unit_hint(p, x)
                     .map(|h| format!("; {h}"))
                     .unwrap_or_else(|| unit_hint(spec));
-                format!("{}{hint}", out_of_range_real(name, x, allowed))
+                format!("{}{hint}", out_of_range_real(name, x, &allowed))
             })
         }
         ParamAccess::Integer { set, .. } => {
@@ -385,7 +389,7 @@ fn set_value(p: &mut ModelParameters, spec: &ParamSpec, value: &Value) -> Result
                     ));
                 }
             };
-            set(p, n).map_err(|allowed| out_of_range_integer(name, n, allowed))
+            set(p, n).map_err(|allowed| out_of_range_integer(name, n, &allowed))
         }
         ParamAccess::String { set, .. } => {
             let text = match value {
@@ -468,8 +472,9 @@ mod tests {
         let mut p = ModelParameters::default();
         let e = set(&mut p, "faceWidth=-1").unwrap_err();
         assert!(
-            e.message
-                .starts_with("faceWidth = -1 is out of range: allowed is > 0"),
+            e.message.starts_with(
+                "faceWidth = -1 is out of range: allowed is 1e-5 m <= faceWidth <= 2 m"
+            ),
             "{e}"
         );
         assert_eq!(e.origin, "--set faceWidth=-1");

@@ -12,7 +12,10 @@
 //! module ever sees them) and `check_ranges`.
 
 pub use super::error::ParamError;
+use super::range::{RealRange, range};
+use super::table_data::TableData;
 use serde::{Deserialize, Serialize};
+use std::sync::Arc;
 
 /// Steel density used to derive the default gear inertias \[kg/m^3\]
 /// (typical carbon / case-hardening steel, e.g. 16MnCr5: 7850 kg/m^3).
@@ -259,40 +262,72 @@ pub const ROELANDS_LN_ETA_INF: f64 = -9.67;
 pub const ROELANDS_TEMPERATURE_INF: f64 = 138.0;
 
 // The ranges of the viscosity-law constants on their own (each checked when
-// set through the FMU and when the lubricant is built): a predicate and the
-// text of the message.
+// set through the FMU and when the lubricant is built): the declared range
+// (`model::range`) and the text of the lubricant's message.
 
 /// Barus alpha \[1/Pa\]: 0 (isoviscous) to 100 1/GPa (mineral oils and ATFs
 /// have 10-35 1/GPa; LK2011 Table 2: 13.5-18.7 1/GPa).
+pub const BARUS_ALPHA: RealRange = range(
+    0.0,
+    1.0e-7,
+    "isoviscous to 100 1/GPa; mineral oils and ATFs have 10-35 1/GPa (LK2011 Table 2: 13.5-18.7)",
+);
 pub fn barus_alpha_in_range(alpha: f64) -> bool {
-    (0.0..=1.0e-7).contains(&alpha)
+    BARUS_ALPHA.contains(alpha)
 }
 pub const BARUS_ALPHA_ALLOWED: &str = "0 <= barusAlpha <= 1e-7 1/Pa";
 
 /// Roelands Z \[-\]: (0, 1.5] (typical 0.4-0.8, Hamrock et al. 2004, ch. 4).
+pub const ROELANDS_Z: RealRange = range(
+    0.0,
+    1.5,
+    "typical 0.4-0.8 (Hamrock, Schmid and Jacobson 2004, ch. 4)",
+)
+.above();
 pub fn roelands_z_in_range(z: f64) -> bool {
-    z > 0.0 && z <= 1.5
+    ROELANDS_Z.contains(z)
 }
 pub const ROELANDS_Z_ALLOWED: &str = "0 < roelandsZ <= 1.5";
 
 /// Roelands S0 \[-\]: [0, 5] (typical 1.0-1.5, Hamrock et al. 2004, ch. 4).
+pub const ROELANDS_S0: RealRange = range(
+    0.0,
+    5.0,
+    "typical 1.0-1.5 (Hamrock, Schmid and Jacobson 2004, ch. 4)",
+);
 pub fn roelands_s0_in_range(s0: f64) -> bool {
-    (0.0..=5.0).contains(&s0)
+    ROELANDS_S0.contains(s0)
 }
 pub const ROELANDS_S0_ALLOWED: &str = "0 <= roelandsS0 <= 5";
 
 /// Roelands reference temperature \[K\]: above the singular 138 K, at most
 /// 1000 K (far above any oil).
+pub const ROELANDS_REFERENCE_TEMPERATURE: RealRange = range(
+    ROELANDS_TEMPERATURE_INF,
+    1000.0,
+    "the Roelands temperature term is singular at 138 K; 1000 K is far above any oil",
+)
+.above();
 pub fn roelands_reference_temperature_in_range(t: f64) -> bool {
-    t > ROELANDS_TEMPERATURE_INF && t <= 1000.0
+    ROELANDS_REFERENCE_TEMPERATURE.contains(t)
 }
 pub const ROELANDS_REFERENCE_TEMPERATURE_ALLOWED: &str = "138 K < roelandsReferenceTemperature <= 1000 K (the Roelands temperature term is singular at 138 K)";
+
+/// eta_inf = exp(`ROELANDS_LN_ETA_INF`) \[Pa s\], written out for the
+/// constant range below (a test checks it against the exponential).
+pub const ROELANDS_ETA_INF: f64 = 6.314_985_533_411_063e-5;
 
 /// Roelands reference viscosity \[Pa s\]: above eta_inf = 6.31e-5 Pa s
 /// (below it the Roelands viscosity would fall with pressure), at most 1e5
 /// Pa s (gear oils are below 10 Pa s at ambient pressure).
+pub const ROELANDS_REFERENCE_VISCOSITY: RealRange = range(
+    ROELANDS_ETA_INF,
+    1.0e5,
+    "below eta_inf = 6.31e-5 Pa s the Roelands viscosity would fall with pressure; gear oils are below 10 Pa s at ambient pressure",
+)
+.above();
 pub fn roelands_reference_viscosity_in_range(eta: f64) -> bool {
-    eta > ROELANDS_LN_ETA_INF.exp() && eta <= 1.0e5
+    ROELANDS_REFERENCE_VISCOSITY.contains(eta)
 }
 pub const ROELANDS_REFERENCE_VISCOSITY_ALLOWED: &str = "6.31e-5 Pa s < roelandsReferenceViscosity <= 1e5 Pa s (below eta_inf = 6.31e-5 Pa s the Roelands viscosity would fall with pressure)";
 
@@ -316,6 +351,20 @@ pub struct ViscosityParams {
     pub roelands_reference_viscosity: f64,
     /// Path of the measured table (CSV; `lubricant::table`), used by `ViscosityModel::Table`.
     pub table_path: String,
+    /// The table's data, read from `table_path` once per initialization
+    /// (`lubricant::table::load`) and kept in the FMU state, so a restore
+    /// never reads the file (`model::table_data`); `None` until read.
+    #[serde(default)]
+    pub table: Option<Arc<TableData>>,
+}
+
+impl ViscosityParams {
+    /// Sets the table path (FMU `viscosityTable`); the data read from the
+    /// previous path are dropped.
+    pub fn set_table_path(&mut self, path: &str) {
+        self.table_path = path.to_string();
+        self.table = None;
+    }
 }
 
 impl Default for ViscosityParams {
@@ -328,6 +377,7 @@ impl Default for ViscosityParams {
             roelands_reference_temperature: DEFAULT_ROELANDS_REFERENCE_TEMPERATURE,
             roelands_reference_viscosity: DEFAULT_ROELANDS_REFERENCE_VISCOSITY,
             table_path: String::new(),
+            table: None,
         }
     }
 }
@@ -354,6 +404,132 @@ impl EyringForm {
             Self::Cosh => 0,
             Self::Secant => 1,
         }
+    }
+}
+
+/// The law of the Eyring reference stress tau0 (FMU `eyringStressLaw`;
+/// `lubricant` module docs).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum EyringStressLaw {
+    /// 0: the constant `tau0` (LK2011's fluid model, the default).
+    #[default]
+    Constant,
+    /// 1: the pressure-dependent law of Li and Kahraman, Tribol. Trans.
+    /// 53:554-563 (2010): tau0(p) = tau0a + (tau_e/2)(1 + tanh(Theta
+    /// (2p/(ps + pe) - 1))), tau_e = tau0a + kappa (pe - ps), Theta =
+    /// kappa (pe - ps)/tau_e.
+    PressureDependent,
+}
+
+impl EyringStressLaw {
+    pub fn from_code(code: i32) -> Option<Self> {
+        match code {
+            0 => Some(Self::Constant),
+            1 => Some(Self::PressureDependent),
+            _ => None,
+        }
+    }
+    pub fn code(self) -> i32 {
+        match self {
+            Self::Constant => 0,
+            Self::PressureDependent => 1,
+        }
+    }
+}
+
+/// tau0a of the pressure-dependent Eyring law \[Pa\]: 5 MPa, Li and
+/// Kahraman 2010 for their 75W90 gear oil (the values of this law are
+/// quoted from the issue that asked for it; the paper itself was not
+/// available to the project).
+pub const DEFAULT_TAU0_AMBIENT: f64 = 5.0e6;
+/// kappa of the pressure-dependent Eyring law [-]: 0.035 (Li and Kahraman 2010).
+pub const DEFAULT_TAU0_PRESSURE_SLOPE: f64 = 0.035;
+/// ps of the pressure-dependent Eyring law \[Pa\]: 0.5 GPa (Li and Kahraman 2010).
+pub const DEFAULT_TAU0_PRESSURE_START: f64 = 0.5e9;
+/// pe of the pressure-dependent Eyring law \[Pa\]: 3.5 GPa (Li and Kahraman 2010).
+pub const DEFAULT_TAU0_PRESSURE_END: f64 = 3.5e9;
+
+/// The Eyring reference stress law and the constants of its
+/// pressure-dependent form (FMU `eyringStressLaw`, `tau0Ambient`,
+/// `tau0PressureSlope`, `tau0PressureStart`, `tau0PressureEnd`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EyringStressParams {
+    pub law: EyringStressLaw,
+    /// tau0a \[Pa\], > 0.
+    pub ambient: f64,
+    /// kappa [-], >= 0.
+    pub pressure_slope: f64,
+    /// ps \[Pa\], >= 0.
+    pub pressure_start: f64,
+    /// pe \[Pa\], > ps.
+    pub pressure_end: f64,
+}
+
+impl Default for EyringStressParams {
+    fn default() -> Self {
+        EyringStressParams {
+            law: EyringStressLaw::Constant,
+            ambient: DEFAULT_TAU0_AMBIENT,
+            pressure_slope: DEFAULT_TAU0_PRESSURE_SLOPE,
+            pressure_start: DEFAULT_TAU0_PRESSURE_START,
+            pressure_end: DEFAULT_TAU0_PRESSURE_END,
+        }
+    }
+}
+
+/// Boundary friction coefficient of the asperity contacts [-]: 0.1, the
+/// value of boundary-lubricated steel with additive oils commonly used in
+/// gear friction models (e.g. the mixed-film formula of Matsumoto in the
+/// FEUP gear code GEARpie, `mubl = 0.1`, checked in its source). A
+/// parameter: measured boundary friction of the user's oil replaces it.
+pub const DEFAULT_BOUNDARY_FRICTION: f64 = 0.1;
+
+/// eta beta sigma of the Greenwood-Tripp asperity model [-]: 0.04, inside
+/// the range 0.03-0.05 that Greenwood and Tripp (Proc. IMechE 185:625,
+/// 1970) give for engineering surfaces (the range as quoted in the
+/// mixed-lubrication literature; the paper was located but its text not
+/// read), and the value public mixed-lubrication codes take for ground
+/// and honed steel (docs/efficiency.md, "Asperity contact").
+pub const DEFAULT_ETA_BETA_SIGMA: f64 = 0.04;
+
+/// sigma/beta of the Greenwood-Tripp asperity model [-]: 1e-3 (composite
+/// roughness over the asperity summit radius; the pair with
+/// `DEFAULT_ETA_BETA_SIGMA` in the same codes; docs/efficiency.md).
+pub const DEFAULT_SIGMA_OVER_BETA: f64 = 1.0e-3;
+
+/// Surface roughness and asperity contact (docs/efficiency.md; FMU
+/// `roughness1`, `roughness2`, `boundaryFriction`, `asperityEtaBetaSigma`,
+/// `asperitySigmaOverBeta`). Both roughnesses 0 (the default) = smooth
+/// surfaces, LK2011's model exactly.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SurfaceParams {
+    /// RMS roughness Rq of the pinion and gear flanks \[m\], >= 0.
+    pub roughness1: f64,
+    pub roughness2: f64,
+    /// Friction coefficient of the asperity contacts [-].
+    pub boundary_friction: f64,
+    /// eta beta sigma [-] and sigma/beta [-] of the Greenwood-Tripp model.
+    pub eta_beta_sigma: f64,
+    pub sigma_over_beta: f64,
+}
+
+impl Default for SurfaceParams {
+    fn default() -> Self {
+        SurfaceParams {
+            roughness1: 0.0,
+            roughness2: 0.0,
+            boundary_friction: DEFAULT_BOUNDARY_FRICTION,
+            eta_beta_sigma: DEFAULT_ETA_BETA_SIGMA,
+            sigma_over_beta: DEFAULT_SIGMA_OVER_BETA,
+        }
+    }
+}
+
+impl SurfaceParams {
+    /// Composite RMS roughness sigma = sqrt(Rq1^2 + Rq2^2) \[m\] (the
+    /// standard deviation of the gap of two independent Gaussian surfaces).
+    pub fn composite_roughness(&self) -> f64 {
+        (self.roughness1 * self.roughness1 + self.roughness2 * self.roughness2).sqrt()
     }
 }
 
@@ -627,9 +803,15 @@ pub struct ModelParameters {
     pub lubricant_overrides: LubricantOverrides,
     /// The pressure-viscosity law (two-slope eq. 5 by default).
     pub viscosity: ViscosityParams,
-    /// Eyring reference stress tau0 \[Pa\].
+    /// Eyring reference stress tau0 \[Pa\] (the constant law).
     pub tau0: f64,
     pub eyring_form: EyringForm,
+    /// The Eyring reference stress law (constant `tau0` by default).
+    #[serde(default)]
+    pub eyring_stress: EyringStressParams,
+    /// Flank roughness and asperity contact (smooth by default).
+    #[serde(default)]
+    pub surface: SurfaceParams,
     // --- operating point ---
     /// Pinion speed for the kinematic surface velocities and the initial
     /// rigid-body speed \[rad/s\].
@@ -785,6 +967,8 @@ impl Default for ModelParameters {
             viscosity: ViscosityParams::default(),
             tau0: DEFAULT_EYRING_STRESS,
             eyring_form: EyringForm::Cosh,
+            eyring_stress: EyringStressParams::default(),
+            surface: SurfaceParams::default(),
             nominal_speed: DEFAULT_NOMINAL_SPEED,
             nominal_torque: DEFAULT_TORQUE,
             damping_model: DampingModel::EhlFull,
@@ -879,6 +1063,12 @@ pub const DEFAULT_PASS_NODES: usize = 129;
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The written-out eta_inf is exp(-9.67) (to round-off, 1e-15 relative).
+    #[test]
+    fn roelands_eta_inf_is_the_exponential() {
+        assert!((ROELANDS_ETA_INF / ROELANDS_LN_ETA_INF.exp() - 1.0).abs() < 1e-15);
+    }
 
     /// docs/validation.md sec. 4: m_e = 0.776 kg for the example
     /// pair with a 50 mm bore; m_e = J/(2 rb^2) for identical gears.
