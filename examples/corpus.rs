@@ -16,7 +16,7 @@ use std::time::Instant;
 
 fn main() {
     println!(
-        "| pair | map range [rpm, N m, degC] | init [s] | passes | grid nodes | passes retried (split / feasible start / Euler / finer grid) | largest residual | largest load error | 20 ms run |"
+        "| pair | map range [rpm, N m, degC] | init [s] | passes | grid nodes | passes retried (split / feasible start / Euler / continuation / finer grid) | largest residual | largest load error | 20 ms run |"
     );
     println!("|---|---|---|---|---|---|---|---|---|");
     for pair in corpus_pairs::pairs() {
@@ -26,10 +26,12 @@ fn main() {
             Ok(s) => s,
             Err(e) => {
                 println!("| {} | | FAILED: {e} | | | | | | |", pair.name);
+                eprintln!("{}: {}", pair.name, pair.source);
                 continue;
             }
         };
         let init = t0.elapsed().as_secs_f64();
+        eprintln!("{} ({}): {init:.2} s", pair.name, pair.source);
         let map = slave.dynamics().map().expect("a map").clone();
         let r = map.range;
         let reports = &map.reports;
@@ -50,7 +52,7 @@ fn main() {
         }
         let rpm = corpus_pairs::RPM;
         println!(
-            "| {} | {:.0}-{:.0}, {:.1}-{:.1}, {:.1}-{:.1} | {init:.2} | {} | {nodes_min}-{nodes_max} | {} ({} / {} / {} / {}) | {res:.1e} | {lerr:.1e} | {run} |",
+            "| {} | {:.0}-{:.0}, {:.1}-{:.1}, {:.1}-{:.1} | {init:.2} | {} | {nodes_min}-{nodes_max} | {} ({} / {} / {} / {} / {}) | {res:.1e} | {lerr:.1e} | {run} |",
             pair.name,
             r.speed.0 / rpm,
             r.speed.1 / rpm,
@@ -63,6 +65,7 @@ fn main() {
             count(|x| x.step_splits > 0),
             count(|x| x.feasibility_lifts > 0),
             count(|x| x.euler_fallbacks > 0),
+            count(|x| x.continuations > 0),
             count(|x| x.refinements > 0),
         );
     }

@@ -49,6 +49,10 @@ pub const PREDICTOR_KEEP_FRACTION: f64 = 0.1;
 /// Only infeasible starts are changed (a feasible one is taken as it is).
 pub const FEASIBLE_FILM_FRACTION: f64 = 0.5;
 
+/// Parts of the continuation of a step that failed from every start
+/// (`TransientSolver::load_continuation`).
+pub const CONTINUATION_STEPS: usize = 8;
+
 /// Scalar results of one instant of a transient pass (SI, per unit face width).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StepSummary {
@@ -99,6 +103,7 @@ pub struct TransientSolver {
     min_film: f64,
     /// Starts made feasible so far (`FEASIBLE_FILM_FRACTION`).
     feasibility_lifts: usize,
+    continuations: usize,
     /// Steps taken with implicit Euler after BDF2 failed (`step`).
     euler_fallbacks: usize,
     time: f64,
@@ -126,6 +131,7 @@ impl TransientSolver {
         Ok(TransientSolver {
             min_film,
             feasibility_lifts: 0,
+            continuations: 0,
             euler_fallbacks: 0,
             q_prev: q_now.clone(),
             p_prev: system.p.clone(),
@@ -296,6 +302,9 @@ impl TransientSolver {
                 }
             }
         }
+        if result.is_err() {
+            result = self.load_continuation(conditions, h0_saved, floor);
+        }
         let stats = match result {
             Ok(s) => s,
             Err(e) => {
@@ -317,6 +326,66 @@ impl TransientSolver {
         self.conditions = *conditions;
         self.stats = stats;
         Ok(self.summary())
+    }
+
+    /// The last start of a step (`step_with`): continuation in the
+    /// conditions at the step's own time and history. From the last
+    /// converged state, the Newton solve is repeated at conditions moved
+    /// from the last instant's towards the step's in `CONTINUATION_STEPS`
+    /// equal parts (load, radius, speeds, E' linearly), each solve started
+    /// from the one before; the last part is the step's own problem, so a
+    /// converged result is the step's solution. After a load jump (a pair
+    /// taking up the load at the LPSTC at a thin film) the Newton solve from
+    /// the state before the jump can stall at any step size, while each
+    /// part of the way is a small change from a converged state.
+    fn load_continuation(
+        &mut self,
+        target: &ContactConditions,
+        h0_saved: f64,
+        floor: f64,
+    ) -> Result<NewtonStats, EhlError> {
+        let from = self.conditions;
+        self.system.p.copy_from_slice(&self.p_saved);
+        self.system.h0 = h0_saved;
+        let lerp = |a: f64, b: f64, f: f64| a + f * (b - a);
+        let mut last = Err(EhlError::NotConverged {
+            iterations: 0,
+            residual: f64::INFINITY,
+            load_error: f64::INFINITY,
+        });
+        for k in 1..=CONTINUATION_STEPS {
+            let f = k as f64 / CONTINUATION_STEPS as f64;
+            let c = if k == CONTINUATION_STEPS {
+                *target
+            } else {
+                ContactConditions {
+                    load_per_length: lerp(from.load_per_length, target.load_per_length, f),
+                    reduced_radius: lerp(from.reduced_radius, target.reduced_radius, f),
+                    surface_speed1: lerp(from.surface_speed1, target.surface_speed1, f),
+                    surface_speed2: lerp(from.surface_speed2, target.surface_speed2, f),
+                    e_prime: lerp(from.e_prime, target.e_prime, f),
+                }
+            };
+            self.system.set_conditions(&c);
+            if self.system.min_film() <= 0.0 {
+                self.system.make_feasible(floor);
+                self.feasibility_lifts += 1;
+            }
+            last = self.system.newton();
+            if last.is_err() {
+                break;
+            }
+        }
+        if last.is_ok() {
+            self.continuations += 1;
+        }
+        last
+    }
+
+    /// How many steps converged only by the continuation of
+    /// `load_continuation`.
+    pub fn continuations(&self) -> usize {
+        self.continuations
     }
 
     /// Advances to `t_next` in equal sub-steps of Courant number at most `max_courant`

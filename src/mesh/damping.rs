@@ -378,6 +378,9 @@ pub struct ToothPass {
     /// Steps taken with implicit Euler after BDF2 failed
     /// (`ehl::TransientSolver::step`).
     pub euler_fallbacks: usize,
+    /// Steps that converged only by continuation in the conditions
+    /// (`ehl::TransientSolver`, `CONTINUATION_STEPS`).
+    pub continuations: usize,
     /// Times the pass was run again on a grid with twice the nodes
     /// (`MAX_PASS_REFINEMENTS`).
     pub refinements: usize,
@@ -408,6 +411,7 @@ pub struct PassReport {
     pub step_splits: usize,
     pub feasibility_lifts: usize,
     pub euler_fallbacks: usize,
+    pub continuations: usize,
     pub max_residual: f64,
     pub max_load_error: f64,
     /// Film passes of the load sharing with rough flanks (1 when smooth).
@@ -418,7 +422,12 @@ impl PassReport {
     /// Whether the pass needed any of the retries of `tooth_pass` (a
     /// feasible start, implicit Euler, a step split or a finer grid).
     pub fn retried(&self) -> bool {
-        self.refinements + self.step_splits + self.feasibility_lifts + self.euler_fallbacks > 0
+        self.refinements
+            + self.step_splits
+            + self.feasibility_lifts
+            + self.euler_fallbacks
+            + self.continuations
+            > 0
     }
 }
 
@@ -434,6 +443,7 @@ impl ToothPass {
             step_splits: self.step_splits,
             feasibility_lifts: self.feasibility_lifts,
             euler_fallbacks: self.euler_fallbacks,
+            continuations: self.continuations,
             max_residual: self.max_residual,
             max_load_error: self.max_load_error,
             film_passes: self.film_passes,
@@ -460,6 +470,7 @@ impl ToothPass {
         self.step_splits += part.step_splits;
         self.feasibility_lifts += part.feasibility_lifts;
         self.euler_fallbacks += part.euler_fallbacks;
+        self.continuations += part.continuations;
         self.max_residual = self.max_residual.max(part.max_residual);
         self.max_load_error = self.max_load_error.max(part.max_load_error);
     }
@@ -832,6 +843,7 @@ pub fn tooth_pass(
             step_splits: pass.step_splits + next.step_splits,
             feasibility_lifts: pass.feasibility_lifts + next.feasibility_lifts,
             euler_fallbacks: pass.euler_fallbacks + next.euler_fallbacks,
+            continuations: pass.continuations + next.continuations,
             refinements: pass.refinements + next.refinements,
             nodes: pass.nodes.max(next.nodes),
             max_residual: pass.max_residual.max(next.max_residual),
@@ -974,6 +986,7 @@ fn film_pass(
         step_splits: 0,
         feasibility_lifts: 0,
         euler_fallbacks: 0,
+        continuations: 0,
         refinements: 0,
         nodes: 0,
         max_residual: 0.0,
@@ -1440,6 +1453,7 @@ fn pass_interval(
         step_splits: stepper.splits,
         feasibility_lifts: stepper.solver.feasibility_lifts(),
         euler_fallbacks: stepper.solver.euler_fallbacks(),
+        continuations: stepper.solver.continuations(),
         refinements: 0,
         nodes: options.ehl.nodes,
         max_residual,

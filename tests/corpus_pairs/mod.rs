@@ -23,8 +23,10 @@ pub struct CorpusPair {
     pub params: ModelParameters,
 }
 
-/// A pair by z, m, alpha = 20 deg, b and the profile shifts, with bores of
-/// half the reference diameter (solid gear bodies of shaft-mounted gears;
+/// A pair by z, m, alpha = 20 deg, b and the profile shifts on the ISO 53
+/// profile A basic rack (addendum 1, dedendum 1.25 module; the start value
+/// 1.667 is the LK2011 example's deep root), with bores of half the
+/// reference diameter (solid gear bodies of shaft-mounted gears;
 /// the example's 50 mm bore does not fit small pinions), the start point
 /// (rpm, N m, degC) and the EHL damping.
 fn by_shift(
@@ -40,6 +42,7 @@ fn by_shift(
         module,
         pressure_angle: 20.0_f64.to_radians(),
         face_width,
+        dedendum_coefficient: 1.25,
         profile_shift1: x1,
         profile_shift2: x2,
         bore_diameter1: 0.5 * module * f64::from(z1),

@@ -1,0 +1,129 @@
+//! The corpus of real gear pairs (docs/corpus.md): each pair, entered as a
+//! user enters it (`tests/corpus_pairs/mod.rs`), initializes with the EHL
+//! damping (dampingModel 2) on the default map range derived from its start
+//! point, every tooth pass of its operating map converged, and it runs
+//! 20 ms with finite outputs.
+//!
+//! The default suite runs the LK2011 example, stage 1 of the two-stage
+//! gearbox, the 23/47 pair with x 0.3/-0.1 and the example with 10 um gear
+//! tip relief (about 20 s on 2 busy cores); `all_corpus_pairs` (ignored,
+//! about a minute) runs every other pair of the corpus:
+//! `cargo test --release --test corpus -- --ignored`. Stage 2 of the
+//! gearbox does not initialize yet on its derived range (docs/corpus.md):
+//! `two_stage_stage_2` (ignored) is its case.
+
+mod corpus_pairs;
+
+use corpus_pairs::CorpusPair;
+use gearpair::cosim::Slave;
+use gearpair::mesh::damping::{PASS_LOAD_TOLERANCE, PASS_RESIDUAL_TOLERANCE};
+use gearpair::mesh::pipeline;
+use gearpair::model::param_spec::start_inputs;
+
+/// The pairs of the default suite.
+const REQUIRED: [&str; 4] = [
+    "LK2011 example",
+    "two-stage, stage 1",
+    "23/47 shifted",
+    "example, 10 um gear tip relief",
+];
+
+/// The pair whose map does not build yet (docs/corpus.md).
+const FAILING: &str = "two-stage, stage 2";
+
+/// Communication step and steps of the run (20 ms).
+const STEP: f64 = 1.0e-4;
+const STEPS: usize = 200;
+
+/// Initializes `pair` as the FMU does and checks its map and a 20 ms run.
+///
+/// Oracles: the map range is the one derived from the start point
+/// (`pipeline::map_range`, docs/fmu.md "Operating map"); every node has a
+/// pass; every step of every pass ended within the tolerances the pass
+/// solves to (`PassOptions::default`: `PASS_RESIDUAL_TOLERANCE` 1e-4 on the
+/// scaled complementarity residual, `PASS_LOAD_TOLERANCE` 1e-6 on the load
+/// balance; the Newton solve of `ehl::reynolds` returns a step only when
+/// both hold), so a pass that accepted an unconverged step fails here; the
+/// outputs of the run are finite and the mesh carries load (the pair is in
+/// contact under its own torque).
+fn check(pair: &CorpusPair) {
+    let p = &pair.params;
+    let name = pair.name;
+    let derived = pipeline::map_range(p).unwrap_or_else(|e| panic!("{name}: map range: {e}"));
+    let mut slave = Slave::new(p.clone(), start_inputs(p), 0.0)
+        .unwrap_or_else(|e| panic!("{name} ({}): initialization failed: {e}", pair.source));
+    let map = slave.dynamics().map().expect("dampingModel 2 builds a map");
+    assert_eq!(map.range, derived.collapsed(), "{name}: the derived range");
+    assert_eq!(map.reports.len(), map.node_count(), "{name}: a pass per node");
+    for (i, r) in map.reports.iter().enumerate() {
+        let at = map.node_point(i);
+        assert!(r.steps > 0, "{name}: node {at:?} ran no step");
+        assert!(
+            r.max_residual <= PASS_RESIDUAL_TOLERANCE,
+            "{name}: node {at:?}: residual {:.3e} > {PASS_RESIDUAL_TOLERANCE:e}",
+            r.max_residual
+        );
+        assert!(
+            r.max_load_error <= PASS_LOAD_TOLERANCE,
+            "{name}: node {at:?}: load error {:.3e} > {PASS_LOAD_TOLERANCE:e}",
+            r.max_load_error
+        );
+    }
+    let mut peak_force = 0.0f64;
+    for k in 0..STEPS {
+        let t = k as f64 * STEP;
+        slave
+            .do_step(t, STEP)
+            .unwrap_or_else(|e| panic!("{name}: step at {t:.4} s: {}", e.message));
+        let o = slave.outputs();
+        for (label, x) in [
+            ("omega1", o.omega1),
+            ("meshForce", o.mesh_force),
+            ("meshDamping", o.mesh_damping),
+            ("zeta", o.zeta),
+            ("meshPowerLoss", o.mesh_power_loss),
+            ("meshLossEnergy", o.mesh_loss_energy),
+            ("centralFilm", o.central_film),
+        ] {
+            assert!(x.is_finite(), "{name}: {label} = {x} at {t:.4} s");
+        }
+        peak_force = peak_force.max(o.mesh_force.abs());
+    }
+    assert!(peak_force > 0.0, "{name}: the mesh never carried load");
+}
+
+fn pairs_named(names: &[&str]) -> Vec<CorpusPair> {
+    let all = corpus_pairs::pairs();
+    for n in names {
+        assert!(all.iter().any(|p| p.name == *n), "no corpus pair {n}");
+    }
+    all.into_iter().filter(|p| names.contains(&p.name)).collect()
+}
+
+#[test]
+fn required_corpus_pairs_initialize_converge_and_run() {
+    for pair in pairs_named(&REQUIRED) {
+        check(&pair);
+    }
+}
+
+/// Every other pair of the corpus (docs/corpus.md; ignored: about a
+/// minute).
+#[test]
+#[ignore]
+fn all_corpus_pairs() {
+    for pair in corpus_pairs::pairs() {
+        if !REQUIRED.contains(&pair.name) && pair.name != FAILING {
+            check(&pair);
+        }
+    }
+}
+
+/// Stage 2 of the two-stage gearbox (30/60, 1000 rpm, 600 N m): the tooth
+/// pass at the map's corner 250 rpm, 900 N m, 75 degC fails right after
+/// the LPSTC (docs/corpus.md). Ignored until it builds; several minutes.
+#[test]
+#[ignore]
+fn two_stage_stage_2() {
+    check(&pairs_named(&[FAILING])[0]);
+}
