@@ -54,7 +54,11 @@ fn check(pair: &CorpusPair) {
         .unwrap_or_else(|e| panic!("{name} ({}): initialization failed: {e}", pair.source));
     let map = slave.dynamics().map().expect("dampingModel 2 builds a map");
     assert_eq!(map.range, derived.collapsed(), "{name}: the derived range");
-    assert_eq!(map.reports.len(), map.node_count(), "{name}: a pass per node");
+    assert_eq!(
+        map.reports.len(),
+        map.node_count(),
+        "{name}: a pass per node"
+    );
     for (i, r) in map.reports.iter().enumerate() {
         let at = map.node_point(i);
         assert!(r.steps > 0, "{name}: node {at:?} ran no step");
@@ -97,7 +101,9 @@ fn pairs_named(names: &[&str]) -> Vec<CorpusPair> {
     for n in names {
         assert!(all.iter().any(|p| p.name == *n), "no corpus pair {n}");
     }
-    all.into_iter().filter(|p| names.contains(&p.name)).collect()
+    all.into_iter()
+        .filter(|p| names.contains(&p.name))
+        .collect()
 }
 
 #[test]

@@ -58,7 +58,12 @@ fn by_shift(
 /// `p` with linear or parabolic tip relief `amount` \[m\] on the pinion
 /// (from the HPSTC, where the pinion tip's double-contact zone starts) or
 /// on the gear (from the LPSTC).
-fn with_tip_relief(p: ModelParameters, amount: f64, on_gear: bool, shape: ReliefShape) -> ModelParameters {
+fn with_tip_relief(
+    p: ModelParameters,
+    amount: f64,
+    on_gear: bool,
+    shape: ReliefShape,
+) -> ModelParameters {
     let g = GearPair::new(&p).expect("the pair's geometry");
     let mut out = p;
     if on_gear {
@@ -106,7 +111,13 @@ pub fn pairs() -> Vec<CorpusPair> {
     let fzg = ModelParameters {
         outside_diameter1: 82.46e-3,
         outside_diameter2: 118.36e-3,
-        ..by_shift((16, 24), 4.5e-3, 14.0e-3, (0.1817, 0.1715), (2170.0, 302.0, 70.0))
+        ..by_shift(
+            (16, 24),
+            4.5e-3,
+            14.0e-3,
+            (0.1817, 0.1715),
+            (2170.0, 302.0, 70.0),
+        )
     };
     // NASA Glenn's spur-gear fatigue test gears: 28/28, 8 diametral pitch
     // (m = 3.175 mm), 20 deg, b = 6.35 mm, a = 88.9 mm, 10 000 rpm; with
@@ -114,7 +125,13 @@ pub fn pairs() -> Vec<CorpusPair> {
     // double-contact zones.
     let nasa = with_tip_relief(
         with_tip_relief(
-            by_shift((28, 28), 3.175e-3, 6.35e-3, (0.0, 0.0), (10_000.0, 70.0, 60.0)),
+            by_shift(
+                (28, 28),
+                3.175e-3,
+                6.35e-3,
+                (0.0, 0.0),
+                (10_000.0, 70.0, 60.0),
+            ),
             13e-6,
             false,
             ReliefShape::Linear,
@@ -145,7 +162,13 @@ pub fn pairs() -> Vec<CorpusPair> {
             params: ModelParameters {
                 bore_diameter1: 50.0e-3,
                 bore_diameter2: 50.0e-3,
-                ..by_shift((23, 47), 4.0e-3, 25.0e-3, (0.3, -0.1), (1500.0, 150.0, 50.0))
+                ..by_shift(
+                    (23, 47),
+                    4.0e-3,
+                    25.0e-3,
+                    (0.3, -0.1),
+                    (1500.0, 150.0, 50.0),
+                )
             },
         },
         CorpusPair {
@@ -171,7 +194,13 @@ pub fn pairs() -> Vec<CorpusPair> {
         CorpusPair {
             name: "heavy industrial m 8",
             source: "23/71, m 8, b 100 mm, x 0.2/0; 400 rpm, 6000 N m, 60 degC",
-            params: by_shift((23, 71), 8.0e-3, 100.0e-3, (0.2, 0.0), (400.0, 6000.0, 60.0)),
+            params: by_shift(
+                (23, 71),
+                8.0e-3,
+                100.0e-3,
+                (0.2, 0.0),
+                (400.0, 6000.0, 60.0),
+            ),
         },
         CorpusPair {
             name: "FZG type C",
