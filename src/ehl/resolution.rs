@@ -75,3 +75,32 @@ pub fn spacing_for_film_error(target: f64, c: &ContactConditions, lubricant: &Lu
     let unit = film_grid_error(1.0, c, lubricant);
     (target / unit).sqrt()
 }
+
+/// Options for a steady solve of `c` resolved a priori (module docs): the
+/// inlet of `base` widened to `inlet_extent`, the nodes of `base` doubled
+/// (2^k (N - 1) + 1) until `film_grid_error` is within `target`, at most
+/// `max_nodes`. Returns the options and the expected film error of the
+/// grid chosen.
+pub fn steady_options(
+    c: &ContactConditions,
+    lubricant: &Lubricant,
+    base: &super::EhlOptions,
+    target: f64,
+    max_nodes: usize,
+) -> (super::EhlOptions, f64) {
+    let b = c.hertz_half_width();
+    let inlet = (-inlet_extent(c, lubricant) / b).min(base.inlet);
+    let dx = |n: usize| (base.outlet - inlet) * b / (n - 1) as f64;
+    let mut nodes = base.nodes;
+    while film_grid_error(dx(nodes), c, lubricant) > target && 2 * nodes - 1 <= max_nodes {
+        nodes = 2 * nodes - 1;
+    }
+    (
+        super::EhlOptions {
+            nodes,
+            inlet,
+            ..*base
+        },
+        film_grid_error(dx(nodes), c, lubricant),
+    )
+}
