@@ -22,7 +22,13 @@
 //! load table's knots (the same for every torque: samples, jumps and relief
 //! starts are geometric) plus a graded cluster at the pitch point's phase,
 //! where D_n peaks (spacing from the smallest pitch step of the passes,
-//! growing by `damping::PITCH_GRADING_RATIO`).
+//! growing by `damping::PITCH_GRADING_RATIO`), plus the start of the back
+//! flanks' table (`gear::flanks` F1). Each node also holds the film of the
+//! gear-driven contact history (`damping`, "Pass families"; coast and
+//! reverse rotation, `MeshModel::reverse_table`): the node's second pass
+//! (`damping::reversed_tooth_pass`), or for a pair that is its own exchange
+//! its first pass read backwards, with no second pass. The look-up takes
+//! the speed's magnitude.
 //!
 //! **Interpolation.** Tensor product of one-dimensional Lagrange
 //! interpolation on the (up to) four nearest nodes of each axis (cubic;
@@ -278,6 +284,7 @@ fn node_failure(
     point: &OperatingPoint,
     at: NodeIndex,
     nodes: usize,
+    history: &str,
     error: &DampingError,
 ) -> DampingError {
     let ((i, j, k), (ni, nj, nk)) = (at.index, at.counts);
@@ -343,7 +350,7 @@ fn node_failure(
         field,
         value,
         reason: format!(
-            "the EHL tooth pass of {node} ({:.1} rpm, {:.1} N m, {:.2} degC) failed{place}: {}. \
+            "the EHL tooth pass{history} of {node} ({:.1} rpm, {:.1} N m, {:.2} degC) failed{place}: {}. \
              The film is thinnest at low speed, hot oil and high torque: {change} \
              (the map's range is {:.1}-{:.1} rpm, {:.1}-{:.1} N m, {:.2}-{:.2} degC), \
              or raise ehlNodes (now {nodes}), or use dampingModel 0",
@@ -517,17 +524,31 @@ impl Axis {
 const MESH_FIELDS: usize = 3;
 /// Interpolated reals per pair slot: load, D_n, F_sn, F_rn, central film,
 /// max eta*, asperity load (`PairPoint`; a field added to the table is one
-/// more entry here, in `fields_of` and in `set_fields`).
+/// more entry here, in `fields_of` and in `set_fields`), with the film of
+/// the forward (pinion-driven) contact history.
 const SLOT_FIELDS: usize = 7;
-/// Number of interpolated reals per knot.
-const FIELDS: usize = MESH_FIELDS + SLOT_FIELDS * MAX_PAIRS;
+/// Interpolated reals per knot: the slots, then per slot the film of the
+/// reverse (gear-driven) history (D_n, F_sn, F_rn, central film, max eta*,
+/// asperity load; docs/damping.md, "Four quadrants").
+const FIELDS: usize = MESH_FIELDS + SLOT_FIELDS * MAX_PAIRS + REVERSE_FIELDS * MAX_PAIRS;
 
-fn fields_of(p: &MeshPoint) -> [f64; FIELDS] {
+/// Film fields per slot of the reverse contact history (the slot's fields
+/// but the load).
+const REVERSE_FIELDS: usize = SLOT_FIELDS - 1;
+
+/// Offset of slot j's reverse film in the fields of a knot.
+const fn reverse_offset(j: usize) -> usize {
+    MESH_FIELDS + SLOT_FIELDS * MAX_PAIRS + REVERSE_FIELDS * j
+}
+
+/// The fields of one knot from the forward table's point `p` and the
+/// reverse table's point `r` (the same knot, the same quasi-static fields).
+fn fields_of(p: &MeshPoint, r: &MeshPoint) -> [f64; FIELDS] {
     let mut f = [0.0; FIELDS];
     f[0] = p.stiffness;
     f[1] = p.ste;
     f[2] = p.loaded_ste;
-    for (j, q) in p.pairs.iter().enumerate() {
+    for (j, (q, b)) in p.pairs.iter().zip(r.pairs.iter()).enumerate() {
         let o = MESH_FIELDS + SLOT_FIELDS * j;
         f[o] = q.load;
         f[o + 1] = q.damping;
@@ -536,6 +557,13 @@ fn fields_of(p: &MeshPoint) -> [f64; FIELDS] {
         f[o + 4] = q.central_film;
         f[o + 5] = q.max_effective_viscosity;
         f[o + 6] = q.asperity_load;
+        let o = reverse_offset(j);
+        f[o] = b.damping;
+        f[o + 1] = b.sliding_traction;
+        f[o + 2] = b.rolling_traction;
+        f[o + 3] = b.central_film;
+        f[o + 4] = b.max_effective_viscosity;
+        f[o + 5] = b.asperity_load;
     }
     f
 }
@@ -545,6 +573,10 @@ fn fields_of(p: &MeshPoint) -> [f64; FIELDS] {
 /// film, max eta*, asperity load (`OperatingMap::multilinear`); F_rn
 /// changes sign along the path.
 const ONE_SIGNED_FIELDS: [usize; 6] = [0, 1, 2, 4, 5, 6];
+
+/// The fields of a reverse film (offsets in its block of `REVERSE_FIELDS`)
+/// that are >= 0 by nature: D_n, central film, max eta*, asperity load.
+const REVERSE_ONE_SIGNED_FIELDS: [usize; 4] = [0, 3, 4, 5];
 
 /// sign(x), or 0 where abs(x) <= tolerance.
 fn sign_or_zero(x: f64, tolerance: f64) -> f64 {
@@ -556,30 +588,34 @@ fn sign_or_zero(x: f64, tolerance: f64) -> f64 {
 }
 
 /// Writes the interpolated fields into a knot (geometric fields kept; a
-/// slot out of contact gets zeros).
-fn set_fields(point: &mut MeshPoint, acc: &[f64; FIELDS]) {
+/// slot out of contact gets zeros): the film of the reverse contact
+/// history if `reverse`, else the forward one.
+fn set_fields(point: &mut MeshPoint, acc: &[f64; FIELDS], reverse: bool) {
     point.stiffness = acc[0];
     point.ste = acc[1];
     point.loaded_ste = acc[2];
     for (j, q) in point.pairs.iter_mut().enumerate() {
         let o = MESH_FIELDS + SLOT_FIELDS * j;
+        let f = if reverse { reverse_offset(j) } else { o + 1 };
         let inside = q.in_contact;
         let g = |x: f64| if inside { x } else { 0.0 };
         *q = PairPoint {
             load: g(acc[o]),
-            damping: g(acc[o + 1]),
-            sliding_traction: g(acc[o + 2]),
-            rolling_traction: g(acc[o + 3]),
-            central_film: g(acc[o + 4]),
-            max_effective_viscosity: g(acc[o + 5]),
-            asperity_load: g(acc[o + 6]),
+            damping: g(acc[f]),
+            sliding_traction: g(acc[f + 1]),
+            rolling_traction: g(acc[f + 2]),
+            central_film: g(acc[f + 3]),
+            max_effective_viscosity: g(acc[f + 4]),
+            asperity_load: g(acc[f + 5]),
             ..*q
         };
     }
 }
 
-/// A map operating point (SI): pinion speed \[rad/s\], pinion torque \[N m\]
-/// (its magnitude is used), oil temperature \[K\].
+/// A map operating point (SI): pinion speed \[rad/s\] (the map is looked
+/// up at its magnitude; its sign is the direction of rotation the film is
+/// for, docs/damping.md "Four quadrants"), pinion torque \[N m\] (its
+/// magnitude is used), oil temperature \[K\].
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct OperatingPoint {
     pub speed: f64,
@@ -646,8 +682,14 @@ pub struct MapCost {
     pub speeds: f64,
     pub torques: f64,
     pub temperatures: f64,
-    /// Tooth passes (map nodes).
+    /// Map nodes (tooth passes of one contact family).
     pub passes: f64,
+    /// Contact families (1 for a pair that is its own exchange, whose
+    /// gear-driven contact history is the pinion-driven one read backwards;
+    /// else 2: the gear-driven passes double the work; docs/damping.md,
+    /// "Four quadrants"). An upper estimate from the geometry; `build`
+    /// checks again with the count it finds.
+    pub families: f64,
     pub ehl_nodes: usize,
     /// Knots of the common phase grid (an upper estimate).
     pub knots: f64,
@@ -708,6 +750,12 @@ impl MapCost {
             )
         };
         let passes = speeds * torques * temperatures;
+        // A pair whose exchange is itself geometrically may need one family;
+        // any other (or a geometry `build` will refuse) is counted with two.
+        let families = match GearPair::new(params) {
+            Ok(gear) if gear.swapped() == gear => 1.0,
+            _ => 2.0,
+        };
         let n = options.pass.ehl.nodes.max(2) as f64;
         let n0 = crate::model::params::DEFAULT_PASS_NODES as f64;
         let per_pass = (n / n0).powi(2) * n.ln() / n0.ln();
@@ -719,9 +767,10 @@ impl MapCost {
             torques,
             temperatures,
             passes,
+            families,
             ehl_nodes: options.pass.ehl.nodes,
             knots,
-            work: passes * per_pass,
+            work: passes * families * per_pass,
             // The node tables, and per torque node its load table and its
             // phase grid (`build`).
             bytes: passes * knots * row + 2.0 * torques * knots * point,
@@ -754,7 +803,7 @@ impl MapCost {
             message: format!(
                 "the EHL operating map is too large: speedMin..speedMax = {}..{} rad/s ({} nodes) x \
                  torqueMin..torqueMax = {}..{} N m ({} nodes) x oilTemperatureMin..oilTemperatureMax = \
-                 {}..{} K ({} nodes) = {} tooth passes of ehlNodes = {} nodes on meshSamples = {} \
+                 {}..{} K ({} nodes) = {} map nodes x {} contact families = {} tooth passes of ehlNodes = {} nodes on meshSamples = {} \
                  (about {} phase knots) need {what}; narrow the ranges (the start values nominalSpeed, \
                  T1 and oilTemperature are always included) or lower ehlNodes or meshSamples",
                 number(range.speed.0),
@@ -767,6 +816,8 @@ impl MapCost {
                 number(range.oil_temperature.1),
                 self.temperatures,
                 number(self.passes),
+                self.families,
+                number(self.passes * self.families),
                 self.ehl_nodes,
                 params.mesh_samples,
                 number(self.knots),
@@ -935,20 +986,64 @@ impl OperatingMap {
         };
         let (ni, nj, nk) = (speed.len(), torque.len(), temperature.len());
         let count = ni * nj * nk;
-        // The passes, in parallel, each stored at its node index.
-        let passes = parallel_map(count, threads, |idx| {
-            let (i, rest) = (idx / (nj * nk), idx % (nj * nk));
-            let (j, k) = (rest / nk, rest % nk);
-            damping::tooth_pass(
+        // The drive flanks' loads in the exchanged pair's frame, per torque
+        // node: the input of the gear-driven pass (docs/damping.md, "Four
+        // quadrants"). A pair that is its own exchange needs no such pass.
+        let reversed: Vec<MeshTable> = parallel_map(nj, threads, |j| {
+            crate::gear::load_distribution::build_reversed_mesh_table(
                 &gear,
-                &load_tables[j],
-                &lubricants[k],
-                speed.nodes[i],
-                gear.normal_load(torque.nodes[j]),
-                &pass_options,
-                &[],
+                params,
+                torque.nodes[j],
+                params.mesh_samples,
             )
-            .map_err(|e| {
+            .map_err(gear_err)
+        })?;
+        let own_exchange =
+            (0..nj).all(|j| damping::is_own_exchange(&gear, &load_tables[j], &reversed[j]));
+        let families = if own_exchange { 1 } else { 2 };
+        if families as f64 > cost.families {
+            let per_family = cost.work / cost.families;
+            MapCost {
+                families: families as f64,
+                work: per_family * families as f64,
+                ..cost
+            }
+            .check(params, range)?;
+        }
+        // The passes, in parallel, each stored at its index: the
+        // pinion-driven pass of every node, then (unless the pair is its own
+        // exchange) the gear-driven one.
+        let passes = parallel_map(families * count, threads, |idx| {
+            let node = idx % count;
+            let (i, rest) = (node / (nj * nk), node % (nj * nk));
+            let (j, k) = (rest / nk, rest % nk);
+            let load = gear.normal_load(torque.nodes[j]);
+            let (pass, history) = if idx < count {
+                let pass = damping::tooth_pass(
+                    &gear,
+                    &load_tables[j],
+                    &lubricants[k],
+                    speed.nodes[i],
+                    load,
+                    &pass_options,
+                    &[],
+                );
+                (pass, "")
+            } else {
+                let pass = damping::reversed_tooth_pass(
+                    &gear,
+                    &reversed[j],
+                    &lubricants[k],
+                    speed.nodes[i],
+                    load,
+                    &pass_options,
+                );
+                (
+                    pass,
+                    " of the gear-driven contact (coast, reverse rotation)",
+                )
+            };
+            pass.map_err(|e| {
                 let point = OperatingPoint {
                     speed: speed.nodes[i],
                     torque: torque.nodes[j],
@@ -958,7 +1053,15 @@ impl OperatingMap {
                     index: (i, j, k),
                     counts: (ni, nj, nk),
                 };
-                node_failure(&gear, range, &point, at, options.pass.ehl.nodes, &e)
+                node_failure(
+                    &gear,
+                    range,
+                    &point,
+                    at,
+                    options.pass.ehl.nodes,
+                    history,
+                    &e,
+                )
             })
         })?;
         // Common phase grid: load-table knots plus the pitch cluster.
@@ -970,7 +1073,9 @@ impl OperatingMap {
             .filter(|&d| d > 0.0)
             .fold(base_spacing, f64::min)
             .max(1e-3 * base_spacing);
-        let mut extra = Vec::new();
+        // A knot at c_B, where the back flanks' table starts (`gear::flanks`
+        // F1, `dynamics::flanks::Mirror`).
+        let mut extra = vec![gear.back_flank_phase()];
         for j in 0..MAX_PAIRS {
             let phi = gear.pitch_point - gear.sap - j as f64 * pb;
             if phi > 0.0 && phi < pb {
@@ -996,10 +1101,20 @@ impl OperatingMap {
         })?;
         let template = grids[0].clone();
         let knots = template.knots().count();
+        let t1t2 = gear.line_of_action_length;
         let mut raw: Vec<Vec<[f64; FIELDS]>> = parallel_map(count, threads, |idx| {
-            let mut table = grids[(idx % (nj * nk)) / nk].clone();
+            let grid = &grids[(idx % (nj * nk)) / nk];
+            let mut table = grid.clone();
             damping::fill_from_pass(&mut table, &gear, &passes[idx]);
-            Ok(table.knots().map(|(_, p)| fields_of(p)).collect())
+            // The reverse film: the gear-driven pass on the pair's own line.
+            let mut reverse = grid.clone();
+            let gear_driven = &passes[if own_exchange { idx } else { count + idx }];
+            damping::fill_from_pass(&mut reverse, &gear, &gear_driven.mirrored(t1t2));
+            Ok(table
+                .knots()
+                .zip(reverse.knots())
+                .map(|((_, p), (_, r))| fields_of(p, r))
+                .collect())
         })?;
         // Log or linear per (knot, field): log if one strict sign at every node.
         let mut log_sign = vec![[0.0; FIELDS]; knots];
@@ -1034,6 +1149,10 @@ impl OperatingMap {
                         let f = MESH_FIELDS + SLOT_FIELDS * j + f;
                         m[f] = ls[f] == 0.0;
                     }
+                    for f in REVERSE_ONE_SIGNED_FIELDS {
+                        let f = reverse_offset(j) + f;
+                        m[f] = ls[f] == 0.0;
+                    }
                 }
                 m.iter().any(|&x| x).then_some(m)
             })
@@ -1050,7 +1169,7 @@ impl OperatingMap {
         Ok(OperatingMap {
             range: *range,
             steps: passes.iter().map(|p| p.steps).sum(),
-            passes: count,
+            passes: passes.len(),
             reports: passes.iter().map(damping::ToothPass::report).collect(),
             speed,
             torque,
@@ -1094,9 +1213,10 @@ impl OperatingMap {
             + self.knot_count() * (std::mem::size_of::<MeshPoint>() + 8)
     }
 
-    /// The interpolation weights at `op` (clamped to the range).
+    /// The interpolation weights at `op` (its speed and torque by
+    /// magnitude; clamped to the range).
     pub fn lookup(&self, op: &OperatingPoint) -> Lookup {
-        let (ws, ls, cs) = self.speed.weights_both(op.speed);
+        let (ws, ls, cs) = self.speed.weights_both(op.speed.abs());
         let (wt, lt, ct) = self.torque.weights_both(op.torque.abs());
         let (wo, lo, co) = self.temperature.weights_both(op.oil_temperature);
         Lookup {
@@ -1116,31 +1236,53 @@ impl OperatingMap {
         &self.template
     }
 
-    /// Writes the interpolated fields at `lookup` into `table`, which must
-    /// be `template()` or a table filled by this method (same knots).
+    /// Writes the interpolated fields at `lookup` into `table` (the forward
+    /// film) and `reverse` (the reverse film, if given), which must be
+    /// `template()` or tables filled by this method (same knots).
     /// No allocation.
-    pub fn fill_at(&self, lookup: &Lookup, table: &mut MeshTable) {
-        for (kn, point) in table.points_mut().iter_mut().enumerate() {
-            set_fields(point, &self.knot_fields(lookup, kn));
+    pub fn fill_at(&self, lookup: &Lookup, table: &mut MeshTable, reverse: Option<&mut MeshTable>) {
+        match reverse {
+            Some(reverse) => {
+                for (kn, (point, back)) in table
+                    .points_mut()
+                    .iter_mut()
+                    .zip(reverse.points_mut().iter_mut())
+                    .enumerate()
+                {
+                    let acc = self.knot_fields(lookup, kn, true);
+                    set_fields(point, &acc, false);
+                    set_fields(back, &acc, true);
+                }
+            }
+            None => {
+                for (kn, point) in table.points_mut().iter_mut().enumerate() {
+                    set_fields(point, &self.knot_fields(lookup, kn, false), false);
+                }
+            }
         }
     }
 
     /// The interpolated fields of knot `kn` at `lookup` (transformed back).
-    /// Only k, e, e_hat and the slots in contact at the knot are computed:
-    /// `set_fields` writes zeros for the others, so skipping them changes no
-    /// result (each computed field is the same sum in the same order).
-    fn knot_fields(&self, lookup: &Lookup, kn: usize) -> [f64; FIELDS] {
-        // The offsets of the slots in contact (blocks of SLOT_FIELDS after
-        // k, e, e_hat).
-        let mut slots = [0usize; MAX_PAIRS];
+    /// Only k, e, e_hat and the slots in contact at the knot are computed
+    /// (with the reverse film if `with_reverse`): `set_fields` writes zeros
+    /// for the others, so skipping them changes no result (each computed
+    /// field is the same sum in the same order).
+    fn knot_fields(&self, lookup: &Lookup, kn: usize, with_reverse: bool) -> [f64; FIELDS] {
+        // The field ranges of the slots in contact (blocks after k, e, e_hat).
+        let mut ranges = [(0usize, 0usize); 2 * MAX_PAIRS];
         let mut n = 0;
         for (j, q) in self.template_points[kn].pairs.iter().enumerate() {
             if q.in_contact {
-                slots[n] = MESH_FIELDS + SLOT_FIELDS * j;
+                let o = MESH_FIELDS + SLOT_FIELDS * j;
+                ranges[n] = (o, o + SLOT_FIELDS);
                 n += 1;
+                if with_reverse {
+                    ranges[n] = (reverse_offset(j), reverse_offset(j) + REVERSE_FIELDS);
+                    n += 1;
+                }
             }
         }
-        let slots = &slots[..n];
+        let ranges = &ranges[..n];
         let [a, b, c] = lookup.axes;
         let nj = self.torque.len();
         let nk = self.temperature.len();
@@ -1155,8 +1297,8 @@ impl OperatingMap {
                     for f in 0..MESH_FIELDS {
                         acc[f] += w * v[f];
                     }
-                    for &o in slots {
-                        for f in o..o + SLOT_FIELDS {
+                    for &(lo, hi) in ranges {
+                        for f in lo..hi {
                             acc[f] += w * v[f];
                         }
                     }
@@ -1165,8 +1307,8 @@ impl OperatingMap {
         }
         if let Some(m) = &self.multilinear[kn] {
             let [a, b, c] = lookup.linear;
-            for &o in slots {
-                for f in (o..o + SLOT_FIELDS).filter(|&f| m[f]) {
+            for &(lo, hi) in ranges {
+                for f in (lo..hi).filter(|&f| m[f]) {
                     acc[f] = 0.0;
                 }
             }
@@ -1177,8 +1319,8 @@ impl OperatingMap {
                         let w = wab * c.w[ic];
                         let node = node_index(a.first + ia, b.first + ib, c.first + ic, nj, nk);
                         let v = &self.values[node][kn];
-                        for &o in slots {
-                            for f in (o..o + SLOT_FIELDS).filter(|&f| m[f]) {
+                        for &(lo, hi) in ranges {
+                            for f in (lo..hi).filter(|&f| m[f]) {
                                 acc[f] += w * v[f];
                             }
                         }
@@ -1195,17 +1337,29 @@ impl OperatingMap {
         for f in 0..MESH_FIELDS {
             back(f);
         }
-        for &o in slots {
-            for f in o..o + SLOT_FIELDS {
+        for &(lo, hi) in ranges {
+            for f in lo..hi {
                 back(f);
             }
         }
-        for &o in slots {
+        for &(o, _) in ranges.iter().filter(|(lo, _)| *lo < reverse_offset(0)) {
             // A pair without load has no film forces; the one-signed
             // fields keep their sign (the multilinear form already does;
-            // this also covers round-off).
-            let sliding = self.sliding_sign[kn][(o - MESH_FIELDS) / SLOT_FIELDS];
-            if !(acc[o] > 0.0) {
+            // this also covers round-off). The reverse film likewise, but
+            // for F_sn, whose sign is the reverse history's.
+            let j = (o - MESH_FIELDS) / SLOT_FIELDS;
+            let sliding = self.sliding_sign[kn][j];
+            let loaded = acc[o] > 0.0;
+            if with_reverse {
+                let r = reverse_offset(j);
+                if !loaded {
+                    acc[r..r + REVERSE_FIELDS].iter_mut().for_each(|x| *x = 0.0);
+                }
+                for f in REVERSE_ONE_SIGNED_FIELDS {
+                    acc[r + f] = acc[r + f].max(0.0);
+                }
+            }
+            if !loaded {
                 acc[o..o + 4].iter_mut().for_each(|x| *x = 0.0);
                 acc[o + 6] = 0.0;
             }
@@ -1228,15 +1382,38 @@ impl OperatingMap {
         // The table's own interval search and weight (1/width precomputed
         // as in `PeriodicTable`), so the result is `table.eval(phase)`'s.
         let k = self.template.interval(s);
-        let phases = self.template.phases();
-        let (s0, s1) = (phases[k], phases[k + 1]);
-        let inverse_width = if s1 > s0 { 1.0 / (s1 - s0) } else { 0.0 };
-        let f = (s - s0) * inverse_width;
-        let mut a = self.template_points[k];
-        let mut b = self.template_points[k + 1];
-        set_fields(&mut a, &self.knot_fields(lookup, k));
-        set_fields(&mut b, &self.knot_fields(lookup, k + 1));
+        self.eval_pair(lookup, k, k + 1, self.template.weight(k, s), false)
+    }
+
+    /// The blend (1 - f) knot(ka) + f knot(kb) of two of the template's
+    /// knots interpolated at `lookup`, with the reverse film if `reverse`
+    /// (the dynamics' look-up at the dynamic load, on either flank: the back
+    /// flanks' neighbouring knots are drive knots read backwards). No
+    /// allocation.
+    pub fn eval_pair(
+        &self,
+        lookup: &Lookup,
+        ka: usize,
+        kb: usize,
+        f: f64,
+        reverse: bool,
+    ) -> MeshPoint {
+        let mut a = self.template_points[ka];
+        let mut b = self.template_points[kb];
+        set_fields(&mut a, &self.knot_fields(lookup, ka, reverse), reverse);
+        set_fields(&mut b, &self.knot_fields(lookup, kb, reverse), reverse);
         MeshPoint::lerp(&a, &b, f)
+    }
+
+    /// The interpolated tables at `op` (allocates; for studies and tests):
+    /// the forward and the reverse film (`MeshModel::table`,
+    /// `MeshModel::reverse_table`), and which axes were clamped.
+    pub fn tables_at(&self, op: &OperatingPoint) -> (MeshTable, MeshTable, Clamped) {
+        let lookup = self.lookup(op);
+        let mut t = self.template.clone();
+        let mut r = self.template.clone();
+        self.fill_at(&lookup, &mut t, Some(&mut r));
+        (t, r, lookup.clamped)
     }
 
     /// The interpolated mesh-cycle table at `op` (allocates; for studies
@@ -1244,7 +1421,7 @@ impl OperatingMap {
     pub fn table_at(&self, op: &OperatingPoint) -> (MeshTable, Clamped) {
         let lookup = self.lookup(op);
         let mut t = self.template.clone();
-        self.fill_at(&lookup, &mut t);
+        self.fill_at(&lookup, &mut t, None);
         (t, lookup.clamped)
     }
 
@@ -1308,6 +1485,11 @@ impl MapTracker {
         (tracker, lookup)
     }
 
+    /// Is the tracked table for reverse rotation (negative speed)?
+    pub fn reverse(&self) -> bool {
+        self.at.speed < 0.0
+    }
+
     /// The clamped operating point of the current table.
     pub fn operating_point(&self) -> OperatingPoint {
         self.at
@@ -1338,8 +1520,25 @@ impl MapTracker {
         r.speed = (r.speed || beyond.speed) && c.speed;
         r.torque = (r.torque || beyond.torque) && c.torque;
         r.oil_temperature = (r.oil_temperature || beyond.oil_temperature) && c.oil_temperature;
-        let to = map.clamp(op);
+        let mut to = map.clamp(op);
+        // The direction of rotation, with a hysteresis band of the tracking
+        // tolerance at the lowest mapped speed: below it (standstill, a
+        // speed dithering about zero) the table keeps its direction.
+        let band = TRACK_LOG_TOLERANCE * map.speed.nodes[0];
+        let reverse = if op.speed < -band {
+            true
+        } else if op.speed > band {
+            false
+        } else {
+            self.reverse()
+        };
+        to.speed = if reverse {
+            -to.speed.abs()
+        } else {
+            to.speed.abs()
+        };
         let moved = (to.speed / self.at.speed).ln().abs() > TRACK_LOG_TOLERANCE
+            || reverse != self.reverse()
             || (to.torque / self.at.torque).ln().abs() > TRACK_LOG_TOLERANCE
             || (to.oil_temperature - self.at.oil_temperature).abs() > TRACK_TEMPERATURE_TOLERANCE;
         if moved {
@@ -1351,14 +1550,16 @@ impl MapTracker {
 }
 
 impl OperatingMap {
-    /// `op` clamped into the range (abs(torque); NaN to the lower edge).
+    /// `op` clamped into the range (abs(speed) with the sign of the speed,
+    /// abs(torque); NaN to the lower edge).
     pub fn clamp(&self, op: &OperatingPoint) -> OperatingPoint {
         let cl = |x: f64, axis: &Axis| {
             let (lo, hi) = (axis.nodes[0], axis.nodes[axis.len() - 1]);
             if x.is_nan() { lo } else { x.clamp(lo, hi) }
         };
+        let speed = cl(op.speed.abs(), &self.speed);
         OperatingPoint {
-            speed: cl(op.speed, &self.speed),
+            speed: if op.speed < 0.0 { -speed } else { speed },
             torque: cl(op.torque.abs(), &self.torque),
             oil_temperature: cl(op.oil_temperature, &self.temperature),
         }
@@ -1374,7 +1575,7 @@ impl OperatingMap {
         let (tlo, thi) = self.range.oil_temperature;
         let t = op.oil_temperature;
         Clamped {
-            speed: out_log(op.speed, self.range.speed),
+            speed: out_log(op.speed.abs(), self.range.speed),
             torque: out_log(op.torque.abs(), self.range.torque),
             oil_temperature: !(t >= tlo - TRACK_TEMPERATURE_TOLERANCE
                 && t <= thi + TRACK_TEMPERATURE_TOLERANCE),
@@ -1388,7 +1589,7 @@ impl OperatingMap {
         let r = &self.range;
         if c.speed {
             parts.push(format!(
-                "pinion speed {:.4} rad/s ({:.1} rpm) outside speedMin..speedMax = {:.4}..{:.4} rad/s",
+                "pinion speed {:.4} rad/s ({:.1} rpm; magnitude) outside speedMin..speedMax = {:.4}..{:.4} rad/s",
                 op.speed,
                 op.speed / RPM,
                 r.speed.0,
@@ -1448,7 +1649,7 @@ mod tests {
             index: (0, 6, 4),
             counts: (4, 7, 5),
         };
-        let e = node_failure(&gear, &range, &point, corner, 129, &cause);
+        let e = node_failure(&gear, &range, &point, corner, 129, "", &cause);
         let DampingError::Parameter {
             field,
             value,
@@ -1472,7 +1673,7 @@ mod tests {
             index: (1, 3, 2),
             counts: (4, 7, 5),
         };
-        let e = node_failure(&gear, &range, &point, inside, 129, &cause);
+        let e = node_failure(&gear, &range, &point, inside, 129, "", &cause);
         assert!(
             matches!(
                 e,
