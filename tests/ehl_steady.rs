@@ -476,3 +476,28 @@ fn converges_over_the_gear_operating_envelope() {
         }
     }
 }
+
+/// The steady solver on the grid `ehl::resolution::steady_options` chooses
+/// (expected film error 2%, at most 4097 nodes; docs/ehl_convergence.md)
+/// against Moes' central film on four points of the Moes-plane chart from
+/// the light-load to the heavy-load end: within 10%, the acceptance of
+/// docs/validation.md sec. 3 for the film formulas (Moes' formula is a fit
+/// with errors of a few percent itself).
+#[test]
+fn resolved_grid_agrees_with_moes_across_the_plane() {
+    for (m, l) in [(3.0, 5.0), (30.0, 5.0), (300.0, 5.0), (1000.0, 25.0)] {
+        let (lub, c, eta0, alpha) = moes_case(m, l);
+        let base = EhlOptions {
+            compressible: false,
+            ..Default::default()
+        };
+        let (opts, _) = resolution::steady_options(&c, &lub, &base, 0.02, 4097);
+        let s = solve_steady(&lub, &c, &opts).unwrap_or_else(|e| panic!("M {m} L {l}: {e}"));
+        let ratio = s.central_film / moes_central_film(&c, eta0, alpha);
+        assert!(
+            (ratio - 1.0).abs() < 0.10,
+            "M {m} L {l}, {} nodes: h_c/Moes = {ratio}",
+            opts.nodes
+        );
+    }
+}

@@ -858,8 +858,8 @@ pub struct OperatingMap {
     /// Tooth passes run and their wall-clock-independent cost figures.
     pub passes: usize,
     pub steps: usize,
-    /// The convergence record of every node's pass, in node order
-    /// (`node_point`).
+    /// The convergence record of every pass, forward passes in node order,
+    /// then the gear-driven ones (`node_point`).
     pub reports: Vec<damping::PassReport>,
 }
 
@@ -1189,9 +1189,12 @@ impl OperatingMap {
         self.values.len()
     }
 
-    /// The operating point of node `index` (the order of `reports`).
+    /// The operating point of the pass `reports[index]`: the nodes' forward
+    /// (pinion-driven) passes, then, unless the pair is its own exchange,
+    /// their gear-driven ones in the same order.
     pub fn node_point(&self, index: usize) -> OperatingPoint {
         let (nj, nk) = (self.torque.len(), self.temperature.len());
+        let index = index % self.node_count();
         let (i, rest) = (index / (nj * nk), index % (nj * nk));
         OperatingPoint {
             speed: self.speed.nodes[i],
