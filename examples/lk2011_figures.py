@@ -10,7 +10,7 @@ table of the zeta statistics into the output folder (default out/study).
 (`--set eyringStressLaw=1` draws them with the pressure-dependent Eyring
 stress of Li and Kahraman 2010: docs/efficiency.md sec. 4.)
 
-Figures (issue 5; LK2011 sec. 3):
+Figures (LK2011 sec. 3):
   damping_vs_speed.png   sum D_n vs pinion roll angle, 300 N m, 50 degC, 500..2000 rpm
   zeta_vs_speed.png      zeta(t) for the same cases
   zeta_vs_temperature.png zeta at 2000 rpm, 300 N m, 25/50/75 degC

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="gearpair" guid="{b84ebc49-1726-3f4b-99b6-1cb270054182}" description="Spur gear pair, two torsional degrees of freedom, with mesh damping from a transient EHL solution of each tooth contact (Li and Kahraman 2011)" version="0.1.0" generationTool="gearpair 0.1.0 (Rust, src/fmi2/xml.rs)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="gearpair" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="gearpair" guid="{4853c6e4-527c-3569-b6cf-0a34538555ee}" description="Spur gear pair, two torsional degrees of freedom, with mesh damping from a transient EHL solution of each tooth contact (Li and Kahraman 2011)" version="0.1.0" generationTool="gearpair 0.1.0 (Rust, src/fmi2/xml.rs)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="gearpair" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -71,6 +71,10 @@
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>
     </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000.0"/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Initialization, reset, state save and restore"/>
@@ -82,7 +86,7 @@
     <Category name="logStatusFatal" description="Fatal errors: an internal failure (panic) of the FMU (always sent)"/>
     <Category name="logAll" description="All of the above"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="0.05" stepSize="1e-4"/>
+  <DefaultExperiment startTime="0.0" stopTime="0.015" stepSize="1.5e-5"/>
   <ModelVariables>
     <ScalarVariable name="T1" valueReference="0" description="Torque applied to the pinion (driving). Its value at initialization is the nominal torque at which the mesh tables are built" causality="input" variability="continuous">
       <Real unit="N.m" start="300.0"/>
@@ -184,9 +188,9 @@
       <Real unit="rad/s" displayUnit="rpm" min="-10000.0" max="10000.0" start="209.43951023931953"/>
     </ScalarVariable>
     <ScalarVariable name="dampingModel" valueReference="33" description="Mesh damping: 0 constant zeta, 1 EHL with pitch-point radii (LK2011 eq. 11), 2 EHL full (LK2011 eq. 10)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2" start="0"/>
+      <Integer min="0" max="2" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="zetaConstant" valueReference="34" description="Damping ratio used when dampingModel = 0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="zetaConstant" valueReference="34" description="Damping ratio used when dampingModel = 0: the whole mesh damping (film, bearings, structure; zetaAdditional is not added)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="stiffnessModel" valueReference="35" description="Tooth-pair stiffness: 0 potential energy method on the rack-generated tooth (beam, body, Weber contact, coupled teeth), 1 ISO 6336-1 method B, 2 the simple potential energy method (radial root flank, linear Hertz)" causality="parameter" variability="fixed" initial="exact">
@@ -321,8 +325,8 @@
     <ScalarVariable name="dampingLoad" valueReference="78" description="Pair loads of the EHL damping look-up: 0 the quasi-static pair loads at the current torque T1 (LK2011), 1 each pair&apos;s share of the instantaneous dynamic mesh force" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="zetaAdditional" valueReference="79" description="Damping ratio on the line of action added to the mesh damping for bearings and structure (c = 2 zeta sqrt(k_m m_e) at the start values); 0 = the model&apos;s damping alone" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" max="1.0" start="0.0"/>
+    <ScalarVariable name="zetaAdditional" valueReference="79" description="Damping ratio on the line of action added to the EHL damping (dampingModel 1, 2) for bearings and structure (c = 2 zeta sqrt(k_m m_e) at the start values); 0 = the film alone; not added to dampingModel 0, whose zetaConstant is the whole mesh damping" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="1.0" start="0.02"/>
     </ScalarVariable>
     <ScalarVariable name="profileShift1" valueReference="80" description="Profile shift coefficient x1 of the pinion (ISO 21771); with the basic rack it gives the derived tip and root diameters, tooth thickness and centre distance" causality="parameter" variability="fixed" initial="exact">
       <Real min="-3.0" max="3.0" start="0.0"/>
@@ -477,109 +481,114 @@
     <ScalarVariable name="spanMeasurement2" valueReference="130" description="Span measurement (base tangent length) W_k of the gear over spanTeeth2 teeth, with the tooth thickness in use: (k - 1) pi m cos(alpha) + d_b2 (s2/d2 + inv(alpha))" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="omega1" valueReference="131" description="Absolute speed of the pinion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="stableCommunicationStep" valueReference="131" description="Largest communication step at which the explicit coupling of the gear&apos;s shaft (loadMode 1: flangeAngle, flangeSpeed in, loadTorque out) stays stable, 2 shaftDamping / shaftStiffness (a far-end inertia of at least 0.1 of this pair&apos;s at the gear and a shaft damping ratio up to 0.1; docs/drivetrain.md)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="s" displayUnit="ms"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega1" valueReference="132" description="Absolute speed of the pinion" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="omega2" valueReference="132" description="Absolute speed of the gear" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="omega2" valueReference="133" description="Absolute speed of the gear" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="theta1" valueReference="133" description="Alternating rotation of the pinion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta1" valueReference="134" description="Alternating rotation of the pinion" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="theta2" valueReference="134" description="Alternating rotation of the gear" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta2" valueReference="135" description="Alternating rotation of the gear" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="dte" valueReference="135" description="Dynamic transmission error r1 theta1 - r2 theta2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dte" valueReference="136" description="Dynamic transmission error r1 theta1 - r2 theta2 along the line of action, with the backlash offset: b + ste + meshDeflection in drive-side contact (loadedTransmissionError removes b)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <ScalarVariable name="meshDeflection" valueReference="136" description="Mesh deflection delta of LK2011 eq. (2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="meshDeflection" valueReference="137" description="Mesh deflection delta of LK2011 eq. (2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <ScalarVariable name="meshForce" valueReference="137" description="Dynamic mesh force along the line of action (spring + damper)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="meshForce" valueReference="138" description="Dynamic mesh force along the line of action (spring + damper)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="meshStiffness" valueReference="138" description="Mesh stiffness k(t)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="meshStiffness" valueReference="139" description="Mesh stiffness k(t)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m" displayUnit="N/um"/>
     </ScalarVariable>
-    <ScalarVariable name="ste" valueReference="139" description="Static transmission error e(t)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ste" valueReference="140" description="Unloaded geometric static transmission error e(t) of the profiles along the line of action (tip and root relief, pitch and profile errors; 0 for unmodified teeth); the loaded error is loadedTransmissionError" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <ScalarVariable name="meshDamping" valueReference="140" description="Mesh damping, the sum of D_n(t) over the pairs in contact (EHL models: from the operating map at the current operating point), plus the zetaAdditional dashpot as its eq. (14) equivalent" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="meshDamping" valueReference="141" description="Mesh damping, the sum of D_n(t) over the pairs in contact (EHL models: from the operating map at the current operating point), plus the zetaAdditional dashpot as its eq. (14) equivalent" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s/m"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta" valueReference="141" description="Damping ratio of LK2011 eq. (14) at the current operating point, plus zetaAdditional" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="zeta" valueReference="142" description="Damping ratio of LK2011 eq. (14) at the current operating point, plus zetaAdditional" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="rollAngle" valueReference="142" description="Pinion roll angle of the current mesh position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rollAngle" valueReference="143" description="Pinion roll angle of the current mesh position" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="toothPairs" valueReference="143" description="Number of tooth pairs in contact" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="toothPairs" valueReference="144" description="Number of tooth pairs in contact" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="contactState" valueReference="144" description="Contact state: 1 drive side, 0 separated, -1 back side" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="contactState" valueReference="145" description="Contact state: 1 drive side, 0 separated, -1 back side" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="frictionForce" valueReference="145" description="Sum of the friction forces of the pairs in contact" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="frictionForce" valueReference="146" description="Sum of the friction forces of the pairs in contact" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="meshPowerLoss" valueReference="146" description="Power dissipated in the mesh" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="meshPowerLoss" valueReference="147" description="Power dissipated in the mesh" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="centralFilm" valueReference="147" description="Central film thickness of the most loaded pair" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="centralFilm" valueReference="148" description="Central film thickness of the most loaded pair" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <ScalarVariable name="maxEffectiveViscosity" valueReference="148" description="Largest effective viscosity over the pairs in contact" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="maxEffectiveViscosity" valueReference="149" description="Largest effective viscosity over the pairs in contact" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <ScalarVariable name="phi1" valueReference="149" description="Absolute rotation angle of the pinion since the start (0 at the start)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi1" valueReference="150" description="Absolute rotation angle of the pinion since the start (0 at the start)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="phi2" valueReference="150" description="Absolute rotation angle of the gear since the start (0 at the start)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi2" valueReference="151" description="Absolute rotation angle of the gear since the start (0 at the start)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="angularAcceleration1" valueReference="151" description="Angular acceleration of the pinion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="angularAcceleration1" valueReference="152" description="Angular acceleration of the pinion" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="angularAcceleration2" valueReference="152" description="Angular acceleration of the gear" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="angularAcceleration2" valueReference="153" description="Angular acceleration of the gear" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="driveTorque" valueReference="153" description="Torque applied to the pinion: T1 (driveMode 0), or T1 plus the speed-held drive&apos;s spring-damper torque (driveMode 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="driveTorque" valueReference="154" description="Torque applied to the pinion: T1 (driveMode 0), or T1 plus the speed-held drive&apos;s spring-damper torque (driveMode 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="loadTorque" valueReference="154" description="Load torque on the gear: T2 (loadMode 0), or the shaft torque (loadMode 1), the next stage&apos;s T1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="loadTorque" valueReference="155" description="Load torque on the gear: T2 (loadMode 0), or the shaft torque (loadMode 1), the next stage&apos;s T1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="peakMeshForce" valueReference="155" description="Largest |meshForce| since the start, over every internal step (compare with the tooth-strength limit of the overload log)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="peakMeshForce" valueReference="156" description="Largest |meshForce| since the start, over every internal step (compare with the tooth-strength limit of the overload log)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="overload" valueReference="156" description="1 while the last step was overloaded (mesh force or input torque beyond the tooth strength: pitch Hertz pressure 2.5 GPa), else 0; information, not an error" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="overload" valueReference="157" description="1 while the last step was overloaded (mesh force or input torque beyond the tooth strength: pitch Hertz pressure 2.5 GPa), else 0; information, not an error" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="overloadCount" valueReference="157" description="Number of overload episodes (runs of overloaded steps) since the start" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="overloadCount" valueReference="158" description="Number of overload episodes (runs of overloaded steps) since the start" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="driveWork" valueReference="158" description="Work of driveTorque on the pinion since the start (its change over a window / the window = the exact mean input power)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="driveWork" valueReference="159" description="Work of driveTorque on the pinion since the start (its change over a window / the window = the exact mean input power)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="loadWork" valueReference="159" description="Work of loadTorque on the gear since the start (the exact mean output power over a window, as driveWork)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="loadWork" valueReference="160" description="Work of loadTorque on the gear since the start (the exact mean output power over a window, as driveWork)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="meshLossEnergy" valueReference="160" description="Energy dissipated in the mesh since the start, the integral of meshPowerLoss" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="meshLossEnergy" valueReference="161" description="Energy dissipated in the mesh since the start, the integral of meshPowerLoss" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="filmParameter" valueReference="161" description="Film parameter lambda = central film / composite roughness sqrt(roughness1^2 + roughness2^2) at the most loaded contact (1000 for smooth flanks and while the teeth are apart)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="filmParameter" valueReference="162" description="Film parameter lambda = central film / composite roughness sqrt(roughness1^2 + roughness2^2) at the most loaded contact (1000 for smooth flanks and while the teeth are apart)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="asperityLoadShare" valueReference="162" description="Share of the mesh normal force carried by asperity contact (Greenwood-Tripp load sharing; 0 for smooth flanks)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="asperityLoadShare" valueReference="163" description="Share of the mesh normal force carried by asperity contact (Greenwood-Tripp load sharing; 0 for smooth flanks)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="frictionCoefficient" valueReference="163" description="Mesh friction force / mesh normal force: sum over the pairs of abs(F_sn) (film and boundary friction) over the sum of their normal loads" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="frictionCoefficient" valueReference="164" description="Mesh friction force / mesh normal force: sum over the pairs of abs(F_sn) (film and boundary friction) over the sum of their normal loads" causality="output" variability="continuous" initial="calculated">
       <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="loadedTransmissionError" valueReference="165" description="Loaded transmission error along the line of action, dte - b: 0 where the drive flanks of rigid, unmodified teeth touch; positive when the gear lags the pinion (the mesh deflection plus ste in drive-side contact); in back-side contact the backlash 2b less the deflection, negative" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="132" dependencies=""/>
       <Unknown index="133" dependencies=""/>
       <Unknown index="134" dependencies=""/>
       <Unknown index="135" dependencies=""/>
@@ -612,6 +621,8 @@
       <Unknown index="162" dependencies=""/>
       <Unknown index="163" dependencies=""/>
       <Unknown index="164" dependencies=""/>
+      <Unknown index="165" dependencies=""/>
+      <Unknown index="166" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="97" dependencies="1" dependenciesKind="dependent"/>
@@ -649,7 +660,7 @@
       <Unknown index="129" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="130" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="131" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="132" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="132" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="133" dependencies="1 2" dependenciesKind="dependent dependent"/>
       <Unknown index="134" dependencies="1 2" dependenciesKind="dependent dependent"/>
       <Unknown index="135" dependencies="1 2" dependenciesKind="dependent dependent"/>
@@ -682,6 +693,8 @@
       <Unknown index="162" dependencies="1 2" dependenciesKind="dependent dependent"/>
       <Unknown index="163" dependencies="1 2" dependenciesKind="dependent dependent"/>
       <Unknown index="164" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="165" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="166" dependencies="1 2" dependenciesKind="dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -39,8 +39,9 @@
 //! substeps). The physics is autonomous (the mesh phase is a state), so the
 //! substep time only affects where the step ends.
 //!
-//! The hot path allocates nothing; a non-finite state stops the step at the
-//! last good substep.
+//! The hot path allocates nothing; a non-finite state, or one beyond the
+//! physical bounds (`Dynamics::unphysical`), stops the step at the last good
+//! substep.
 //!
 //! # Work bound
 //!
@@ -136,6 +137,9 @@ pub struct Statistics {
 pub struct Failure {
     pub elapsed: f64,
     pub message: String,
+    /// The state left the physical bounds (`Dynamics::unphysical`): the
+    /// caller names the likely cause (an unstable coupling).
+    pub unphysical: bool,
 }
 
 /// The largest substep at this state \[s\] (module docs).
@@ -206,6 +210,7 @@ pub fn check_work(
     Err(Failure {
         elapsed: 0.0,
         message: work_message(dynamics, state, settings, duration, needed),
+        unphysical: false,
     })
 }
 
@@ -463,6 +468,7 @@ pub fn advance(
         return Err(Failure {
             elapsed,
             message: format!("step size {duration} must be >= 0"),
+            unphysical: false,
         });
     }
     // The work bound counts this call's RK4 steps (module docs).
@@ -488,6 +494,7 @@ pub fn advance(
                 return Err(Failure {
                     elapsed,
                     message: format!("internal step bound {h_max} s is not positive"),
+                    unphysical: false,
                 });
             }
             pieces = (remaining / h_max).ceil().max(1.0);
@@ -519,6 +526,17 @@ pub fn advance(
                      (last finite state kept): dte = {}, omega1 = {}",
                     state.y[DTE], state.y[OMEGA1]
                 ),
+                unphysical: false,
+            });
+        }
+        if let Some(what) = dynamics.unphysical(&trial) {
+            return Err(Failure {
+                elapsed,
+                message: format!(
+                    "unphysical state after a substep of {h:.3e} s at {elapsed:.6e} s into the \
+                     step (the last physical state is kept): {what}"
+                ),
+                unphysical: true,
             });
         }
         let detected = detect(dynamics, state, &trial, end_ste);
@@ -559,6 +577,7 @@ pub fn advance(
                     message: format!(
                         "more than {event_budget} contact/mesh events in one step (chattering)"
                     ),
+                    unphysical: false,
                 });
             }
         }
@@ -570,6 +589,7 @@ pub fn advance(
             return Err(Failure {
                 elapsed,
                 message: work_message(dynamics, state, settings, duration, needed),
+                unphysical: false,
             });
         }
     }

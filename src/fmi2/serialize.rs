@@ -9,7 +9,8 @@
 //! once: the slave is rebuilt with them), the slave's record
 //! (`cosim::SlaveRecord`: mesh model, time, dynamic state, warning flags)
 //! when the model exists, and which inputs the host has set
-//! (`instance::SetByHost`: T2 follows T1 z2/z1 until set).
+//! (`instance::SetByHost`: T2 follows T1 z2/z1 until set), and the inputs'
+//! first time derivatives (fmi2SetRealInputDerivatives).
 
 use super::guid::{fnv1a_128, guid};
 use super::instance::{SetByHost, Snapshot};
@@ -41,6 +42,9 @@ pub struct FmuStateBody<'a> {
     pub slave: Option<SlaveRecord<'a>>,
     /// Which inputs the host has set (T2 follows T1 until set, ...).
     pub set_by_host: SetByHost,
+    /// The inputs' first time derivatives (fmi2SetRealInputDerivatives;
+    /// zero: the inputs are held).
+    pub input_rates: Inputs,
 }
 
 pub fn serialize(s: &Snapshot) -> Result<Vec<u8>, String> {
@@ -62,6 +66,7 @@ pub fn serialize(s: &Snapshot) -> Result<Vec<u8>, String> {
         inputs: s.inputs,
         slave: s.slave.as_ref().map(Slave::record),
         set_by_host: s.set_by_host,
+        input_rates: s.input_rates,
     };
     envelope::seal(Kind::FmuState, guid_hash(), &body).map_err(|e| report(&e))
 }
@@ -80,10 +85,14 @@ pub fn deserialize(bytes: &[u8], reuse: Option<&Slave>) -> Result<Snapshot, Stri
         .validate()
         .map_err(|e| format!("FMU state rejected: parameters: {}", report(&e)))?;
     let slave = match body.slave {
-        Some(record) => Some(
-            Slave::restore(params.clone(), body.inputs, record, reuse)
-                .map_err(|e| format!("the model state cannot be restored: {}", report(&e)))?,
-        ),
+        Some(record) => {
+            let mut slave = Slave::restore(params.clone(), body.inputs, record, reuse)
+                .map_err(|e| format!("the model state cannot be restored: {}", report(&e)))?;
+            slave
+                .set_input_rates(body.input_rates)
+                .map_err(|e| format!("FMU state rejected: {}", report(&e)))?;
+            Some(slave)
+        }
         None => None,
     };
     Ok(Snapshot {
@@ -94,6 +103,7 @@ pub fn deserialize(bytes: &[u8], reuse: Option<&Slave>) -> Result<Snapshot, Stri
         stop_time: body.stop_time,
         last_successful_time: body.last_successful_time,
         slave,
+        input_rates: body.input_rates,
         set_by_host: body.set_by_host,
     })
 }

@@ -1,7 +1,7 @@
 //! Involute geometry, kinematics along the line of action, tooth-pair
 //! stiffness and the quasi-static load distribution (docs/model.md secs. 4-5).
 //!
-//! - `basic_rack`: the dimensions in use from z, m, alpha, the profile shifts,
+//! - `basic_rack`: the involute function, the rack cutter's largest tip radius, the dimensions in use from z, m, alpha, the profile shifts,
 //!   the basic rack and the allowances (ISO 21771; B1-B8)
 //! - `geometry`: involute pair along the LOA, contact points, backlash, checks (G1-G8)
 //! - `flanks`: the back flanks' mesh phase and the pair seen from the gear (F1-F2)

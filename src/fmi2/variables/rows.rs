@@ -24,6 +24,7 @@ macro_rules! input {
                     i.$field = v;
                     Ok(())
                 },
+                field: |i| &mut i.$field,
             },
         }
     };
@@ -113,6 +114,7 @@ pub static INPUTS: &[Variable] = &[
                 i.oil_temperature = OIL_TEMPERATURE.check(v, "oilTemperature", Some("K"))?;
                 Ok(())
             },
+            field: |i| &mut i.oil_temperature,
         },
     },
 ];
@@ -358,6 +360,13 @@ pub static CALCULATED: &[Variable] = &[
         MM,
         "Span measurement (base tangent length) W_k of the gear over spanTeeth2 teeth, with the tooth thickness in use: (k - 1) pi m cos(alpha) + d_b2 (s2/d2 + inv(alpha))"
     ),
+    calculated!(
+        "stableCommunicationStep",
+        stable_communication_step,
+        Some("s"),
+        Some("ms"),
+        "Largest communication step at which the explicit coupling of the gear's shaft (loadMode 1: flangeAngle, flangeSpeed in, loadTorque out) stays stable, 2 shaftDamping / shaftStiffness (a far-end inertia of at least 0.1 of this pair's at the gear and a shaft damping ratio up to 0.1; docs/drivetrain.md)"
+    ),
 ];
 
 /// The outputs.
@@ -395,7 +404,7 @@ pub static OUTPUTS: &[Variable] = &[
         dte,
         M,
         UM,
-        "Dynamic transmission error r1 theta1 - r2 theta2"
+        "Dynamic transmission error r1 theta1 - r2 theta2 along the line of action, with the backlash offset: b + ste + meshDeflection in drive-side contact (loadedTransmissionError removes b)"
     ),
     output!(
         "meshDeflection",
@@ -418,7 +427,13 @@ pub static OUTPUTS: &[Variable] = &[
         Some("N/um"),
         "Mesh stiffness k(t)"
     ),
-    output!("ste", ste, M, UM, "Static transmission error e(t)"),
+    output!(
+        "ste",
+        ste,
+        M,
+        UM,
+        "Unloaded geometric static transmission error e(t) of the profiles along the line of action (tip and root relief, pitch and profile errors; 0 for unmodified teeth); the loaded error is loadedTransmissionError"
+    ),
     output!(
         "meshDamping",
         mesh_damping,
@@ -578,5 +593,12 @@ pub static OUTPUTS: &[Variable] = &[
         NONE,
         NONE,
         "Mesh friction force / mesh normal force: sum over the pairs of abs(F_sn) (film and boundary friction) over the sum of their normal loads"
+    ),
+    output!(
+        "loadedTransmissionError",
+        loaded_transmission_error,
+        M,
+        UM,
+        "Loaded transmission error along the line of action, dte - b: 0 where the drive flanks of rigid, unmodified teeth touch; positive when the gear lags the pinion (the mesh deflection plus ste in drive-side contact); in back-side contact the backlash 2b less the deflection, negative"
     ),
 ];
