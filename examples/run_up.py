@@ -2,9 +2,11 @@
 
 One FMU instance (fmpy's FMU2Slave) runs the LK2011 example pair from
 500 to 4000 rpm, twice:
-  map     the EHL operating map over its default range (500-4000 rpm,
-          50-450 N m, 25-75 degC): the damping follows omega1, T1 and
-          oilTemperature at run time;
+  map     the EHL operating map over the run's range, set explicitly
+          (speedMin = the start speed, speedMax = 1.25 x the end speed, 50-450 N m,
+          25-75 degC; the range derived from the start point, 0.25-2 x
+          nominalSpeed, would not reach the end speed): the damping follows
+          omega1, T1 and oilTemperature at run time;
   frozen  the map's range collapsed to the start values (speedMin =
           speedMax = nominalSpeed, torqueMin = torqueMax = T1,
           oilTemperatureMin = oilTemperatureMax = oilTemperature): the
@@ -146,6 +148,11 @@ def run_up(fmu_path, schedule, frozen, zeta_additional, oil_temp_c=50.0, interva
         if frozen:
             reals.update(speedMin=w0, speedMax=w0, torqueMin=t1, torqueMax=t1,
                          oilTemperatureMin=oil, oilTemperatureMax=oil)
+        else:
+            w_end = schedule.reference_speed(schedule.stop_time)
+            # 1.25 x the end speed: room for the speed-held drive's overshoot.
+            reals.update(speedMin=min(w0, w_end), speedMax=1.25 * max(w0, w_end), torqueMin=50.0,
+                         torqueMax=450.0, oilTemperatureMin=298.15, oilTemperatureMax=348.15)
         s.setReal([vr[k] for k in reals], list(reals.values()))
         s.enterInitializationMode()
         s.exitInitializationMode()

@@ -141,8 +141,9 @@ def test_frozen_table_logs_the_excursion_and_runs_on(runs):
     """A speed outside the map (here the collapsed range) is information,
     status fmi2OK, once per excursion (docs/fmu.md "Operating map"), and
     the run goes to the end (the first test checks the end time). The map
-    run stays inside its default range (500-4000 rpm; it starts at the
-    edge, within the tracking tolerance) and logs nothing.
+    run stays inside the range the example sets (the start speed to 1.25 x
+    the end speed; it starts at the edge, within the tracking tolerance)
+    and logs nothing.
 
     The map's torque is the quasi-static mesh torque of the applied torques
     (docs/fmu.md "Operating map"): during the ramp it exceeds T2 by J2 dW/dt,
