@@ -319,6 +319,63 @@ impl EhlSystem {
         self.s_scale = COMPLEMENTARITY_WEIGHT * self.residual_scale;
     }
 
+    /// Starts this system from the solution `from` of the same contact on
+    /// another grid (other scales): p interpolated (cubic) onto these nodes,
+    /// zero outside `from`'s domain, and H0 such that the central film in
+    /// metres is `from`'s.
+    pub fn start_from(&mut self, from: &EhlSystem) {
+        let (a_to, a_from) = (self.scales.a, from.scales.a);
+        let (lo, hi) = (from.grid.x[0], from.grid.x[from.grid.len() - 1]);
+        let ratio = from.scales.ps / self.scales.ps;
+        for (p, &x) in self.p.iter_mut().zip(&self.grid.x) {
+            let xf = x * a_to / a_from;
+            *p = if xf > lo && xf < hi {
+                (ratio * from.grid.interpolate_cubic(&from.p, xf)).max(0.0)
+            } else {
+                0.0
+            };
+        }
+        let n = self.p.len();
+        self.p[0] = 0.0;
+        self.p[n - 1] = 0.0;
+        let hc = from.grid.interpolate(&from.h, 0.0) * from.scales.hs();
+        self.deformation.apply(&self.p, &mut self.kv);
+        let def0 = self.inst.kappa * self.grid.interpolate(&self.kv, 0.0);
+        self.h0 = hc / self.scales.hs() - def0;
+    }
+
+    /// The smallest film H over the nodes for the current P and H0 (one
+    /// deformation product; H itself is not stored).
+    pub fn min_film(&mut self) -> f64 {
+        let inst = self.inst;
+        if inst.kappa != 0.0 {
+            self.deformation.apply(&self.p, &mut self.kv);
+        } else {
+            self.kv.iter_mut().for_each(|v| *v = 0.0);
+        }
+        self.grid
+            .x
+            .iter()
+            .zip(&self.kv)
+            .map(|(&x, &k)| self.h0 + inst.geometry * x * x / 2.0 + inst.kappa * k)
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// Makes a start point feasible: if the film H of the current P and H0
+    /// is <= 0 at some node (no Reynolds residual exists there), raises the
+    /// rigid-body film H0 until the smallest film is `floor` (> 0). The
+    /// pressure is kept; the load equation pulls H0 back in the Newton
+    /// iterations. Returns whether H0 was raised.
+    pub fn make_feasible(&mut self, floor: f64) -> bool {
+        let min = self.min_film();
+        if min.is_finite() && min <= 0.0 && floor > 0.0 {
+            self.h0 += floor - min;
+            true
+        } else {
+            false
+        }
+    }
+
     /// Fills H, node coefficients, F, Phi, the active set and the stencils.
     /// Returns ||Phi||_2 (infinite if some H <= 0 or a value is not finite).
     pub fn evaluate(&mut self) -> f64 {

@@ -14,7 +14,7 @@
 //! first instant; each step is a Newton solve started from the previous state.
 
 use super::reynolds::{EhlSystem, NewtonStats, Scales, Squeeze};
-use super::steady::solve_system;
+use super::steady::solve_on_grid;
 use super::{ContactConditions, EhlError, EhlOptions, EhlSolution, TimeScheme};
 use crate::lubricant::Lubricant;
 
@@ -37,6 +37,21 @@ pub const DEFAULT_COURANT: f64 = 1.0;
 /// 8.12k, 0.9: 8.26k); in the 0.3 mm after the load breaks 1.85k against
 /// 2.77k. Zeta's statistics unchanged to < 0.005%.
 pub const PREDICTOR_KEEP_FRACTION: f64 = 0.1;
+
+/// A start point whose film is <= 0 at some node (the predictor, or the last
+/// state under the new conditions) is made feasible by raising H0 until its
+/// smallest film is this fraction of the last converged state's smallest
+/// film (`EhlSystem::make_feasible`). Without it such a step failed at
+/// Newton iteration 0: after a load jump at a thin film (500 rpm, 75 degC)
+/// the inlet rim of the widened contact constricts to ~5% of the central
+/// film, and the change of R(t) over one step alone (g x^2/2 falls by ~0.5%
+/// at x = -0.8 a) makes that node's film negative at the old pressure.
+/// Only infeasible starts are changed (a feasible one is taken as it is).
+pub const FEASIBLE_FILM_FRACTION: f64 = 0.5;
+
+/// Parts of the continuation of a step that failed from every start
+/// (`TransientSolver::load_continuation`).
+pub const CONTINUATION_STEPS: usize = 8;
 
 /// Scalar results of one instant of a transient pass (SI, per unit face width).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -77,11 +92,20 @@ pub struct TransientSolver {
     q_prev: Vec<f64>,
     p_prev: Vec<f64>,
     p_saved: Vec<f64>,
+    /// The predictor's pressure (workspace).
+    p_start: Vec<f64>,
     h0_prev: f64,
     /// Extrapolate P and H0 linearly in time for the first Newton iterate (3x fewer
     /// Newton iterations over a tooth pass than starting from the last state).
     predictor: bool,
     dt_prev: Option<f64>,
+    /// Smallest film H of the last converged state.
+    min_film: f64,
+    /// Starts made feasible so far (`FEASIBLE_FILM_FRACTION`).
+    feasibility_lifts: usize,
+    continuations: usize,
+    /// Steps taken with implicit Euler after BDF2 failed (`step`).
+    euler_fallbacks: usize,
     time: f64,
     conditions: ContactConditions,
     stats: NewtonStats,
@@ -101,12 +125,18 @@ impl TransientSolver {
         first.validate()?;
         options.validate()?;
         // Steady start on the pass's grid (nested iteration, see steady.rs).
-        let (system, stats) = solve_system(lubricant, first, options, Scales::hertz(reference))?;
+        let (system, stats) = solve_on_grid(lubricant, first, options, Scales::hertz(reference))?;
         let q_now = system.q.clone();
+        let min_film = system.h.iter().copied().fold(f64::INFINITY, f64::min);
         Ok(TransientSolver {
+            min_film,
+            feasibility_lifts: 0,
+            continuations: 0,
+            euler_fallbacks: 0,
             q_prev: q_now.clone(),
             p_prev: system.p.clone(),
             p_saved: system.p.clone(),
+            p_start: system.p.clone(),
             h0_prev: system.h0,
             predictor: true,
             q_now,
@@ -142,11 +172,47 @@ impl TransientSolver {
         self.time
     }
 
+    /// How many step starts had a film <= 0 somewhere and were made
+    /// feasible by raising H0 (`FEASIBLE_FILM_FRACTION`).
+    pub fn feasibility_lifts(&self) -> usize {
+        self.feasibility_lifts
+    }
+
     /// Advances to `t_next` with the conditions there (dt = t_next - time > 0).
+    ///
+    /// With BDF2, a step whose Newton solves fail from every start is tried
+    /// once more with implicit Euler (`euler_fallbacks`): right after a load
+    /// jump BDF2 extrapolates the film's jump response (q^n - q^(n-1)) into
+    /// the next step, and at a thin film (500 rpm, 75 degC, after the HPSTC
+    /// load drop) no Newton iteration found that state, at any step size;
+    /// the one-step method, without that memory, converges.
     pub fn step(
         &mut self,
         t_next: f64,
         conditions: &ContactConditions,
+    ) -> Result<StepSummary, EhlError> {
+        match self.step_with(t_next, conditions, self.scheme) {
+            Err(EhlError::NotConverged { .. })
+                if self.scheme == TimeScheme::Bdf2 && self.dt_prev.is_some() =>
+            {
+                self.euler_fallbacks += 1;
+                self.step_with(t_next, conditions, TimeScheme::ImplicitEuler)
+            }
+            other => other,
+        }
+    }
+
+    /// How many steps were taken with implicit Euler after BDF2 failed
+    /// (`step`).
+    pub fn euler_fallbacks(&self) -> usize {
+        self.euler_fallbacks
+    }
+
+    fn step_with(
+        &mut self,
+        t_next: f64,
+        conditions: &ContactConditions,
+        scheme: TimeScheme,
     ) -> Result<StepSummary, EhlError> {
         conditions.validate()?;
         let dt = t_next - self.time;
@@ -164,7 +230,7 @@ impl TransientSolver {
             Some(sq) => sq.hist,
             None => vec![0.0; n],
         };
-        let beta0 = match (self.scheme, self.dt_prev) {
+        let beta0 = match (scheme, self.dt_prev) {
             (TimeScheme::Bdf2, Some(dtp)) => {
                 let w = dt / dtp;
                 for ((hi, now), prev) in hist.iter_mut().zip(&self.q_now).zip(&self.q_prev) {
@@ -186,25 +252,59 @@ impl TransientSolver {
         // Predictor: linear extrapolation of P and H0 from the last two instants.
         self.p_saved.copy_from_slice(&self.system.p);
         let h0_saved = self.system.h0;
-        if let (Some(dtp), true) = (self.dt_prev, self.predictor) {
-            let w = dt / dtp;
-            for i in 0..n {
-                let extrapolated = self.p_saved[i] + w * (self.p_saved[i] - self.p_prev[i]);
-                self.system.p[i] = extrapolated
-                    .max(PREDICTOR_KEEP_FRACTION * self.p_saved[i])
-                    .max(0.0);
+        let predicted = match (self.dt_prev, self.predictor) {
+            (Some(dtp), true) => {
+                let w = dt / dtp;
+                for i in 0..n {
+                    let extrapolated = self.p_saved[i] + w * (self.p_saved[i] - self.p_prev[i]);
+                    self.p_start[i] = extrapolated
+                        .max(PREDICTOR_KEEP_FRACTION * self.p_saved[i])
+                        .max(0.0);
+                }
+                Some(h0_saved + w * (h0_saved - self.h0_prev))
             }
-            self.system.h0 = h0_saved + w * (h0_saved - self.h0_prev);
-        }
-        let result = match self.system.newton() {
-            Err(_) if self.predictor && self.dt_prev.is_some() => {
-                // Retry from the last converged state (no extrapolation).
-                self.system.p.copy_from_slice(&self.p_saved);
-                self.system.h0 = h0_saved;
-                self.system.newton()
-            }
-            other => other,
+            _ => None,
         };
+        // Starts, in order: the predictor, then the last converged state
+        // (3x fewer Newton iterations over a pass start from the predictor);
+        // a start whose film is <= 0 somewhere fails at once, and only if
+        // every start failed are the infeasible ones tried again, made
+        // feasible (`FEASIBLE_FILM_FRACTION`).
+        let floor = FEASIBLE_FILM_FRACTION * self.min_film;
+        let mut result = Err(EhlError::NotConverged {
+            iterations: 0,
+            residual: f64::INFINITY,
+            load_error: f64::INFINITY,
+        });
+        let mut infeasible = [false; 2];
+        'starts: for lift in [false, true] {
+            for (k, start) in [predicted, Some(h0_saved)].into_iter().enumerate() {
+                let Some(h0) = start else { continue };
+                if lift && !infeasible[k] {
+                    continue;
+                }
+                if k == 0 {
+                    self.system.p.copy_from_slice(&self.p_start);
+                } else {
+                    self.system.p.copy_from_slice(&self.p_saved);
+                }
+                self.system.h0 = h0;
+                if lift {
+                    self.system.make_feasible(floor);
+                    self.feasibility_lifts += 1;
+                } else if self.system.min_film() <= 0.0 {
+                    infeasible[k] = true;
+                    continue;
+                }
+                result = self.system.newton();
+                if result.is_ok() {
+                    break 'starts;
+                }
+            }
+        }
+        if result.is_err() {
+            result = self.load_continuation(conditions, h0_saved, floor);
+        }
         let stats = match result {
             Ok(s) => s,
             Err(e) => {
@@ -221,10 +321,71 @@ impl TransientSolver {
         std::mem::swap(&mut self.q_prev, &mut self.q_now);
         self.q_now.copy_from_slice(&self.system.q);
         self.dt_prev = Some(dt);
+        self.min_film = self.system.h.iter().copied().fold(f64::INFINITY, f64::min);
         self.time = t_next;
         self.conditions = *conditions;
         self.stats = stats;
         Ok(self.summary())
+    }
+
+    /// The last start of a step (`step_with`): continuation in the
+    /// conditions at the step's own time and history. From the last
+    /// converged state, the Newton solve is repeated at conditions moved
+    /// from the last instant's towards the step's in `CONTINUATION_STEPS`
+    /// equal parts (load, radius, speeds, E' linearly), each solve started
+    /// from the one before; the last part is the step's own problem, so a
+    /// converged result is the step's solution. After a load jump (a pair
+    /// taking up the load at the LPSTC at a thin film) the Newton solve from
+    /// the state before the jump can stall at any step size, while each
+    /// part of the way is a small change from a converged state.
+    fn load_continuation(
+        &mut self,
+        target: &ContactConditions,
+        h0_saved: f64,
+        floor: f64,
+    ) -> Result<NewtonStats, EhlError> {
+        let from = self.conditions;
+        self.system.p.copy_from_slice(&self.p_saved);
+        self.system.h0 = h0_saved;
+        let lerp = |a: f64, b: f64, f: f64| a + f * (b - a);
+        let mut last = Err(EhlError::NotConverged {
+            iterations: 0,
+            residual: f64::INFINITY,
+            load_error: f64::INFINITY,
+        });
+        for k in 1..=CONTINUATION_STEPS {
+            let f = k as f64 / CONTINUATION_STEPS as f64;
+            let c = if k == CONTINUATION_STEPS {
+                *target
+            } else {
+                ContactConditions {
+                    load_per_length: lerp(from.load_per_length, target.load_per_length, f),
+                    reduced_radius: lerp(from.reduced_radius, target.reduced_radius, f),
+                    surface_speed1: lerp(from.surface_speed1, target.surface_speed1, f),
+                    surface_speed2: lerp(from.surface_speed2, target.surface_speed2, f),
+                    e_prime: lerp(from.e_prime, target.e_prime, f),
+                }
+            };
+            self.system.set_conditions(&c);
+            if self.system.min_film() <= 0.0 {
+                self.system.make_feasible(floor);
+                self.feasibility_lifts += 1;
+            }
+            last = self.system.newton();
+            if last.is_err() {
+                break;
+            }
+        }
+        if last.is_ok() {
+            self.continuations += 1;
+        }
+        last
+    }
+
+    /// How many steps converged only by the continuation of
+    /// `load_continuation`.
+    pub fn continuations(&self) -> usize {
+        self.continuations
     }
 
     /// Advances to `t_next` in equal sub-steps of Courant number at most `max_courant`

@@ -105,6 +105,26 @@ impl MapRange {
         }
     }
 
+    /// This range with every axis narrower than `COLLAPSE_TOLERANCE`
+    /// (relative) collapsed to its upper value (one node): a range one
+    /// rounding step wide (speedMin = speedMax typed with one digit less
+    /// than nominalSpeed) would otherwise give two nodes 1e-16 apart, whose
+    /// Lagrange weights are not finite.
+    pub fn collapsed(&self) -> Self {
+        let c = |(a, b): (f64, f64)| {
+            if (b - a).abs() <= COLLAPSE_TOLERANCE * b.abs() {
+                (b, b)
+            } else {
+                (a, b)
+            }
+        };
+        MapRange {
+            speed: c(self.speed),
+            torque: c(self.torque),
+            oil_temperature: c(self.oil_temperature),
+        }
+    }
+
     fn check(&self) -> Result<(), DampingError> {
         let bad = |field: &'static str, value: f64, reason: &str| {
             Err(DampingError::Parameter {
@@ -133,6 +153,12 @@ impl MapRange {
         Ok(())
     }
 }
+
+/// An axis of the range narrower than this, relative to its upper bound,
+/// is one node (`MapRange::collapsed`): far above round-off (1e-16) and far
+/// below any spacing of operating points that matters (a 1e-9 change of
+/// speed, torque or temperature moves no result).
+pub const COLLAPSE_TOLERANCE: f64 = 1.0e-9;
 
 /// Node counts and threads of the map.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -219,10 +245,8 @@ fn parallel_map<T: Send>(
             });
         }
     });
-    let results = results.into_inner().map_err(|_| DampingError::Parameter {
-        field: "operating map",
-        value: 0.0,
-        reason: "a worker thread panicked".into(),
+    let results = results.into_inner().map_err(|_| {
+        DampingError::Internal("a worker thread of the operating map panicked".into())
     })?;
     let failed = first_failure.into_inner();
     results
@@ -230,15 +254,122 @@ fn parallel_map<T: Send>(
         .take(failed.saturating_add(1))
         .map(|r| {
             r.unwrap_or_else(|| {
-                Err(DampingError::Parameter {
-                    field: "operating map",
-                    value: 0.0,
-                    reason: "a map node was not computed".into(),
-                })
+                Err(DampingError::Internal(
+                    "a node of the operating map was not computed".into(),
+                ))
             })
         })
         .collect()
 }
+
+/// Where a node sits in the map: its indices and the node counts of the
+/// speed, torque and temperature axes.
+#[derive(Clone, Copy)]
+struct NodeIndex {
+    index: (usize, usize, usize),
+    counts: (usize, usize, usize),
+}
+
+/// The error of a map node whose tooth pass failed, named by the map
+/// parameter the user can change: the bound at whose edge the node sits,
+/// the thin-film edges first (speedMin, oilTemperatureMax, torqueMax: the
+/// film is thinnest at low speed, hot oil and high load, where the passes
+/// of real pairs failed), then the others; `ehlNodes` for a node inside
+/// the range (or a one-node map at the start point). The reason names the
+/// node's operating point, where along the path the pass failed and what
+/// to change.
+fn node_failure(
+    gear: &GearPair,
+    range: &MapRange,
+    point: &OperatingPoint,
+    at: NodeIndex,
+    nodes: usize,
+    history: &str,
+    error: &DampingError,
+) -> DampingError {
+    let ((i, j, k), (ni, nj, nk)) = (at.index, at.counts);
+    let edges = [
+        (
+            ni > 1 && i == 0,
+            "speedMin",
+            range.speed.0,
+            "raise speedMin",
+        ),
+        (
+            nk > 1 && k == nk - 1,
+            "oilTemperatureMax",
+            range.oil_temperature.1,
+            "lower oilTemperatureMax",
+        ),
+        (
+            nj > 1 && j == nj - 1,
+            "torqueMax",
+            range.torque.1,
+            "lower torqueMax",
+        ),
+        (
+            ni > 1 && i == ni - 1,
+            "speedMax",
+            range.speed.1,
+            "lower speedMax",
+        ),
+        (
+            nk > 1 && k == 0,
+            "oilTemperatureMin",
+            range.oil_temperature.0,
+            "raise oilTemperatureMin",
+        ),
+        (
+            nj > 1 && j == 0,
+            "torqueMin",
+            range.torque.0,
+            "raise torqueMin",
+        ),
+    ];
+    let at_edges: Vec<&str> = edges.iter().filter(|e| e.0).map(|e| e.1).collect();
+    let (field, value, change) = edges
+        .iter()
+        .find(|e| e.0)
+        .map_or(("ehlNodes", nodes as f64, "raise ehlNodes"), |e| {
+            (e.1, e.2, e.3)
+        });
+    let place = match error {
+        DampingError::Ehl { position, .. } => {
+            format!(" ({})", damping::describe_position(gear, *position))
+        }
+        DampingError::Parameter { .. }
+        | DampingError::Internal(_)
+        | DampingError::Budget { .. } => String::new(),
+    };
+    let node = if at_edges.is_empty() {
+        "a node inside the map's range".to_string()
+    } else {
+        format!("the map's node at {}", at_edges.join(", "))
+    };
+    DampingError::Parameter {
+        field,
+        value,
+        reason: format!(
+            "the EHL tooth pass{history} of {node} ({:.1} rpm, {:.1} N m, {:.2} degC) failed{place}: {}. \
+             The film is thinnest at low speed, hot oil and high torque: {change} \
+             (the map's range is {:.1}-{:.1} rpm, {:.1}-{:.1} N m, {:.2}-{:.2} degC), \
+             or raise ehlNodes (now {nodes}), or use dampingModel 0",
+            point.speed / RPM,
+            point.torque,
+            point.oil_temperature - CELSIUS,
+            crate::model::error::report(error),
+            range.speed.0 / RPM,
+            range.speed.1 / RPM,
+            range.torque.0,
+            range.torque.1,
+            range.oil_temperature.0 - CELSIUS,
+            range.oil_temperature.1 - CELSIUS,
+        ),
+    }
+}
+
+/// 0 degC \[K\].
+const CELSIUS: f64 = 273.15;
 
 /// One axis of the map: node coordinates in the interpolation variable,
 /// the physical values, and the pieces (index ranges) a stencil may not
@@ -333,9 +464,11 @@ impl Axis {
         self.nodes.is_empty()
     }
 
-    /// Weights at physical value `x`, clamped into the axis; the flag tells
-    /// whether `x` was outside.
-    fn weights(&self, x: f64) -> (AxisWeights, bool) {
+    /// Weights at physical value `x`, clamped into the axis: the Lagrange
+    /// weights (up to four nodes), the linear weights of the interval
+    /// holding `x` (two nonnegative weights: a positivity-preserving
+    /// interpolation), and whether `x` was outside.
+    fn weights_both(&self, x: f64) -> (AxisWeights, AxisWeights, bool) {
         let n = self.nodes.len();
         let (lo, hi) = (self.nodes[0], self.nodes[n - 1]);
         let outside = !(x >= lo && x <= hi);
@@ -345,7 +478,7 @@ impl Axis {
             w: [1.0, 0.0, 0.0, 0.0],
         };
         if n == 1 {
-            return (out, outside && x.is_finite() || x.is_nan());
+            return (out, out, outside && x.is_finite() || x.is_nan());
         }
         let xc = if x.is_nan() { lo } else { x.clamp(lo, hi) };
         let t = if self.log { xc.ln() } else { xc };
@@ -357,6 +490,19 @@ impl Axis {
         let first = i.saturating_sub(1).max(p0);
         let last = (i + 2).min(p1);
         let count = last - first + 1;
+        let mut linear = AxisWeights {
+            first: i,
+            count: 2,
+            w: [1.0, 0.0, 0.0, 0.0],
+        };
+        let span = self.coords[i + 1] - self.coords[i];
+        let f = if span > 0.0 {
+            ((t - self.coords[i]) / span).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        linear.w[0] = 1.0 - f;
+        linear.w[1] = f;
         out.first = first;
         out.count = count;
         for a in 0..count {
@@ -370,7 +516,7 @@ impl Axis {
             }
             out.w[a] = w;
         }
-        (out, outside)
+        (out, linear, outside)
     }
 }
 
@@ -420,6 +566,25 @@ fn fields_of(p: &MeshPoint, r: &MeshPoint) -> [f64; FIELDS] {
         f[o + 5] = b.asperity_load;
     }
     f
+}
+
+/// The fields of a slot (offsets in its block of `SLOT_FIELDS`) that are
+/// one-signed by nature: load, D_n, F_sn (with the sliding sign), central
+/// film, max eta*, asperity load (`OperatingMap::multilinear`); F_rn
+/// changes sign along the path.
+const ONE_SIGNED_FIELDS: [usize; 6] = [0, 1, 2, 4, 5, 6];
+
+/// The fields of a reverse film (offsets in its block of `REVERSE_FIELDS`)
+/// that are >= 0 by nature: D_n, central film, max eta*, asperity load.
+const REVERSE_ONE_SIGNED_FIELDS: [usize; 4] = [0, 3, 4, 5];
+
+/// sign(x), or 0 where abs(x) <= tolerance.
+fn sign_or_zero(x: f64, tolerance: f64) -> f64 {
+    if x.abs() <= tolerance {
+        0.0
+    } else {
+        x.signum()
+    }
 }
 
 /// Writes the interpolated fields into a knot (geometric fields kept; a
@@ -476,6 +641,9 @@ impl Clamped {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Lookup {
     axes: [AxisWeights; 3],
+    /// The linear weights of each axis (`Axis::weights_both`), for the
+    /// fields interpolated positivity-preserving (`OperatingMap::multilinear`).
+    linear: [AxisWeights; 3],
     pub clamped: Clamped,
 }
 
@@ -673,11 +841,26 @@ pub struct OperatingMap {
     template_points: Vec<MeshPoint>,
     /// Per (knot, field): interpolate ln abs(v) (with this sign) or v.
     log_sign: Vec<[f64; FIELDS]>,
+    /// Per knot: the fields of the slots that are one-signed by nature
+    /// (load, D_n, central film, max eta*, asperity load >= 0; F_sn with the sign of the
+    /// sliding speed u2 - u1 there) but not strictly so at every node (a
+    /// pair that relief unloads at low torque): interpolated multilinearly
+    /// (nonnegative weights, so never beyond the nodes' values) instead of
+    /// by Lagrange, which overshot below zero (D_n -0.94 N s/m, loads
+    /// -53 N with 20 um pinion tip relief). `None` for a knot without such
+    /// a field.
+    multilinear: Vec<Option<[bool; FIELDS]>>,
+    /// Per knot and slot: the sign of the sliding speed u2 - u1 at forward
+    /// rotation (F_sn = sum dx eta* (u2 - u1)/h has it), 0 at pure rolling.
+    sliding_sign: Vec<[f64; MAX_PAIRS]>,
     /// values[node][knot]: the fields, ln abs(v) where `log_sign` != 0.
     values: Vec<Vec<[f64; FIELDS]>>,
     /// Tooth passes run and their wall-clock-independent cost figures.
     pub passes: usize,
     pub steps: usize,
+    /// The convergence record of every pass, forward passes in node order,
+    /// then the gear-driven ones (`node_point`).
+    pub reports: Vec<damping::PassReport>,
 }
 
 /// Node index of (speed i, torque j, temperature k).
@@ -705,6 +888,8 @@ impl OperatingMap {
         range: &MapRange,
         options: &MapOptions,
     ) -> Result<OperatingMap, DampingError> {
+        range.check()?;
+        let range = &range.collapsed();
         let cost = MapCost::estimate(params, range, options)?;
         cost.check(params, range)?;
         let temperature_independent = lubricant_kinks(params).is_empty();
@@ -772,10 +957,25 @@ impl OperatingMap {
                     oil_temperature: th,
                     ..params.clone()
                 };
-                Lubricant::from_params(&p).map_err(|e| DampingError::Parameter {
-                    field: "oilTemperatureMin",
-                    value: th,
-                    reason: e.to_string(),
+                Lubricant::from_params(&p).map_err(|e| {
+                    let (lo, hi) = range.oil_temperature;
+                    let (field, value) = if th <= lo {
+                        ("oilTemperatureMin", lo)
+                    } else {
+                        ("oilTemperatureMax", hi)
+                    };
+                    DampingError::Parameter {
+                        field,
+                        value,
+                        reason: format!(
+                            "the map's oil temperatures {:.2}-{:.2} degC reach beyond the \
+                             lubricant data at {:.2} degC ({e}); set oilTemperatureMin and \
+                             oilTemperatureMax inside the data (0 = derived within it)",
+                            lo - CELSIUS,
+                            hi - CELSIUS,
+                            th - CELSIUS
+                        ),
+                    }
                 })
             })
             .collect::<Result<_, _>>()?;
@@ -843,15 +1043,25 @@ impl OperatingMap {
                     " of the gear-driven contact (coast, reverse rotation)",
                 )
             };
-            pass.map_err(|e| DampingError::Parameter {
-                field: "operating map",
-                value: node as f64,
-                reason: format!(
-                    "the tooth pass{history} at {:.1} rpm, {:.1} N m, {:.2} degC failed: {e}",
-                    speed.nodes[i] / RPM,
-                    torque.nodes[j],
-                    temperature.nodes[k] - 273.15
-                ),
+            pass.map_err(|e| {
+                let point = OperatingPoint {
+                    speed: speed.nodes[i],
+                    torque: torque.nodes[j],
+                    oil_temperature: temperature.nodes[k],
+                };
+                let at = NodeIndex {
+                    index: (i, j, k),
+                    counts: (ni, nj, nk),
+                };
+                node_failure(
+                    &gear,
+                    range,
+                    &point,
+                    at,
+                    options.pass.ehl.nodes,
+                    history,
+                    &e,
+                )
             })
         })?;
         // Common phase grid: load-table knots plus the pitch cluster.
@@ -886,11 +1096,7 @@ impl OperatingMap {
         // torque; every node of that torque fills a copy).
         let grids: Vec<MeshTable> = parallel_map(nj, threads, |j| {
             damping::insert_knots(&load_tables[j], extra.clone()).map_err(|e| {
-                DampingError::Parameter {
-                    field: "operating map",
-                    value: 0.0,
-                    reason: e.to_string(),
-                }
+                DampingError::Internal(format!("the common phase grid of the map: {e}"))
             })
         })?;
         let template = grids[0].clone();
@@ -925,6 +1131,32 @@ impl OperatingMap {
                 };
             }
         }
+        // Sliding direction per knot and slot: u2 - u1 = w1 (R2 z1/z2 - R1).
+        let ratio = f64::from(params.z1) / f64::from(params.z2);
+        let sliding_sign: Vec<[f64; MAX_PAIRS]> = template
+            .knots()
+            .map(|(_, p)| {
+                p.pairs
+                    .map(|q| sign_or_zero(q.radius2 * ratio - q.radius1, 1e-9 * q.radius1.abs()))
+            })
+            .collect();
+        let multilinear: Vec<Option<[bool; FIELDS]>> = log_sign
+            .iter()
+            .map(|ls| {
+                let mut m = [false; FIELDS];
+                for j in 0..MAX_PAIRS {
+                    for f in ONE_SIGNED_FIELDS {
+                        let f = MESH_FIELDS + SLOT_FIELDS * j + f;
+                        m[f] = ls[f] == 0.0;
+                    }
+                    for f in REVERSE_ONE_SIGNED_FIELDS {
+                        let f = reverse_offset(j) + f;
+                        m[f] = ls[f] == 0.0;
+                    }
+                }
+                m.iter().any(|&x| x).then_some(m)
+            })
+            .collect();
         for v in raw.iter_mut() {
             for (row, ls) in v.iter_mut().zip(&log_sign) {
                 for (x, &l) in row.iter_mut().zip(ls) {
@@ -938,6 +1170,7 @@ impl OperatingMap {
             range: *range,
             steps: passes.iter().map(|p| p.steps).sum(),
             passes: passes.len(),
+            reports: passes.iter().map(damping::ToothPass::report).collect(),
             speed,
             torque,
             temperature,
@@ -945,6 +1178,8 @@ impl OperatingMap {
             template_points: template.knots().map(|(_, p)| *p).collect(),
             template,
             log_sign,
+            multilinear,
+            sliding_sign,
             values: raw,
         })
     }
@@ -952,6 +1187,20 @@ impl OperatingMap {
     /// Number of map nodes (tooth passes).
     pub fn node_count(&self) -> usize {
         self.values.len()
+    }
+
+    /// The operating point of the pass `reports[index]`: the nodes' forward
+    /// (pinion-driven) passes, then, unless the pair is its own exchange,
+    /// their gear-driven ones in the same order.
+    pub fn node_point(&self, index: usize) -> OperatingPoint {
+        let (nj, nk) = (self.torque.len(), self.temperature.len());
+        let index = index % self.node_count();
+        let (i, rest) = (index / (nj * nk), index % (nj * nk));
+        OperatingPoint {
+            speed: self.speed.nodes[i],
+            torque: self.torque.nodes[rest / nk],
+            oil_temperature: self.temperature.nodes[rest % nk],
+        }
     }
 
     /// Knots of the common phase grid.
@@ -970,11 +1219,12 @@ impl OperatingMap {
     /// The interpolation weights at `op` (its speed and torque by
     /// magnitude; clamped to the range).
     pub fn lookup(&self, op: &OperatingPoint) -> Lookup {
-        let (ws, cs) = self.speed.weights(op.speed.abs());
-        let (wt, ct) = self.torque.weights(op.torque.abs());
-        let (wo, co) = self.temperature.weights(op.oil_temperature);
+        let (ws, ls, cs) = self.speed.weights_both(op.speed.abs());
+        let (wt, lt, ct) = self.torque.weights_both(op.torque.abs());
+        let (wo, lo, co) = self.temperature.weights_both(op.oil_temperature);
         Lookup {
             axes: [ws, wt, wo],
+            linear: [ls, lt, lo],
             clamped: Clamped {
                 speed: cs,
                 torque: ct,
@@ -1058,6 +1308,29 @@ impl OperatingMap {
                 }
             }
         }
+        if let Some(m) = &self.multilinear[kn] {
+            let [a, b, c] = lookup.linear;
+            for &(lo, hi) in ranges {
+                for f in (lo..hi).filter(|&f| m[f]) {
+                    acc[f] = 0.0;
+                }
+            }
+            for ia in 0..a.count {
+                for ib in 0..b.count {
+                    let wab = a.w[ia] * b.w[ib];
+                    for ic in 0..c.count {
+                        let w = wab * c.w[ic];
+                        let node = node_index(a.first + ia, b.first + ib, c.first + ic, nj, nk);
+                        let v = &self.values[node][kn];
+                        for &(lo, hi) in ranges {
+                            for f in (lo..hi).filter(|&f| m[f]) {
+                                acc[f] += w * v[f];
+                            }
+                        }
+                    }
+                }
+            }
+        }
         let ls = &self.log_sign[kn];
         let mut back = |f: usize| {
             if ls[f] != 0.0 {
@@ -1071,6 +1344,33 @@ impl OperatingMap {
             for f in lo..hi {
                 back(f);
             }
+        }
+        for &(o, _) in ranges.iter().filter(|(lo, _)| *lo < reverse_offset(0)) {
+            // A pair without load has no film forces; the one-signed
+            // fields keep their sign (the multilinear form already does;
+            // this also covers round-off). The reverse film likewise, but
+            // for F_sn, whose sign is the reverse history's.
+            let j = (o - MESH_FIELDS) / SLOT_FIELDS;
+            let sliding = self.sliding_sign[kn][j];
+            let loaded = acc[o] > 0.0;
+            if with_reverse {
+                let r = reverse_offset(j);
+                if !loaded {
+                    acc[r..r + REVERSE_FIELDS].iter_mut().for_each(|x| *x = 0.0);
+                }
+                for f in REVERSE_ONE_SIGNED_FIELDS {
+                    acc[r + f] = acc[r + f].max(0.0);
+                }
+            }
+            if !loaded {
+                acc[o..o + 4].iter_mut().for_each(|x| *x = 0.0);
+                acc[o + 6] = 0.0;
+            }
+            acc[o + 1] = acc[o + 1].max(0.0);
+            acc[o + 2] = sliding * (sliding * acc[o + 2]).max(0.0);
+            acc[o + 4] = acc[o + 4].max(0.0);
+            acc[o + 5] = acc[o + 5].max(0.0);
+            acc[o + 6] = acc[o + 6].max(0.0);
         }
         acc
     }
@@ -1317,5 +1617,76 @@ impl OperatingMap {
             "operating map: {}; the EHL damping uses the nearest edge of the map (logged once per excursion)",
             parts.join(", ")
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ehl::EhlError;
+
+    /// A failed node is named by the map parameter at whose thin-film edge
+    /// it sits (speedMin before oilTemperatureMax before torqueMax), with
+    /// the node's operating point, the place on the path, the cause and
+    /// what to change; a node inside the range names ehlNodes. Oracle: the
+    /// rule of `node_failure`.
+    #[test]
+    fn a_failed_node_names_the_map_parameter_to_change() {
+        let params = ModelParameters::default();
+        let gear = GearPair::new(&params).unwrap();
+        let range = MapRange::default();
+        let point = OperatingPoint {
+            speed: range.speed.0,
+            torque: range.torque.1,
+            oil_temperature: range.oil_temperature.1,
+        };
+        let cause = DampingError::Ehl {
+            position: gear.lpstc + 0.4e-3,
+            source: EhlError::NotConverged {
+                iterations: 200,
+                residual: 1.5,
+                load_error: 1e-6,
+            },
+        };
+        let corner = NodeIndex {
+            index: (0, 6, 4),
+            counts: (4, 7, 5),
+        };
+        let e = node_failure(&gear, &range, &point, corner, 129, "", &cause);
+        let DampingError::Parameter {
+            field,
+            value,
+            reason,
+        } = &e
+        else {
+            panic!("{e:?}")
+        };
+        assert_eq!((*field, *value), ("speedMin", range.speed.0));
+        for part in [
+            "speedMin, oilTemperatureMax, torqueMax",
+            "500.0 rpm, 450.0 N m, 75.00 degC",
+            "0.400 mm after the LPSTC",
+            "did not converge after 200 iterations",
+            "raise speedMin",
+            "ehlNodes (now 129)",
+        ] {
+            assert!(reason.contains(part), "{part:?} missing in: {reason}");
+        }
+        let inside = NodeIndex {
+            index: (1, 3, 2),
+            counts: (4, 7, 5),
+        };
+        let e = node_failure(&gear, &range, &point, inside, 129, "", &cause);
+        assert!(
+            matches!(
+                e,
+                DampingError::Parameter {
+                    field: "ehlNodes",
+                    ..
+                }
+            ),
+            "{e:?}"
+        );
+        assert!(!e.to_string().contains("operating map ="), "{e}");
     }
 }

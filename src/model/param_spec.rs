@@ -1110,48 +1110,48 @@ pub static PARAMETERS: &[ParamSpec] = &[
         map.speed_min,
         Some("rad/s"),
         Some("rpm"),
-        "Lowest pinion speed of the EHL operating map (widened to include nominalSpeed; below it the map's edge is used)",
-        MAP_SPEED
+        "Lowest pinion speed of the EHL operating map; 0 = 0.25 x nominalSpeed (widened to include nominalSpeed; below it the map's edge is used)",
+        MAP_SPEED.or_zero("derived from nominalSpeed")
     ),
     param_real!(
         "speedMax",
         map.speed_max,
         Some("rad/s"),
         Some("rpm"),
-        "Highest pinion speed of the EHL operating map (widened to include nominalSpeed)",
-        MAP_SPEED
+        "Highest pinion speed of the EHL operating map; 0 = 2 x nominalSpeed (widened to include nominalSpeed)",
+        MAP_SPEED.or_zero("derived from nominalSpeed")
     ),
     param_real!(
         "torqueMin",
         map.torque_min,
         Some("N.m"),
         NONE,
-        "Lowest pinion torque abs(T1) of the EHL operating map (widened to include the start value of T1)",
-        MAP_TORQUE
+        "Lowest pinion torque abs(T1) of the EHL operating map; 0 = 0.15 x abs(T1) (widened to include the start value of T1)",
+        MAP_TORQUE.or_zero("derived from the start value of T1")
     ),
     param_real!(
         "torqueMax",
         map.torque_max,
         Some("N.m"),
         NONE,
-        "Highest pinion torque abs(T1) of the EHL operating map (widened to include the start value of T1)",
-        MAP_TORQUE
+        "Highest pinion torque abs(T1) of the EHL operating map; 0 = 1.5 x abs(T1) (widened to include the start value of T1)",
+        MAP_TORQUE.or_zero("derived from the start value of T1")
     ),
     param_real!(
         "oilTemperatureMin",
         map.oil_temperature_min,
         Some("K"),
         Some("degC"),
-        "Lowest oil temperature of the EHL operating map (widened to include the start value of oilTemperature)",
-        OIL_TEMPERATURE
+        "Lowest oil temperature of the EHL operating map; 0 = oilTemperature - 25 K within the lubricant data (widened to include the start value of oilTemperature)",
+        OIL_TEMPERATURE.or_zero("derived from the start value of oilTemperature")
     ),
     param_real!(
         "oilTemperatureMax",
         map.oil_temperature_max,
         Some("K"),
         Some("degC"),
-        "Highest oil temperature of the EHL operating map (widened to include the start value of oilTemperature)",
-        OIL_TEMPERATURE
+        "Highest oil temperature of the EHL operating map; 0 = oilTemperature + 25 K within the lubricant data (widened to include the start value of oilTemperature)",
+        OIL_TEMPERATURE.or_zero("derived from the start value of oilTemperature")
     ),
     param_code!(
         "dampingLoad",
