@@ -16,16 +16,24 @@ use std::time::Instant;
 
 fn main() {
     println!(
-        "| pair | map range [rpm, N m, degC] | init [s] | passes | grid nodes | passes retried (split / feasible start / Euler / continuation / finer grid) | largest residual | largest load error | 20 ms run |"
+        "| pair | map range [rpm, N m, degC] | init [s] | passes | grid nodes | passes retried (split / feasible start / Euler / continuation / finer grid) | largest residual | largest load error | work of budget (median / largest) | 20 ms run |"
     );
-    println!("|---|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|---|");
+    // CORPUS_PAIRS: a comma-separated list of pair names to run (all by default).
+    let only = std::env::var("CORPUS_PAIRS").ok();
     for pair in corpus_pairs::pairs() {
+        if let Some(only) = &only
+            && !only.split(',').any(|n| n == pair.name)
+        {
+            continue;
+        }
         let p = pair.params;
         let t0 = Instant::now();
         let mut slave = match Slave::new(p.clone(), start_inputs(&p), 0.0) {
             Ok(s) => s,
             Err(e) => {
-                println!("| {} | | FAILED: {e} | | | | | | |", pair.name);
+                let init = t0.elapsed().as_secs_f64();
+                println!("| {} | | FAILED after {init:.1} s: {e} | | | | | | | |", pair.name);
                 eprintln!("{}: {}", pair.name, pair.source);
                 continue;
             }
@@ -42,6 +50,14 @@ fn main() {
         let nodes_max = reports.iter().map(|x| x.nodes).max().unwrap_or(0);
         let res = reports.iter().map(|x| x.max_residual).fold(0.0, f64::max);
         let lerr = reports.iter().map(|x| x.max_load_error).fold(0.0, f64::max);
+        // Work of each pass over its budget (`damping::pass_work_budget`).
+        let mut share: Vec<f64> = reports
+            .iter()
+            .map(|x| x.work as f64 / x.work_budget.max(1) as f64)
+            .collect();
+        share.sort_by(f64::total_cmp);
+        let median = share.get(share.len() / 2).copied().unwrap_or(0.0);
+        let largest = share.last().copied().unwrap_or(0.0);
         let h = 1e-4;
         let mut run = "ok".to_string();
         for k in 0..200 {
@@ -52,7 +68,7 @@ fn main() {
         }
         let rpm = corpus_pairs::RPM;
         println!(
-            "| {} | {:.0}-{:.0}, {:.1}-{:.1}, {:.1}-{:.1} | {init:.2} | {} | {nodes_min}-{nodes_max} | {} ({} / {} / {} / {} / {}) | {res:.1e} | {lerr:.1e} | {run} |",
+            "| {} | {:.0}-{:.0}, {:.1}-{:.1}, {:.1}-{:.1} | {init:.2} | {} | {nodes_min}-{nodes_max} | {} ({} / {} / {} / {} / {}) | {res:.1e} | {lerr:.1e} | {:.1}% / {:.1}% | {run} |",
             pair.name,
             r.speed.0 / rpm,
             r.speed.1 / rpm,
@@ -67,6 +83,8 @@ fn main() {
             count(|x| x.euler_fallbacks > 0),
             count(|x| x.continuations > 0),
             count(|x| x.refinements > 0),
+            100.0 * median,
+            100.0 * largest,
         );
     }
 }

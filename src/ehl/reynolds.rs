@@ -211,6 +211,12 @@ pub(crate) struct EhlSystem {
     step: Vec<f64>,
     trial_p: Vec<f64>,
     saved_p: Vec<f64>,
+    /// Work meter: Newton iterations taken by `newton` (converged or not),
+    /// each counted `work_weight` times, and the count at which `newton`
+    /// stops with `EhlError::WorkBudget` (`usize::MAX`: no limit).
+    pub work: usize,
+    pub work_limit: usize,
+    pub work_weight: usize,
 }
 
 impl EhlSystem {
@@ -266,6 +272,9 @@ impl EhlSystem {
             step: vec![0.0; n + 1],
             trial_p: vec![0.0; n],
             saved_p: vec![0.0; n],
+            work: 0,
+            work_limit: usize::MAX,
+            work_weight: 1,
             grid,
         }
     }
@@ -596,6 +605,13 @@ impl EhlSystem {
                     krylov_iterations: krylov,
                 });
             }
+            if self.work.saturating_add(self.work_weight) > self.work_limit {
+                return Err(EhlError::WorkBudget {
+                    work: self.work,
+                    budget: self.work_limit,
+                });
+            }
+            self.work += self.work_weight;
             // The preconditioner is assembled and factorised at every Newton
             // iterate (O(N m^2), a few GMRES iterations' worth): reusing it
             // while GMRES stayed fast was tried and saved nothing. Over the 27

@@ -172,6 +172,27 @@ impl TransientSolver {
         self.time
     }
 
+    /// Meters the solver's work against a budget shared with earlier
+    /// solvers of the same tooth pass: `used` Newton iterations (in units of
+    /// the pass's a-priori grid) were spent before this solver, each of
+    /// its own iterations counts `weight` units (its grid's spacing ratio
+    /// to the a-priori grid), and once `budget` units are spent every
+    /// Newton solve fails with `EhlError::WorkBudget` (which no retry of
+    /// `step` or `advance` catches). The steady start's iterations are
+    /// counted too.
+    pub fn meter_work(&mut self, used: usize, budget: usize, weight: usize) {
+        let weight = weight.max(1);
+        self.system.work = used.saturating_add(self.system.work.saturating_mul(weight));
+        self.system.work_weight = weight;
+        self.system.work_limit = budget;
+    }
+
+    /// Work spent so far by the tooth pass (`meter_work`; without a meter,
+    /// the Newton iterations of this solver, converged or not).
+    pub fn work(&self) -> usize {
+        self.system.work
+    }
+
     /// How many step starts had a film <= 0 somewhere and were made
     /// feasible by raising H0 (`FEASIBLE_FILM_FRACTION`).
     pub fn feasibility_lifts(&self) -> usize {
@@ -297,12 +318,13 @@ impl TransientSolver {
                     continue;
                 }
                 result = self.system.newton();
-                if result.is_ok() {
+                if !matches!(result, Err(EhlError::NotConverged { .. })) {
+                    // Converged, or out of work budget: no other start.
                     break 'starts;
                 }
             }
         }
-        if result.is_err() {
+        if matches!(result, Err(EhlError::NotConverged { .. })) {
             result = self.load_continuation(conditions, h0_saved, floor);
         }
         let stats = match result {

@@ -291,6 +291,9 @@ pub struct PassOptions {
     /// pipeline and the operating map set it from the parameters
     /// (`AsperityContact::from_params`).
     pub asperity: Option<AsperityContact>,
+    /// The pass's work budget in Newton iterations per a-priori step
+    /// (`pass_work_budget`; `PASS_WORK_MULTIPLE`).
+    pub work_multiple: usize,
 }
 
 impl PassOptions {
@@ -314,6 +317,7 @@ impl Default for PassOptions {
             coarse_courant_number: DEFAULT_COARSE_COURANT_NUMBER,
             far_courant_number: DEFAULT_FAR_COURANT_NUMBER,
             asperity: None,
+            work_multiple: PASS_WORK_MULTIPLE,
         }
     }
 }
@@ -419,6 +423,11 @@ pub struct ToothPass {
     /// Film passes run: 1 for smooth flanks, the load-sharing passes for
     /// rough ones (`tooth_pass`).
     pub film_passes: usize,
+    /// Work of the pass over all its retries (Newton iterations, converged
+    /// or not, in units of the a-priori grid; `pass_work_budget`) and its
+    /// budget (of the last film pass with rough flanks).
+    pub work: usize,
+    pub work_budget: usize,
 }
 
 /// The convergence record of one tooth pass: its cost, the grid it ran on,
@@ -440,6 +449,9 @@ pub struct PassReport {
     pub max_load_error: f64,
     /// Film passes of the load sharing with rough flanks (1 when smooth).
     pub film_passes: usize,
+    /// Work over all retries and its budget (`ToothPass::work`).
+    pub work: usize,
+    pub work_budget: usize,
 }
 
 impl PassReport {
@@ -471,6 +483,8 @@ impl ToothPass {
             max_residual: self.max_residual,
             max_load_error: self.max_load_error,
             film_passes: self.film_passes,
+            work: self.work,
+            work_budget: self.work_budget,
         }
     }
 
@@ -549,9 +563,14 @@ pub fn reversed_tooth_pass(
         &[],
     )
     .map_err(|e| match e {
-        DampingError::Ehl { position, source } => DampingError::Ehl {
+        DampingError::Ehl {
+            position,
+            source,
+            nodes,
+        } => DampingError::Ehl {
             position: t1t2 - position,
             source,
+            nodes,
         },
         other => other,
     })
@@ -967,6 +986,7 @@ pub fn tooth_pass(
             continuations: pass.continuations + next.continuations,
             refinements: pass.refinements + next.refinements,
             nodes: pass.nodes.max(next.nodes),
+            work: pass.work + next.work,
             max_residual: pass.max_residual.max(next.max_residual),
             max_load_error: pass.max_load_error.max(next.max_load_error),
             ..next
@@ -1096,6 +1116,12 @@ fn film_pass(
         });
     }
     let floor = MIN_LOAD_FRACTION * nominal_load.abs().max(f64::MIN_POSITIVE);
+    let intervals = loaded_intervals(gear, table, floor);
+    let grids: Vec<usize> = intervals
+        .iter()
+        .map(|&interval| pass_nodes(gear, table, lubricant, omega1, floor, interval, options))
+        .collect();
+    let budget = pass_work_budget(gear, table, omega1, floor, &intervals, &grids, options);
     let mut pass = ToothPass {
         knots: Vec::new(),
         steps: 0,
@@ -1113,8 +1139,9 @@ fn film_pass(
         max_residual: 0.0,
         max_load_error: 0.0,
         film_passes: 1,
+        work: 0,
+        work_budget: budget,
     };
-    let intervals = loaded_intervals(gear, table, floor);
     if intervals.is_empty() {
         // A pair that never carries the floor: no film anywhere.
         pass.knots = vec![
@@ -1123,8 +1150,12 @@ fn film_pass(
         ];
         return Ok(pass);
     }
-    for &interval in &intervals {
-        let nodes = pass_nodes(gear, table, lubricant, omega1, floor, interval, options);
+    let mut meter = WorkMeter {
+        used: 0,
+        budget,
+        weight: 1,
+    };
+    for (&interval, &nodes) in intervals.iter().zip(&grids) {
         let mut ehl = EhlOptions {
             nodes,
             ..options.ehl
@@ -1132,6 +1163,10 @@ fn film_pass(
         let mut refinements = 0;
         let part = loop {
             let opts = PassOptions { ehl, ..*options };
+            // An iteration on the refined grid costs (N - 1)/(N0 - 1) of the
+            // a-priori grid's (the steps follow the grid, and so does each
+            // Newton iteration's linear solve).
+            meter.weight = (ehl.nodes - 1) / (nodes - 1).max(1);
             match pass_interval(
                 gear,
                 table,
@@ -1142,6 +1177,7 @@ fn film_pass(
                 &opts,
                 snapshot_at,
                 shares,
+                &mut meter,
             ) {
                 Ok(part) => break part,
                 Err(DampingError::Ehl {
@@ -1158,7 +1194,77 @@ fn film_pass(
         pass.nodes = pass.nodes.max(ehl.nodes);
         pass.absorb(part);
     }
+    pass.work = meter.used;
     Ok(pass)
+}
+
+/// Work of a tooth pass so far (`used`, Newton iterations in units of the
+/// a-priori grid), its budget, and the weight of one iteration on the
+/// grid now solved (`film_pass`).
+struct WorkMeter {
+    used: usize,
+    budget: usize,
+    weight: usize,
+}
+
+/// Newton iterations per a-priori step a tooth pass may spend over all its
+/// retries (`pass_work_budget`). A pass that converges without a retry
+/// takes about 2-4 iterations per step from the predictor; a grid
+/// refinement reruns the pass at 4 times its work (twice the steps, each
+/// iteration on twice the nodes), so a pass that converges only on its
+/// second refinement costs 1 + 4 + 16 = 21 unretried passes plus the
+/// failed Newton solves before each refinement. 100 leaves that case a
+/// margin of about 2 (the corpus's most expensive pass, docs/damping.md
+/// "Work bound"), and bounds a pass that cannot converge to about 30
+/// unretried passes instead of the product of all the retries (each failed
+/// Newton solve up to 200 iterations, x 2 starts x implicit Euler x 6 step
+/// splits x 8 continuation parts x 2 refinements).
+pub const PASS_WORK_MULTIPLE: usize = 100;
+
+/// The work budget of a tooth pass over `intervals` with the a-priori
+/// grids `grids` (`pass_nodes`): `options.work_multiple` Newton iterations
+/// per a-priori step, the a-priori steps being the interval's length over
+/// the fine step (`courant_number` Courant steps of the interval's grid,
+/// dx/u_r of its reference instant, the largest Hertz half-width), plus
+/// one per interval. Deterministic: it depends on the pass's inputs only,
+/// not on the machine, the thread count or the time taken.
+pub fn pass_work_budget(
+    gear: &GearPair,
+    table: &MeshTable,
+    omega1: f64,
+    floor: f64,
+    intervals: &[(f64, f64)],
+    grids: &[usize],
+    options: &PassOptions,
+) -> usize {
+    let v_loa = gear.pinion.base_radius * omega1;
+    let steps: f64 = intervals
+        .iter()
+        .zip(grids)
+        .map(|(&(s_on, s_off), &nodes)| {
+            let probes = path_conditions(gear, table, omega1, floor, (s_on, s_off));
+            let reference = grid_reference(&probes);
+            let dx = (options.ehl.outlet - options.ehl.inlet) / (nodes.max(2) - 1) as f64;
+            let ds = options.courant_number * dx * reference.hertz_half_width()
+                / reference.rolling_speed()
+                * v_loa;
+            let n = ((s_off - s_on) / ds).ceil();
+            if n.is_finite() { n.max(0.0) + 1.0 } else { 1.0 }
+        })
+        .sum();
+    (options.work_multiple as f64 * steps).min(usize::MAX as f64 / 2.0) as usize
+}
+
+/// The grid reference of a pass interval: the instant with the largest
+/// Hertz half-width among `probes` (`path_conditions`).
+fn grid_reference(probes: &[ContactConditions]) -> ContactConditions {
+    let mut reference = probes[0];
+    for c in probes {
+        if c.hertz_half_width() > reference.hertz_half_width() {
+            reference = *c;
+        }
+    }
+    reference
 }
 
 /// Times a tooth pass that failed is run again on a grid with twice the
@@ -1373,22 +1479,20 @@ fn pass_interval(
     options: &PassOptions,
     snapshot_at: &[f64],
     shares: Option<&[(f64, f64)]>,
+    meter: &mut WorkMeter,
 ) -> Result<ToothPass, DampingError> {
     let v_loa = gear.pinion.base_radius * omega1;
+    let nodes = options.ehl.nodes;
     let ehl_err = |s: f64| {
         move |e: EhlError| DampingError::Ehl {
             position: s,
             source: e,
+            nodes,
         }
     };
     // Reference for the grid: the largest Hertz half-width along the path.
     let probes = path_conditions(gear, table, omega1, floor, (s_on, s_off));
-    let mut reference = probes[0];
-    for c in &probes {
-        if c.hertz_half_width() > reference.hertz_half_width() {
-            reference = *c;
-        }
-    }
+    let reference = grid_reference(&probes);
     // The film's share of the load and of E' at s (1 for smooth flanks:
     // the conditions are then exactly the smooth pass's).
     let share = |s: f64, side: Side| shares.map_or(1.0, |k| share_at(k, s, side));
@@ -1425,8 +1529,16 @@ fn pass_interval(
         ),
         first_share,
     );
-    let solver = TransientSolver::new(lubricant, &reference, 0.0, &first, &options.ehl)
+    let mut solver = TransientSolver::new(lubricant, &reference, 0.0, &first, &options.ehl)
         .map_err(ehl_err(s_on))?;
+    solver.meter_work(meter.used, meter.budget, meter.weight);
+    meter.used = solver.work();
+    if meter.used > meter.budget {
+        return Err(ehl_err(s_on)(EhlError::WorkBudget {
+            work: meter.used,
+            budget: meter.budget,
+        }));
+    }
     let ds_target = options.courant_number * solver.courant_time_step() * v_loa;
     let mut knots = vec![(s_on, values_at(&solver.summary(), first_share))];
     let mut wanted: Vec<f64> = snapshot_at.to_vec();
@@ -1534,9 +1646,9 @@ fn pass_interval(
                 f,
             );
             taken.clear();
-            stepper
-                .advance(s, &c, &at, &mut taken)
-                .map_err(ehl_err(s))?;
+            let advanced = stepper.advance(s, &c, &at, &mut taken);
+            meter.used = stepper.solver.work();
+            advanced.map_err(ehl_err(s))?;
             for (x, summary) in &taken {
                 steps += 1;
                 max_iterations = max_iterations.max(summary.iterations);
@@ -1580,6 +1692,8 @@ fn pass_interval(
         max_residual,
         max_load_error,
         film_passes: 1,
+        work: 0,
+        work_budget: meter.budget,
     })
 }
 

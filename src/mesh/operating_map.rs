@@ -341,6 +341,17 @@ fn node_failure(
         | DampingError::Internal(_)
         | DampingError::Budget { .. } => String::new(),
     };
+    // The finest grid the pass reached (its a-priori choice and its
+    // refinements): raising ehlNodes helps only beyond it.
+    let reached = match error {
+        DampingError::Ehl { nodes: r, .. } => (*r).max(nodes),
+        _ => nodes,
+    };
+    let grid = if reached > nodes {
+        format!("raise ehlNodes above {reached} (now {nodes}; the pass refined its grid to {reached} nodes)")
+    } else {
+        format!("raise ehlNodes (now {nodes})")
+    };
     let node = if at_edges.is_empty() {
         "a node inside the map's range".to_string()
     } else {
@@ -353,7 +364,7 @@ fn node_failure(
             "the EHL tooth pass{history} of {node} ({:.1} rpm, {:.1} N m, {:.2} degC) failed{place}: {}. \
              The film is thinnest at low speed, hot oil and high torque: {change} \
              (the map's range is {:.1}-{:.1} rpm, {:.1}-{:.1} N m, {:.2}-{:.2} degC), \
-             or raise ehlNodes (now {nodes}), or use dampingModel 0",
+             or {grid}, or use dampingModel 0",
             point.speed / RPM,
             point.torque,
             point.oil_temperature - CELSIUS,
@@ -1647,6 +1658,7 @@ mod tests {
                 residual: 1.5,
                 load_error: 1e-6,
             },
+            nodes: 129,
         };
         let corner = NodeIndex {
             index: (0, 6, 4),
@@ -1688,5 +1700,23 @@ mod tests {
             "{e:?}"
         );
         assert!(!e.to_string().contains("operating map ="), "{e}");
+        // A pass that refined its grid names the finest grid it reached.
+        let refined = DampingError::Ehl {
+            position: gear.lpstc + 0.4e-3,
+            source: EhlError::WorkBudget {
+                work: 1000,
+                budget: 1000,
+            },
+            nodes: 513,
+        };
+        let e = node_failure(&gear, &range, &point, corner, 129, "", &refined);
+        let text = e.to_string();
+        for part in [
+            "raise ehlNodes above 513 (now 129; the pass refined its grid to 513 nodes)",
+            "work budget (1000 of 1000 Newton",
+            "raise speedMin",
+        ] {
+            assert!(text.contains(part), "{part:?} missing in: {text}");
+        }
     }
 }

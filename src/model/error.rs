@@ -312,6 +312,10 @@ pub enum EhlError {
         residual: f64,
         load_error: f64,
     },
+    /// A tooth pass used up its work budget (Newton iterations on its
+    /// a-priori grid, over all its retries; `mesh::damping::pass_work_budget`)
+    /// before it reached its end.
+    WorkBudget { work: usize, budget: usize },
 }
 
 impl fmt::Display for EhlError {
@@ -332,6 +336,11 @@ impl fmt::Display for EhlError {
             } => write!(
                 f,
                 "EHL solve did not converge after {iterations} iterations (residual {residual:.3e}, load error {load_error:.3e})"
+            ),
+            EhlError::WorkBudget { work, budget } => write!(
+                f,
+                "the tooth pass's retries used up its work budget ({work} of {budget} Newton \
+                 iterations on its a-priori grid) without converging"
             ),
         }
     }
@@ -354,8 +363,13 @@ pub enum DampingError {
         value: f64,
         reason: String,
     },
-    /// The EHL solver failed at a contact position s along the LOA \[m\].
-    Ehl { position: f64, source: EhlError },
+    /// The EHL solver failed at a contact position s along the LOA \[m\],
+    /// on a grid of `nodes` nodes (the finest the pass reached).
+    Ehl {
+        position: f64,
+        source: EhlError,
+        nodes: usize,
+    },
     /// A failure of the implementation, not of an input (a worker thread
     /// that panicked, a table the map built itself that is inconsistent).
     Internal(String),
@@ -377,9 +391,12 @@ impl fmt::Display for DampingError {
                     "parameter {field} = {value} is invalid for the EHL damping: {reason}"
                 )
             }
-            DampingError::Ehl { position, .. } => write!(
+            DampingError::Ehl {
+                position, nodes, ..
+            } => write!(
                 f,
-                "EHL solution failed at contact position s = {:.4} mm along the line of action",
+                "EHL solution failed at contact position s = {:.4} mm along the line of action \
+                 (on {nodes} grid nodes)",
                 position * 1e3
             ),
             DampingError::Internal(reason) => write!(
@@ -594,6 +611,7 @@ mod tests {
         let e: ModelError = DampingError::Ehl {
             position: 0.0123,
             source: cause.clone(),
+            nodes: 129,
         }
         .into();
         let src = e.source().expect("the EHL error is the source");
@@ -602,7 +620,8 @@ mod tests {
         assert_eq!(
             text,
             format!(
-                "EHL solution failed at contact position s = 12.3000 mm along the line of action: {cause}"
+                "EHL solution failed at contact position s = 12.3000 mm along the line of action \
+                 (on 129 grid nodes): {cause}"
             )
         );
         assert_eq!(text.matches("did not converge").count(), 1);
