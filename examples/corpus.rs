@@ -19,11 +19,11 @@ fn main() {
         "| pair | map range [rpm, N m, degC] | init [s] | passes | grid nodes | passes retried (split / feasible start / Euler / continuation / finer grid) | largest residual | largest load error | work of budget (median / largest) | 20 ms run |"
     );
     println!("|---|---|---|---|---|---|---|---|---|---|");
-    // CORPUS_PAIRS: a comma-separated list of pair names to run (all by default).
+    // CORPUS_PAIRS: a semicolon-separated list of pair names to run (all by default).
     let only = std::env::var("CORPUS_PAIRS").ok();
     for pair in corpus_pairs::pairs() {
         if let Some(only) = &only
-            && !only.split(',').any(|n| n == pair.name)
+            && !only.split(';').any(|n| n == pair.name)
         {
             continue;
         }

@@ -129,10 +129,48 @@ fn all_corpus_pairs() {
 }
 
 /// Stage 2 of the two-stage gearbox (30/60, 1000 rpm, 600 N m): the tooth
-/// pass at the map's corner 250 rpm, 900 N m, 75 degC fails right after
-/// the LPSTC (docs/corpus.md). Ignored until it builds; several minutes.
+/// pass at the map's corner 250 rpm, 900 N m, 75 degC does not converge
+/// (docs/corpus.md). Ignored until it builds; about a minute and a half
+/// to fail.
 #[test]
 #[ignore]
 fn two_stage_stage_2() {
     check(&pairs_named(&[FAILING])[0]);
+}
+
+/// The pass that does not converge, stage 2's corner (250 rpm, 900 N m,
+/// 75 degC) as a one-node map, ends within its work budget
+/// (`damping::pass_work_budget`, docs/damping.md "Work bound"): the
+/// initialization fails with an error that names the parameter to change
+/// (ehlNodes for a one-node map, `operating_map::node_failure`), the
+/// operating point, and the work spent, at most the budget. Oracle: the
+/// work bound's definition (the counts in the message), not a time.
+#[test]
+fn a_pass_that_does_not_converge_ends_within_its_work_budget() {
+    let mut p = pairs_named(&[FAILING])[0].params.clone();
+    p.nominal_speed = 250.0 * corpus_pairs::RPM;
+    p.nominal_torque = 900.0;
+    p.oil_temperature = 75.0 + corpus_pairs::CELSIUS;
+    p.map.speed_min = p.nominal_speed;
+    p.map.speed_max = p.nominal_speed;
+    p.map.torque_min = p.nominal_torque;
+    p.map.torque_max = p.nominal_torque;
+    p.map.oil_temperature_min = p.oil_temperature;
+    p.map.oil_temperature_max = p.oil_temperature;
+    let e = match Slave::new(p.clone(), start_inputs(&p), 0.0) {
+        Ok(_) => panic!("stage 2's corner pass converged: move it to the corpus test"),
+        Err(e) => e,
+    };
+    assert_eq!(e.field(), Some("ehlNodes"), "{e}");
+    let text = e.to_string();
+    for part in ["250.0 rpm, 900.0 N m, 75.00 degC", "raise ehlNodes", "work budget ("] {
+        assert!(text.contains(part), "{part:?} missing in: {text}");
+    }
+    // "work budget (W of B Newton iterations ...)": W <= B.
+    let counts = text.split("work budget (").nth(1).unwrap_or_default();
+    let mut words = counts.split(' ');
+    let work: usize = words.next().and_then(|w| w.parse().ok()).expect("work count");
+    assert_eq!(words.next(), Some("of"));
+    let budget: usize = words.next().and_then(|w| w.parse().ok()).expect("budget");
+    assert!(work <= budget && budget > 0, "work {work}, budget {budget}");
 }

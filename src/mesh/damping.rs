@@ -293,7 +293,7 @@ pub struct PassOptions {
     pub asperity: Option<AsperityContact>,
     /// The pass's work budget in Newton iterations per a-priori step
     /// (`pass_work_budget`; `PASS_WORK_MULTIPLE`).
-    pub work_multiple: usize,
+    pub work_multiple: f64,
 }
 
 impl PassOptions {
@@ -1219,7 +1219,7 @@ struct WorkMeter {
 /// unretried passes instead of the product of all the retries (each failed
 /// Newton solve up to 200 iterations, x 2 starts x implicit Euler x 6 step
 /// splits x 8 continuation parts x 2 refinements).
-pub const PASS_WORK_MULTIPLE: usize = 100;
+pub const PASS_WORK_MULTIPLE: f64 = 20.0;
 
 /// The work budget of a tooth pass over `intervals` with the a-priori
 /// grids `grids` (`pass_nodes`): `options.work_multiple` Newton iterations
@@ -1252,7 +1252,12 @@ pub fn pass_work_budget(
             if n.is_finite() { n.max(0.0) + 1.0 } else { 1.0 }
         })
         .sum();
-    (options.work_multiple as f64 * steps).min(usize::MAX as f64 / 2.0) as usize
+    let budget = options.work_multiple * steps;
+    if budget.is_finite() && budget > 0.0 {
+        budget.min(usize::MAX as f64 / 2.0) as usize
+    } else {
+        0
+    }
 }
 
 /// The grid reference of a pass interval: the instant with the largest

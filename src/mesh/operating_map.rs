@@ -348,7 +348,9 @@ fn node_failure(
         _ => nodes,
     };
     let grid = if reached > nodes {
-        format!("raise ehlNodes above {reached} (now {nodes}; the pass refined its grid to {reached} nodes)")
+        format!(
+            "raise ehlNodes above {reached} (now {nodes}; the pass's grid reached {reached} nodes)"
+        )
     } else {
         format!("raise ehlNodes (now {nodes})")
     };
@@ -1642,6 +1644,29 @@ mod tests {
     /// what to change; a node inside the range names ehlNodes. Oracle: the
     /// rule of `node_failure`.
     #[test]
+    fn a_failing_map_starts_no_node_after_its_first_failure() {
+        // Every node from index 3 on fails (as the thin-film corner's passes
+        // do): each worker runs at most one failing node, since it records
+        // its failure before it takes its next index, and no index above a
+        // recorded failure is started. Oracle: 3 good nodes + one failing
+        // node per worker at most; the first failure (by index) is returned.
+        for threads in [1, 2, 4] {
+            let calls = AtomicUsize::new(0);
+            let r = parallel_map(1000, threads, |idx| {
+                calls.fetch_add(1, Ordering::Relaxed);
+                if idx >= 3 {
+                    Err(DampingError::Internal(format!("node {idx}")))
+                } else {
+                    Ok(idx)
+                }
+            });
+            assert_eq!(r, Err(DampingError::Internal("node 3".into())));
+            let n = calls.into_inner();
+            assert!(n <= 3 + threads, "{n} nodes started on {threads} threads");
+        }
+    }
+
+    #[test]
     fn a_failed_node_names_the_map_parameter_to_change() {
         let params = ModelParameters::default();
         let gear = GearPair::new(&params).unwrap();
@@ -1712,7 +1737,7 @@ mod tests {
         let e = node_failure(&gear, &range, &point, corner, 129, "", &refined);
         let text = e.to_string();
         for part in [
-            "raise ehlNodes above 513 (now 129; the pass refined its grid to 513 nodes)",
+            "raise ehlNodes above 513 (now 129; the pass's grid reached 513 nodes)",
             "work budget (1000 of 1000 Newton",
             "raise speedMin",
         ] {
