@@ -33,7 +33,10 @@ fn main() {
             Ok(s) => s,
             Err(e) => {
                 let init = t0.elapsed().as_secs_f64();
-                println!("| {} | | FAILED after {init:.1} s: {e} | | | | | | | |", pair.name);
+                println!(
+                    "| {} | | FAILED after {init:.1} s: {e} | | | | | | | |",
+                    pair.name
+                );
                 eprintln!("{}: {}", pair.name, pair.source);
                 continue;
             }

@@ -163,13 +163,20 @@ fn a_pass_that_does_not_converge_ends_within_its_work_budget() {
     };
     assert_eq!(e.field(), Some("ehlNodes"), "{e}");
     let text = e.to_string();
-    for part in ["250.0 rpm, 900.0 N m, 75.00 degC", "raise ehlNodes", "work budget ("] {
+    for part in [
+        "250.0 rpm, 900.0 N m, 75.00 degC",
+        "raise ehlNodes",
+        "work budget (",
+    ] {
         assert!(text.contains(part), "{part:?} missing in: {text}");
     }
     // "work budget (W of B Newton iterations ...)": W <= B.
     let counts = text.split("work budget (").nth(1).unwrap_or_default();
     let mut words = counts.split(' ');
-    let work: usize = words.next().and_then(|w| w.parse().ok()).expect("work count");
+    let work: usize = words
+        .next()
+        .and_then(|w| w.parse().ok())
+        .expect("work count");
     assert_eq!(words.next(), Some("of"));
     let budget: usize = words.next().and_then(|w| w.parse().ok()).expect("budget");
     assert!(work <= budget && budget > 0, "work {work}, budget {budget}");

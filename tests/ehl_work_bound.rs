@@ -47,7 +47,12 @@ fn a_converging_pass_stays_inside_its_budget() {
     let options = pipeline::pass_options(&params);
     let p = pass(&params, &options).expect("the example's pass converges");
     assert!(p.work_budget > 0);
-    assert!(p.work >= p.newton_iterations, "{} < {}", p.work, p.newton_iterations);
+    assert!(
+        p.work >= p.newton_iterations,
+        "{} < {}",
+        p.work,
+        p.newton_iterations
+    );
     assert!(p.work <= p.work_budget, "{} > {}", p.work, p.work_budget);
     // Measured headroom (docs/damping.md): the example's pass uses about 3%
     // of the budget; a tenth of it is the bound asserted here.
@@ -74,20 +79,21 @@ fn a_pass_out_of_work_stops_within_its_budget() {
         work_multiple: PASS_WORK_MULTIPLE * 0.2 * full.work as f64 / full.work_budget as f64,
         ..options
     };
-    match pass(&params, &tiny) {
-        Err(DampingError::Ehl {
-            source: EhlError::WorkBudget { work, budget },
-            nodes,
-            ..
-        }) => {
-            // Linear in the multiple (to the integer rounding).
-            let expected = 0.2 * full.work as f64;
-            assert!((budget as f64 - expected).abs() <= 1.0, "{budget} vs {expected}");
-            assert!(work <= budget, "{work} > {budget}");
-            assert_eq!(nodes, full.nodes, "a finer grid was tried");
-        }
-        other => panic!("expected the work budget to stop the pass, got {other:?}"),
-    }
+    let e = pass(&params, &tiny).expect_err("the pass runs out of work");
+    let DampingError::Ehl { source, nodes, .. } = &e else {
+        panic!("expected an EHL failure, got {e:?}")
+    };
+    let EhlError::WorkBudget { work, budget } = **source else {
+        panic!("expected the work budget to stop the pass, got {source:?}")
+    };
+    // Linear in the multiple (to the integer rounding).
+    let expected = 0.2 * full.work as f64;
+    assert!(
+        (budget as f64 - expected).abs() <= 1.0,
+        "{budget} vs {expected}"
+    );
+    assert!(work <= budget, "{work} > {budget}");
+    assert_eq!(*nodes, full.nodes, "a finer grid was tried");
 }
 
 /// A map whose pass runs out of work fails with a message that names the

@@ -1180,10 +1180,10 @@ fn film_pass(
                 &mut meter,
             ) {
                 Ok(part) => break part,
-                Err(DampingError::Ehl {
-                    source: EhlError::NotConverged { .. },
-                    ..
-                }) if refinements < MAX_PASS_REFINEMENTS => {
+                Err(DampingError::Ehl { source, .. })
+                    if matches!(*source, EhlError::NotConverged { .. })
+                        && refinements < MAX_PASS_REFINEMENTS =>
+                {
                     refinements += 1;
                     ehl.nodes = 2 * ehl.nodes - 1;
                 }
@@ -1491,7 +1491,7 @@ fn pass_interval(
     let ehl_err = |s: f64| {
         move |e: EhlError| DampingError::Ehl {
             position: s,
-            source: e,
+            source: Box::new(e),
             nodes,
         }
     };

@@ -1678,11 +1678,11 @@ mod tests {
         };
         let cause = DampingError::Ehl {
             position: gear.lpstc + 0.4e-3,
-            source: EhlError::NotConverged {
+            source: Box::new(EhlError::NotConverged {
                 iterations: 200,
                 residual: 1.5,
                 load_error: 1e-6,
-            },
+            }),
             nodes: 129,
         };
         let corner = NodeIndex {
@@ -1728,10 +1728,10 @@ mod tests {
         // A pass that refined its grid names the finest grid it reached.
         let refined = DampingError::Ehl {
             position: gear.lpstc + 0.4e-3,
-            source: EhlError::WorkBudget {
+            source: Box::new(EhlError::WorkBudget {
                 work: 1000,
                 budget: 1000,
-            },
+            }),
             nodes: 513,
         };
         let e = node_failure(&gear, &range, &point, corner, 129, "", &refined);

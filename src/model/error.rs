@@ -367,7 +367,7 @@ pub enum DampingError {
     /// on a grid of `nodes` nodes (the finest the pass reached).
     Ehl {
         position: f64,
-        source: EhlError,
+        source: Box<EhlError>,
         nodes: usize,
     },
     /// A failure of the implementation, not of an input (a worker thread
@@ -415,7 +415,7 @@ impl StdError for DampingError {
             DampingError::Parameter { .. }
             | DampingError::Internal(_)
             | DampingError::Budget { .. } => None,
-            DampingError::Ehl { source, .. } => Some(source),
+            DampingError::Ehl { source, .. } => Some(source.as_ref()),
         }
     }
 }
@@ -518,10 +518,10 @@ impl ModelError {
             ModelError::Ehl(EhlError::InvalidInput { field, .. }) => Some(field),
             ModelError::Ehl(EhlError::Lubricant(e)) => Some(e.field()),
             ModelError::Damping(DampingError::Parameter { field, .. }) => Some(field),
-            ModelError::Damping(DampingError::Ehl {
-                source: EhlError::Lubricant(e),
-                ..
-            }) => Some(e.field()),
+            ModelError::Damping(DampingError::Ehl { source, .. }) => match source.as_ref() {
+                EhlError::Lubricant(e) => Some(e.field()),
+                _ => None,
+            },
             ModelError::NonFinite { name, .. } => Some(name),
             ModelError::State {
                 source: Some(e), ..
@@ -610,7 +610,7 @@ mod tests {
         };
         let e: ModelError = DampingError::Ehl {
             position: 0.0123,
-            source: cause.clone(),
+            source: Box::new(cause.clone()),
             nodes: 129,
         }
         .into();
