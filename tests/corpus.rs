@@ -10,7 +10,8 @@
 //! about a minute) runs every other pair of the corpus:
 //! `cargo test --release --test corpus -- --ignored`. Stage 2 of the
 //! gearbox does not initialize yet on its derived range (docs/corpus.md):
-//! `two_stage_stage_2` (ignored) is its case.
+//! `two_stage_stage_2` (ignored) is its case; its corner pass, which does
+//! not converge, checks the pass's work bound in the default suite.
 
 mod corpus_pairs;
 
