@@ -1328,6 +1328,18 @@ impl Dynamics {
         let f = t.weight(k, phase);
         let (a, b) = (t.point(k), t.point(k + 1));
         let offset = if contact == Contact::Back { N_COEF } else { 0 };
+        let ste = |i: usize| a[i] + f * (b[i] - a[i]);
+        if self.model == DampingModel::ConstantZeta {
+            // The constant damping reads only k and e of the flank (the
+            // same arithmetic as the blend below, so bit-identical; the
+            // film's coefficients stay 0).
+            let c = Coefficients {
+                stiffness: ste(offset),
+                ste: ste(offset + 1),
+                ..Coefficients::default()
+            };
+            return (c, (ste(1), ste(N_COEF + 1)), k);
+        }
         // Two blends of fixed length (the head, then the pairs if asked).
         fn blend<const N: usize>(a: &[f64], b: &[f64], f: f64, out: &mut [f64]) {
             let (a, b): (&[f64; N], &[f64; N]) = match (a.try_into(), b.try_into()) {
@@ -1350,7 +1362,6 @@ impl Dynamics {
         } else {
             HEAD_COEF
         };
-        let ste = |i: usize| a[i] + f * (b[i] - a[i]);
         (
             Coefficients::from_slice(&out[..n]),
             (ste(1), ste(N_COEF + 1)),
@@ -1424,7 +1435,9 @@ impl Dynamics {
     ) -> (Coefficients, (f64, f64), usize, bool) {
         let w1 = y[OMEGA1];
         let w2 = (self.r1 * w1 - y[DTE_RATE]) * self.inv_r2;
-        let saturated = self.rolling_saturated(w1, w2);
+        // Only the full EHL damping reads whether the rolling tractions
+        // are saturated (`forces_with`).
+        let saturated = self.model == DampingModel::EhlFull && self.rolling_saturated(w1, w2);
         let pairs = !saturated
             && self.model == DampingModel::EhlFull
             && contact != Contact::Separated
