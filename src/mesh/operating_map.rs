@@ -341,6 +341,19 @@ fn node_failure(
         | DampingError::Internal(_)
         | DampingError::Budget { .. } => String::new(),
     };
+    // The finest grid the pass reached (its a-priori choice and its
+    // refinements): raising ehlNodes helps only beyond it.
+    let reached = match error {
+        DampingError::Ehl { nodes: r, .. } => (*r).max(nodes),
+        _ => nodes,
+    };
+    let grid = if reached > nodes {
+        format!(
+            "raise ehlNodes above {reached} (now {nodes}; the pass's grid reached {reached} nodes)"
+        )
+    } else {
+        format!("raise ehlNodes (now {nodes})")
+    };
     let node = if at_edges.is_empty() {
         "a node inside the map's range".to_string()
     } else {
@@ -353,7 +366,7 @@ fn node_failure(
             "the EHL tooth pass{history} of {node} ({:.1} rpm, {:.1} N m, {:.2} degC) failed{place}: {}. \
              The film is thinnest at low speed, hot oil and high torque: {change} \
              (the map's range is {:.1}-{:.1} rpm, {:.1}-{:.1} N m, {:.2}-{:.2} degC), \
-             or raise ehlNodes (now {nodes}), or use dampingModel 0",
+             or {grid}, or use dampingModel 0",
             point.speed / RPM,
             point.torque,
             point.oil_temperature - CELSIUS,
@@ -1631,6 +1644,29 @@ mod tests {
     /// what to change; a node inside the range names ehlNodes. Oracle: the
     /// rule of `node_failure`.
     #[test]
+    fn a_failing_map_starts_no_node_after_its_first_failure() {
+        // Every node from index 3 on fails (as the thin-film corner's passes
+        // do): each worker runs at most one failing node, since it records
+        // its failure before it takes its next index, and no index above a
+        // recorded failure is started. Oracle: 3 good nodes + one failing
+        // node per worker at most; the first failure (by index) is returned.
+        for threads in [1, 2, 4] {
+            let calls = AtomicUsize::new(0);
+            let r = parallel_map(1000, threads, |idx| {
+                calls.fetch_add(1, Ordering::Relaxed);
+                if idx >= 3 {
+                    Err(DampingError::Internal(format!("node {idx}")))
+                } else {
+                    Ok(idx)
+                }
+            });
+            assert_eq!(r, Err(DampingError::Internal("node 3".into())));
+            let n = calls.into_inner();
+            assert!(n <= 3 + threads, "{n} nodes started on {threads} threads");
+        }
+    }
+
+    #[test]
     fn a_failed_node_names_the_map_parameter_to_change() {
         let params = ModelParameters::default();
         let gear = GearPair::new(&params).unwrap();
@@ -1642,11 +1678,12 @@ mod tests {
         };
         let cause = DampingError::Ehl {
             position: gear.lpstc + 0.4e-3,
-            source: EhlError::NotConverged {
+            source: Box::new(EhlError::NotConverged {
                 iterations: 200,
                 residual: 1.5,
                 load_error: 1e-6,
-            },
+            }),
+            nodes: 129,
         };
         let corner = NodeIndex {
             index: (0, 6, 4),
@@ -1688,5 +1725,23 @@ mod tests {
             "{e:?}"
         );
         assert!(!e.to_string().contains("operating map ="), "{e}");
+        // A pass that refined its grid names the finest grid it reached.
+        let refined = DampingError::Ehl {
+            position: gear.lpstc + 0.4e-3,
+            source: Box::new(EhlError::WorkBudget {
+                work: 1000,
+                budget: 1000,
+            }),
+            nodes: 513,
+        };
+        let e = node_failure(&gear, &range, &point, corner, 129, "", &refined);
+        let text = e.to_string();
+        for part in [
+            "raise ehlNodes above 513 (now 129; the pass's grid reached 513 nodes)",
+            "work budget (1000 of 1000 Newton",
+            "raise speedMin",
+        ] {
+            assert!(text.contains(part), "{part:?} missing in: {text}");
+        }
     }
 }
