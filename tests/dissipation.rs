@@ -237,6 +237,32 @@ fn report(name: &str, s: &Seen) {
 /// A torque reversal +150 -> -150 N m at +-2000 rpm (speed-held drive, h =
 /// 1e-5 s): drive side, the teeth crossing the backlash (separation), the
 /// back flanks, in either direction of rotation; with dampingLoad 0 and 1.
+/// The start-up case of `start_from_standstill_through_zero_speed_dissipates`
+/// and its rough-flank twin: `p` from standstill, its reference speed ramped
+/// to 800 rpm in 0.15 s and then through zero to -800 rpm in 0.3 s, at
+/// 150 N m, 5000 steps of 1e-4 s, every sample checked (`run`).
+fn run_start_up_ramp(p: &ModelParameters, rng: &mut Lcg) -> Seen {
+    let mut slave = Slave::new(p.clone(), inputs(p, 150.0, 0.0), 0.0).expect("slave");
+    let reference = |t: f64| {
+        if t < 0.15 {
+            800.0 * t / 0.15
+        } else {
+            800.0 - 1600.0 * ((t - 0.15) / 0.3).min(1.0)
+        }
+    };
+    let mut seen = Seen::default();
+    run(
+        &mut slave,
+        5000,
+        1.0e-4,
+        |t| inputs(p, 150.0, reference(t)),
+        true,
+        &mut seen,
+        rng,
+    );
+    seen
+}
+
 #[test]
 fn torque_reversals_in_both_directions_dissipate() {
     let mut rng = Lcg(1);
@@ -282,24 +308,7 @@ fn torque_reversals_in_both_directions_dissipate() {
 fn start_from_standstill_through_zero_speed_dissipates() {
     let mut rng = Lcg(2);
     let p = params(DampingModel::EhlFull, 0.0, 150.0);
-    let mut slave = Slave::new(p.clone(), inputs(&p, 150.0, 0.0), 0.0).expect("slave");
-    let reference = |t: f64| {
-        if t < 0.15 {
-            800.0 * t / 0.15
-        } else {
-            800.0 - 1600.0 * ((t - 0.15) / 0.3).min(1.0)
-        }
-    };
-    let mut seen = Seen::default();
-    run(
-        &mut slave,
-        5000,
-        1.0e-4,
-        |t| inputs(&p, 150.0, reference(t)),
-        true,
-        &mut seen,
-        &mut rng,
-    );
+    let seen = run_start_up_ramp(&p, &mut rng);
     report("standstill -> 800 -> -800 rpm", &seen);
     assert!(
         seen.below_speed_min > 100 && seen.reverse > 100 && seen.refills > 50,
@@ -392,24 +401,7 @@ fn rough_flanks_with_boundary_friction_dissipate() {
     );
 
     let p = rough(params(DampingModel::EhlFull, 0.0, 150.0));
-    let mut slave = Slave::new(p.clone(), inputs(&p, 150.0, 0.0), 0.0).expect("slave");
-    let reference = |t: f64| {
-        if t < 0.15 {
-            800.0 * t / 0.15
-        } else {
-            800.0 - 1600.0 * ((t - 0.15) / 0.3).min(1.0)
-        }
-    };
-    let mut seen = Seen::default();
-    run(
-        &mut slave,
-        5000,
-        1.0e-4,
-        |t| inputs(&p, 150.0, reference(t)),
-        true,
-        &mut seen,
-        &mut rng,
-    );
+    let seen = run_start_up_ramp(&p, &mut rng);
     report("rough flanks, standstill -> 800 -> -800 rpm", &seen);
     assert!(
         seen.below_speed_min > 100 && seen.reverse > 100 && seen.boundary > 1000,

@@ -549,10 +549,26 @@ pub fn build_reversed_mesh_table(
     samples: usize,
 ) -> Result<MeshTable, GeometryError> {
     check_table_arguments(samples, torque)?;
+    let compliance =
+        ComplianceTable::with_bore(gear, params.stiffness_model, params.bore_condition);
+    build_reversed_mesh_table_with(gear, params, torque, samples, compliance)
+}
+
+/// `build_reversed_mesh_table` with a given compliance table (the one the
+/// forward tables use: it does not depend on the torque, so a map builds it
+/// once for all its torque nodes and both flanks' histories).
+pub fn build_reversed_mesh_table_with(
+    gear: &GearPair,
+    params: &ModelParameters,
+    torque: f64,
+    samples: usize,
+    compliance: ComplianceTable,
+) -> Result<MeshTable, GeometryError> {
+    check_table_arguments(samples, torque)?;
     let modifications = ProfileModifications::new(gear, params)?;
     let cycle = MeshCycle {
         gears: gear,
-        compliance: ComplianceTable::with_bore(gear, params.stiffness_model, params.bore_condition),
+        compliance,
         modifications,
         total_load: gear.normal_load(torque),
     };

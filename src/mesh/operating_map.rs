@@ -50,6 +50,8 @@
 //! node's table after them run the same way (`parallel_map`).
 
 use crate::gear::GearPair;
+use crate::gear::load_distribution;
+use crate::gear::stiffness::ComplianceTable;
 use crate::lubricant::{ATF_TABLE, Lubricant};
 use crate::mesh::damping::{self, DampingError, PassOptions};
 use crate::mesh::mixed::AsperityContact;
@@ -404,6 +406,31 @@ struct AxisWeights {
     first: usize,
     count: usize,
     w: [f64; 4],
+}
+
+/// Calls `f(node, w)` for every node of the tensor-product stencil `axes`
+/// (speed, torque, temperature) with its weight w = w_a w_b w_c, in the
+/// order of the nested loops (speed outermost), so sums over it are
+/// bit-identical to writing the loops out.
+#[inline(always)]
+fn for_each_stencil_node(
+    axes: &[AxisWeights; 3],
+    nj: usize,
+    nk: usize,
+    mut f: impl FnMut(usize, f64),
+) {
+    let [a, b, c] = axes;
+    for ia in 0..a.count {
+        for ib in 0..b.count {
+            let wab = a.w[ia] * b.w[ib];
+            for ic in 0..c.count {
+                f(
+                    node_index(a.first + ia, b.first + ib, c.first + ic, nj, nk),
+                    wab * c.w[ic],
+                );
+            }
+        }
+    }
 }
 
 /// Intervals of one axis piece from `a` to `b` > `a` with neighbours at
@@ -941,13 +968,17 @@ impl OperatingMap {
             0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
             n => n,
         };
-        // Load tables per torque node (k, e, e_hat and loads follow the torque).
+        // Load tables per torque node (k, e, e_hat and loads follow the
+        // torque) from one compliance table, which does not depend on it.
+        let compliance =
+            ComplianceTable::with_bore(&gear, params.stiffness_model, params.bore_condition);
         let load_tables: Vec<MeshTable> = parallel_map(torque.len(), threads, |j| {
-            crate::gear::load_distribution::build_mesh_table(
+            load_distribution::build_mesh_table_with(
                 &gear,
                 params,
                 torque.nodes[j],
                 params.mesh_samples,
+                compliance.clone(),
             )
             .map_err(gear_err)
         })?;
@@ -1003,11 +1034,12 @@ impl OperatingMap {
         // node: the input of the gear-driven pass (docs/damping.md, "Four
         // quadrants"). A pair that is its own exchange needs no such pass.
         let reversed: Vec<MeshTable> = parallel_map(nj, threads, |j| {
-            crate::gear::load_distribution::build_reversed_mesh_table(
+            load_distribution::build_reversed_mesh_table_with(
                 &gear,
                 params,
                 torque.nodes[j],
                 params.mesh_samples,
+                compliance.clone(),
             )
             .map_err(gear_err)
         })?;
@@ -1299,50 +1331,34 @@ impl OperatingMap {
             }
         }
         let ranges = &ranges[..n];
-        let [a, b, c] = lookup.axes;
         let nj = self.torque.len();
         let nk = self.temperature.len();
         let mut acc = [0.0; FIELDS];
-        for ia in 0..a.count {
-            for ib in 0..b.count {
-                let wab = a.w[ia] * b.w[ib];
-                for ic in 0..c.count {
-                    let w = wab * c.w[ic];
-                    let node = node_index(a.first + ia, b.first + ib, c.first + ic, nj, nk);
-                    let v = &self.values[node][kn];
-                    for f in 0..MESH_FIELDS {
-                        acc[f] += w * v[f];
-                    }
-                    for &(lo, hi) in ranges {
-                        for f in lo..hi {
-                            acc[f] += w * v[f];
-                        }
-                    }
+        for_each_stencil_node(&lookup.axes, nj, nk, |node, w| {
+            let v = &self.values[node][kn];
+            for f in 0..MESH_FIELDS {
+                acc[f] += w * v[f];
+            }
+            for &(lo, hi) in ranges {
+                for f in lo..hi {
+                    acc[f] += w * v[f];
                 }
             }
-        }
+        });
         if let Some(m) = &self.multilinear[kn] {
-            let [a, b, c] = lookup.linear;
             for &(lo, hi) in ranges {
                 for f in (lo..hi).filter(|&f| m[f]) {
                     acc[f] = 0.0;
                 }
             }
-            for ia in 0..a.count {
-                for ib in 0..b.count {
-                    let wab = a.w[ia] * b.w[ib];
-                    for ic in 0..c.count {
-                        let w = wab * c.w[ic];
-                        let node = node_index(a.first + ia, b.first + ib, c.first + ic, nj, nk);
-                        let v = &self.values[node][kn];
-                        for &(lo, hi) in ranges {
-                            for f in (lo..hi).filter(|&f| m[f]) {
-                                acc[f] += w * v[f];
-                            }
-                        }
+            for_each_stencil_node(&lookup.linear, nj, nk, |node, w| {
+                let v = &self.values[node][kn];
+                for &(lo, hi) in ranges {
+                    for f in (lo..hi).filter(|&f| m[f]) {
+                        acc[f] += w * v[f];
                     }
                 }
-            }
+            });
         }
         let ls = &self.log_sign[kn];
         let mut back = |f: usize| {
