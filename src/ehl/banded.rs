@@ -82,43 +82,74 @@ impl BandedLu {
     /// r - kl ..= r + kl + ku contiguously, so the update of row r by row k
     /// is one contiguous multiply-subtract.
     pub fn factor(&mut self) -> bool {
-        let (n, kl, ku, w) = (self.n, self.kl, self.ku, self.width);
+        // The EHL preconditioner's band (`EhlOptions::preconditioner_half_band`
+        // 4) with its widths as constants: the interior columns' loops then
+        // have fixed trip counts (unrolled, no bounds checks inside). The
+        // same operations in the same order as any other band: bit-identical.
+        match (self.kl, self.ku) {
+            (4, 4) => self.factor_with(4, 4),
+            (kl, ku) => self.factor_with(kl, ku),
+        }
+    }
+
+    #[inline(always)]
+    fn factor_with(&mut self, kl: usize, ku: usize) -> bool {
+        let n = self.n;
+        debug_assert_eq!((kl, ku), (self.kl, self.ku));
         for k in 0..n {
-            let last_row = (k + kl).min(n - 1);
-            // Column k of row r is at offset kl - (r - k) of that row.
-            let mut piv = k;
-            let mut best = self.data[k * w + kl].abs();
-            for r in k + 1..=last_row {
-                let v = self.data[r * w + kl - (r - k)].abs();
-                if v > best {
-                    best = v;
-                    piv = r;
-                }
-            }
-            self.pivots[k] = piv;
-            if best == 0.0 {
+            let ok = if k + kl + ku < n {
+                self.eliminate(k, kl, ku, kl, kl + ku + 1)
+            } else {
+                let last_row = (k + kl).min(n - 1);
+                let last_col = (k + kl + ku).min(n - 1);
+                self.eliminate(k, kl, ku, last_row - k, last_col - k + 1)
+            };
+            if !ok {
                 return false;
             }
-            let last_col = (k + kl + ku).min(n - 1);
-            let len = last_col - k + 1;
-            if piv != k {
-                let (top, bottom) = self.data.split_at_mut(piv * w);
-                let off = kl - (piv - k);
-                top[k * w + kl..k * w + kl + len].swap_with_slice(&mut bottom[off..off + len]);
+        }
+        true
+    }
+
+    /// Column k of `factor`: the pivot among the `rows` rows below k, the
+    /// swap, and the update of those rows over `len` columns from k.
+    #[inline(always)]
+    fn eliminate(&mut self, k: usize, kl: usize, ku: usize, rows: usize, len: usize) -> bool {
+        let w = 2 * kl + ku + 1;
+        // Column k of row r is at offset kl - (r - k) of that row.
+        let mut piv = k;
+        let mut best = self.data[k * w + kl].abs();
+        for r in k + 1..=k + rows {
+            let v = self.data[r * w + kl - (r - k)].abs();
+            if v > best {
+                best = v;
+                piv = r;
             }
-            let d = self.data[k * w + kl];
-            self.inverse_diagonal[k] = 1.0 / d;
-            let (top, rest) = self.data.split_at_mut((k + 1) * w);
-            let pivot_row = &top[k * w + kl + 1..k * w + kl + len];
-            for r in k + 1..=last_row {
-                let at = (r - k - 1) * w + kl - (r - k);
-                let l = rest[at] / d;
-                rest[at] = l;
-                self.multipliers[k * kl + (r - k - 1)] = l;
-                if l != 0.0 {
-                    for (x, u) in rest[at + 1..at + len].iter_mut().zip(pivot_row) {
-                        *x -= l * u;
-                    }
+        }
+        self.pivots[k] = piv;
+        if best == 0.0 {
+            return false;
+        }
+        if piv != k {
+            let (top, bottom) = self.data.split_at_mut(piv * w);
+            let off = kl - (piv - k);
+            top[k * w + kl..k * w + kl + len].swap_with_slice(&mut bottom[off..off + len]);
+        }
+        let d = self.data[k * w + kl];
+        self.inverse_diagonal[k] = 1.0 / d;
+        let (top, rest) = self.data.split_at_mut((k + 1) * w);
+        let pivot_row = &top[k * w + kl + 1..k * w + kl + len];
+        let multipliers = &mut self.multipliers[k * kl..k * kl + rows];
+        for (i, m) in multipliers.iter_mut().enumerate() {
+            let r = k + 1 + i;
+            let at = (r - k - 1) * w + kl - (r - k);
+            let row = &mut rest[at..at + len];
+            let l = row[0] / d;
+            row[0] = l;
+            *m = l;
+            if l != 0.0 {
+                for (x, u) in row[1..].iter_mut().zip(pivot_row) {
+                    *x -= l * u;
                 }
             }
         }
@@ -127,7 +158,22 @@ impl BandedLu {
 
     /// Solves A x = b in place after [`factor`](Self::factor).
     pub fn solve(&self, b: &mut [f64]) {
-        let (n, kl, w) = (self.n, self.kl, self.width);
+        // As in `factor`: the preconditioner's band with constant widths
+        // (the rows of the interior as arrays: unrolled, no bounds checks).
+        match (self.kl, self.ku) {
+            (4, 4) => self.solve_with::<4, 9>(b),
+            _ => self.solve_with::<0, 0>(b),
+        }
+    }
+
+    /// `solve` with the band's kl and the length C = kl + ku + 1 of a row
+    /// of U as constants (KL = C = 0: any band, from `self`).
+    #[inline(always)]
+    fn solve_with<const KL: usize, const C: usize>(&self, b: &mut [f64]) {
+        let n = self.n;
+        let (kl, w) = (self.kl, self.width);
+        let fixed = KL != 0;
+        debug_assert!(!fixed || (KL == kl && C == w - kl));
         let b = &mut b[..n];
         for k in 0..n {
             let piv = self.pivots[k];
@@ -136,10 +182,21 @@ impl BandedLu {
             }
             let bk = b[k];
             if bk != 0.0 {
-                let rows = kl.min(n - 1 - k);
-                let l = &self.multipliers[k * kl..k * kl + rows];
-                for (bi, li) in b[k + 1..k + 1 + rows].iter_mut().zip(l) {
-                    *bi -= li * bk;
+                if fixed && k + KL < n {
+                    let l: &[f64; KL] = self.multipliers[k * KL..(k + 1) * KL]
+                        .try_into()
+                        .expect("KL multipliers");
+                    let t: &mut [f64; KL] =
+                        (&mut b[k + 1..k + 1 + KL]).try_into().expect("KL rows");
+                    for (bi, li) in t.iter_mut().zip(l) {
+                        *bi -= li * bk;
+                    }
+                } else {
+                    let rows = kl.min(n - 1 - k);
+                    let l = &self.multipliers[k * kl..k * kl + rows];
+                    for (bi, li) in b[k + 1..k + 1 + rows].iter_mut().zip(l) {
+                        *bi -= li * bk;
+                    }
                 }
             }
         }
@@ -149,13 +206,25 @@ impl BandedLu {
             // only the last term waits for b[k + 1] (just computed): the
             // back substitution is a dependency chain, and this keeps one
             // multiply-add per row on it instead of the whole row.
-            let cols = (w - kl).min(n - k);
-            let row = &self.data[k * w + kl..k * w + kl + cols];
-            let s: f64 = row[1..]
-                .iter()
-                .zip(&b[k + 1..k + cols])
-                .rev()
-                .fold(0.0, |acc, (u, x)| acc + u * x);
+            let s = if fixed && k + C <= n {
+                let row: &[f64; C] = self.data[k * w + kl..k * w + kl + C]
+                    .try_into()
+                    .expect("a row of U");
+                let x: &[f64; C] = b[k..k + C].try_into().expect("C unknowns");
+                let mut acc = 0.0;
+                for i in (1..C).rev() {
+                    acc += row[i] * x[i];
+                }
+                acc
+            } else {
+                let cols = (w - kl).min(n - k);
+                let row = &self.data[k * w + kl..k * w + kl + cols];
+                row[1..]
+                    .iter()
+                    .zip(&b[k + 1..k + cols])
+                    .rev()
+                    .fold(0.0, |acc, (u, x)| acc + u * x)
+            };
             b[k] = (b[k] - s) * self.inverse_diagonal[k];
         }
     }

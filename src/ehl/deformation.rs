@@ -146,6 +146,11 @@ impl Deformation {
         self.kernel[d.unsigned_abs()]
     }
 
+    /// K(0), .., K(n - 1): [`kernel`](Self::kernel) at offsets 0 ..= n - 1.
+    pub fn kernel_values(&self) -> &[f64] {
+        &self.kernel
+    }
+
     /// out_i = sum_j K_{i-j} p_j (p and out of length N).
     pub fn apply(&mut self, p: &[f64], out: &mut [f64]) {
         let n = self.n;

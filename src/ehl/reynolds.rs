@@ -563,9 +563,17 @@ impl EhlSystem {
                 row[at(k)] -= ss * lo;
                 col += bo;
                 if kappa != 0.0 && bo != 0.0 {
+                    // Columns lo_j ..= hi_j (k among them: |k - i| <= 2 <= m)
+                    // get c K(|k - j|): in two contiguous runs, j <= k with
+                    // the kernel read backwards and j > k forwards.
                     let c = -ss * kappa * bo;
-                    for j in lo_j..=hi_j {
-                        row[at(j)] += c * self.deformation.kernel(k as isize - j as isize);
+                    let kernel = self.deformation.kernel_values();
+                    let (left, right) = row[at(lo_j)..=at(hi_j)].split_at_mut(k - lo_j + 1);
+                    for (x, kv) in left.iter_mut().zip(kernel[..=k - lo_j].iter().rev()) {
+                        *x += c * kv;
+                    }
+                    for (x, kv) in right.iter_mut().zip(&kernel[1..=hi_j - k]) {
+                        *x += c * kv;
                     }
                 }
             }
@@ -822,21 +830,28 @@ impl LinearOperator for EhlSystem {
         let ss = self.s_scale;
         y[0] = v[0];
         y[n - 1] = v[n - 1];
-        for i in 1..n - 1 {
+        // Row i of the Jacobian from the windows v[i - 2 ..= i + 1] and
+        // dh[i - 2 ..= i + 1] (row 1 has no offset -2).
+        let row = |i: usize, vw: &[f64], hw: &[f64], second: bool| -> f64 {
             if self.active[i] {
-                y[i] = v[i];
-                continue;
+                return vw[2];
             }
             let d = self.row_scale[i];
             let (da, db) = (d * self.phi_da[i], d * self.phi_db[i]);
             let l = &self.l_stencil[i];
             let b = &self.b_stencil[i];
-            let mut acc = l[1] * v[i - 1] + l[2] * v[i] + l[3] * v[i + 1];
-            acc += b[1] * self.dh[i - 1] + b[2] * self.dh[i] + b[3] * self.dh[i + 1];
-            if i >= 2 {
-                acc += l[0] * v[i - 2] + b[0] * self.dh[i - 2];
+            let mut acc = l[1] * vw[1] + l[2] * vw[2] + l[3] * vw[3];
+            acc += b[1] * hw[1] + b[2] * hw[2] + b[3] * hw[3];
+            if second {
+                acc += l[0] * vw[0] + b[0] * hw[0];
             }
-            y[i] = da * v[i] - ss * db * acc;
+            da * vw[2] - ss * db * acc
+        };
+        if n > 2 {
+            y[1] = row(1, &[0.0, v[0], v[1], v[2]], &[0.0, self.dh[0], self.dh[1], self.dh[2]], false);
+        }
+        for ((i, vw), hw) in (2..n - 1).zip(v[..n].windows(4)).zip(self.dh.windows(4)) {
+            y[i] = row(i, vw, hw, true);
         }
         let wl = self.grid.dx / self.inst.load;
         y[n] = wl * v[..n].iter().sum::<f64>();

@@ -435,13 +435,19 @@ fn for_each_stencil_node(
 
 /// Intervals of one axis piece from `a` to `b` > `a` with neighbours at
 /// most `spacing` apart (a ratio on a log axis), as a float so that a huge
-/// range is counted before anything is allocated (`MapCost`).
+/// range is counted before anything is allocated (`MapCost`). A piece
+/// within `COLLAPSE_TOLERANCE` of a whole number of spacings takes that
+/// number: a bound typed or converted with one rounding step more (4000 rpm
+/// as 418.8790204786391 rad/s instead of 418.87902047863906, 500-4000 rpm
+/// at ratio 2) would otherwise get a whole extra node (5 speeds, 25% more
+/// passes) for neighbours 1e-16 closer than the spacing.
 fn piece_nodes(a: f64, b: f64, log: bool, spacing: f64) -> f64 {
-    if log {
-        ((b / a).ln() / spacing.ln()).ceil().max(1.0)
+    let pieces = if log {
+        (b / a).ln() / spacing.ln()
     } else {
-        ((b - a) / spacing).ceil().max(1.0)
-    }
+        (b - a) / spacing
+    };
+    (pieces * (1.0 - COLLAPSE_TOLERANCE)).ceil().max(1.0)
 }
 
 /// Nodes of the axis `Axis::new(lo, hi, log, spacing, kinks)` would build.
@@ -1653,6 +1659,23 @@ impl OperatingMap {
 mod tests {
     use super::*;
     use crate::ehl::EhlError;
+
+    /// An axis one rounding step wider than a whole number of spacings has
+    /// the nodes of the exact one (500-4000 rpm at ratio 2: 4 speeds, also
+    /// with 4000 rpm typed as 418.8790204786391 rad/s); a range clearly
+    /// wider gets the extra node. Oracle: the node counts by hand.
+    #[test]
+    fn an_axis_a_rounding_step_wide_of_its_spacing_keeps_its_nodes() {
+        let lo = 500.0 * RPM;
+        for hi in [4000.0 * RPM, 418.879_020_478_639_1, 4000.0 * RPM * (1.0 + 1e-12)] {
+            assert!(hi >= 4000.0 * RPM);
+            assert_eq!(Axis::new(lo, hi, true, 2.0, &[]).len(), 4, "{hi}");
+            assert_eq!(axis_nodes(lo, hi, true, 2.0, &[]), 4.0, "{hi}");
+        }
+        assert_eq!(Axis::new(lo, 4001.0 * RPM, true, 2.0, &[]).len(), 5);
+        assert_eq!(Axis::new(298.15, 348.15 + 1e-13, false, 12.5, &[]).len(), 5);
+        assert_eq!(Axis::new(298.15, 348.2, false, 12.5, &[]).len(), 6);
+    }
 
     /// A failed node is named by the map parameter at whose thin-film edge
     /// it sits (speedMin before oilTemperatureMax before torqueMax), with
