@@ -399,22 +399,37 @@ impl EhlSystem {
         }
         let hs = s.hs();
         let lub = &self.lub;
+        let (piezoviscous, compressible, h0) =
+            (self.opts.piezoviscous, self.opts.compressible, self.h0);
+        // The per-node arrays as slices of n (no bounds checks in the loops).
+        let (xs, kv, pv) = (&self.grid.x[..n], &self.kv[..n], &self.p[..n]);
+        let (hv, eps_v, rho_v, q_v) = (
+            &mut self.h[..n],
+            &mut self.eps[..n],
+            &mut self.rho[..n],
+            &mut self.q[..n],
+        );
+        let (deps_dp, deps_dh, dq_dp) = (
+            &mut self.deps_dp[..n],
+            &mut self.deps_dh[..n],
+            &mut self.dq_dp[..n],
+        );
         for i in 0..n {
-            let x = self.grid.x[i];
-            let h = self.h0 + inst.geometry * x * x / 2.0 + inst.kappa * self.kv[i];
-            self.h[i] = h;
+            let x = xs[i];
+            let h = h0 + inst.geometry * x * x / 2.0 + inst.kappa * kv[i];
+            hv[i] = h;
             if !(h > 0.0) {
                 return f64::INFINITY;
             }
-            let pd = s.ps * self.p[i].max(0.0);
-            let positive = self.p[i] > 0.0;
-            let (ln_eta, dln_eta) = if self.opts.piezoviscous {
+            let pd = s.ps * pv[i].max(0.0);
+            let positive = pv[i] > 0.0;
+            let (ln_eta, dln_eta) = if piezoviscous {
                 let (ratio, slope) = lub.log_viscosity(pd);
                 (ratio, if positive { slope * s.ps } else { 0.0 })
             } else {
                 (0.0, 0.0)
             };
-            let (rho, dln_rho) = if self.opts.compressible {
+            let (rho, dln_rho) = if compressible {
                 let d = if positive {
                     lub.log_density_slope(pd) * s.ps
                 } else {
@@ -438,14 +453,14 @@ impl EhlSystem {
             };
             let eta_flow = eta / hypot(1.0, xe);
             let eps = rho * h * h * h / (eta_flow * inst.lambda);
-            self.eps[i] = eps;
+            eps_v[i] = eps;
             // d ln eps/dP = d ln rho - d ln eta_flow, d ln eta_flow = (1 - chi)
             // d ln eta + chi d ln tau0 (eta_flow = eta/sqrt(1 + X^2)).
-            self.deps_dp[i] = eps * (dln_rho - dln_eta * (1.0 - chi) - chi * dln_tau0);
-            self.deps_dh[i] = eps * (3.0 - chi) / h;
-            self.rho[i] = rho;
-            self.q[i] = rho * h;
-            self.dq_dp[i] = rho * dln_rho * h;
+            deps_dp[i] = eps * (dln_rho - dln_eta * (1.0 - chi) - chi * dln_tau0);
+            deps_dh[i] = eps * (3.0 - chi) / h;
+            rho_v[i] = rho;
+            q_v[i] = rho * h;
+            dq_dp[i] = rho * dln_rho * h;
         }
         let (sq_coef, hist) = match &self.squeeze {
             Some(sq) => (dx * sq.beta0 / sq.dt, Some((&sq.hist, dx / sq.dt))),
@@ -454,51 +469,67 @@ impl EhlSystem {
         let cu = inst.speed_ratio;
         let ss = self.s_scale;
         let mut norm2 = 0.0;
-        self.phi[0] = self.p[0];
-        self.phi[n - 1] = self.p[n - 1];
+        let beta0 = self.squeeze.as_ref().map_or(0.0, |s| s.beta0);
+        let hist = hist.map(|(h, c)| (&h[..n], c));
+        let (pv, eps_v, q_v, rho_v) = (&self.p[..n], &self.eps[..n], &self.q[..n], &self.rho[..n]);
+        let (deps_dp, deps_dh, dq_dp) = (&self.deps_dp[..n], &self.deps_dh[..n], &self.dq_dp[..n]);
+        let (fv, phi_v, phi_da, phi_db) = (
+            &mut self.f[..n],
+            &mut self.phi[..n],
+            &mut self.phi_da[..n],
+            &mut self.phi_db[..n],
+        );
+        let (row_scale, active, l_stencil, b_stencil) = (
+            &mut self.row_scale[..n],
+            &mut self.active[..n],
+            &mut self.l_stencil[..n],
+            &mut self.b_stencil[..n],
+        );
+        phi_v[0] = pv[0];
+        phi_v[n - 1] = pv[n - 1];
         for i in 1..n - 1 {
             let w = if i >= 2 { UPWIND2 } else { UPWIND1 };
-            let dpp = self.p[i + 1] - self.p[i];
-            let dpm = self.p[i] - self.p[i - 1];
-            let ep = 0.5 * (self.eps[i] + self.eps[i + 1]);
-            let em = 0.5 * (self.eps[i] + self.eps[i - 1]);
-            let q2 = if i >= 2 { self.q[i - 2] } else { 0.0 };
-            let wedge = w[0] * self.q[i] + w[1] * self.q[i - 1] + w[2] * q2;
+            let dpp = pv[i + 1] - pv[i];
+            let dpm = pv[i] - pv[i - 1];
+            let ep = 0.5 * (eps_v[i] + eps_v[i + 1]);
+            let em = 0.5 * (eps_v[i] + eps_v[i - 1]);
+            let q2 = if i >= 2 { q_v[i - 2] } else { 0.0 };
+            let wedge = w[0] * q_v[i] + w[1] * q_v[i - 1] + w[2] * q2;
             let squeeze = match hist {
                 Some((h, c)) => {
-                    c * (self.squeeze.as_ref().map_or(0.0, |s| s.beta0) * self.q[i] - h[i])
+                    c * (beta0 * q_v[i] - h[i])
                 }
                 None => 0.0,
             };
             let fi = (ep * dpp - em * dpm) / dx - cu * wedge - squeeze;
-            self.f[i] = fi;
+            fv[i] = fi;
             // Phi = min(a, b), a = P, b = -s F; its derivative takes the
             // branch of the smaller argument (the P branch at a tie).
-            let (a, b) = (self.p[i], -ss * fi);
-            self.phi[i] = a.min(b);
+            let (a, b) = (pv[i], -ss * fi);
+            phi_v[i] = a.min(b);
             let (da, db) = if a <= b { (1.0, 0.0) } else { (0.0, 1.0) };
-            self.phi_da[i] = da;
-            self.phi_db[i] = db;
+            phi_da[i] = da;
+            phi_db[i] = db;
             // Row scaling of the linear system (not of Phi): makes the dominant
             // coefficient of each row O(1), so that the GMRES tolerance measures
             // the physical (s0-scaled) Reynolds imbalance on pressurised nodes.
-            self.row_scale[i] = 1.0 / (da + COMPLEMENTARITY_WEIGHT * db);
-            self.active[i] = db == 0.0;
+            row_scale[i] = 1.0 / (da + COMPLEMENTARITY_WEIGHT * db);
+            active[i] = db == 0.0;
             // Stencils (offsets -2, -1, 0, +1) of dF_i/dP and dF_i/dH.
-            let qp2 = if i >= 2 { self.dq_dp[i - 2] } else { 0.0 };
-            let r2 = if i >= 2 { self.rho[i - 2] } else { 0.0 };
+            let qp2 = if i >= 2 { dq_dp[i - 2] } else { 0.0 };
+            let r2 = if i >= 2 { rho_v[i - 2] } else { 0.0 };
             let c0 = cu * w[0] + sq_coef;
-            self.l_stencil[i] = [
+            l_stencil[i] = [
                 -cu * w[2] * qp2,
-                em / dx - self.deps_dp[i - 1] * dpm / (2.0 * dx) - cu * w[1] * self.dq_dp[i - 1],
-                -(ep + em) / dx + self.deps_dp[i] * (dpp - dpm) / (2.0 * dx) - c0 * self.dq_dp[i],
-                ep / dx + self.deps_dp[i + 1] * dpp / (2.0 * dx),
+                em / dx - deps_dp[i - 1] * dpm / (2.0 * dx) - cu * w[1] * dq_dp[i - 1],
+                -(ep + em) / dx + deps_dp[i] * (dpp - dpm) / (2.0 * dx) - c0 * dq_dp[i],
+                ep / dx + deps_dp[i + 1] * dpp / (2.0 * dx),
             ];
-            self.b_stencil[i] = [
+            b_stencil[i] = [
                 -cu * w[2] * r2,
-                -self.deps_dh[i - 1] * dpm / (2.0 * dx) - cu * w[1] * self.rho[i - 1],
-                self.deps_dh[i] * (dpp - dpm) / (2.0 * dx) - c0 * self.rho[i],
-                self.deps_dh[i + 1] * dpp / (2.0 * dx),
+                -deps_dh[i - 1] * dpm / (2.0 * dx) - cu * w[1] * rho_v[i - 1],
+                deps_dh[i] * (dpp - dpm) / (2.0 * dx) - c0 * rho_v[i],
+                deps_dh[i + 1] * dpp / (2.0 * dx),
             ];
         }
         let load: f64 = dx * self.p.iter().sum::<f64>();
@@ -830,28 +861,31 @@ impl LinearOperator for EhlSystem {
         let ss = self.s_scale;
         y[0] = v[0];
         y[n - 1] = v[n - 1];
-        // Row i of the Jacobian from the windows v[i - 2 ..= i + 1] and
-        // dh[i - 2 ..= i + 1] (row 1 has no offset -2).
-        let row = |i: usize, vw: &[f64], hw: &[f64], second: bool| -> f64 {
-            if self.active[i] {
-                return vw[2];
+        // The per-node arrays as slices of n (no bounds checks in the loop).
+        let (v, y) = (&v[..=n], &mut y[..=n]);
+        let dh = &self.dh[..n];
+        let (active, row_scale, phi_da, phi_db) = (
+            &self.active[..n],
+            &self.row_scale[..n],
+            &self.phi_da[..n],
+            &self.phi_db[..n],
+        );
+        let (l_stencil, b_stencil) = (&self.l_stencil[..n], &self.b_stencil[..n]);
+        for i in 1..n - 1 {
+            if active[i] {
+                y[i] = v[i];
+                continue;
             }
-            let d = self.row_scale[i];
-            let (da, db) = (d * self.phi_da[i], d * self.phi_db[i]);
-            let l = &self.l_stencil[i];
-            let b = &self.b_stencil[i];
-            let mut acc = l[1] * vw[1] + l[2] * vw[2] + l[3] * vw[3];
-            acc += b[1] * hw[1] + b[2] * hw[2] + b[3] * hw[3];
-            if second {
-                acc += l[0] * vw[0] + b[0] * hw[0];
+            let d = row_scale[i];
+            let (da, db) = (d * phi_da[i], d * phi_db[i]);
+            let l = &l_stencil[i];
+            let b = &b_stencil[i];
+            let mut acc = l[1] * v[i - 1] + l[2] * v[i] + l[3] * v[i + 1];
+            acc += b[1] * dh[i - 1] + b[2] * dh[i] + b[3] * dh[i + 1];
+            if i >= 2 {
+                acc += l[0] * v[i - 2] + b[0] * dh[i - 2];
             }
-            da * vw[2] - ss * db * acc
-        };
-        if n > 2 {
-            y[1] = row(1, &[0.0, v[0], v[1], v[2]], &[0.0, self.dh[0], self.dh[1], self.dh[2]], false);
-        }
-        for ((i, vw), hw) in (2..n - 1).zip(v[..n].windows(4)).zip(self.dh.windows(4)) {
-            y[i] = row(i, vw, hw, true);
+            y[i] = da * v[i] - ss * db * acc;
         }
         let wl = self.grid.dx / self.inst.load;
         y[n] = wl * v[..n].iter().sum::<f64>();
