@@ -212,7 +212,8 @@ impl BandedLu {
                     .expect("a row of U");
                 let x: &[f64; C] = b[k..k + C].try_into().expect("C unknowns");
                 let mut acc = 0.0;
-                for i in (1..C).rev() {
+                for t in 1..C {
+                    let i = C - t;
                     acc += row[i] * x[i];
                 }
                 acc

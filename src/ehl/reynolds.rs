@@ -496,9 +496,7 @@ impl EhlSystem {
             let q2 = if i >= 2 { q_v[i - 2] } else { 0.0 };
             let wedge = w[0] * q_v[i] + w[1] * q_v[i - 1] + w[2] * q2;
             let squeeze = match hist {
-                Some((h, c)) => {
-                    c * (beta0 * q_v[i] - h[i])
-                }
+                Some((h, c)) => c * (beta0 * q_v[i] - h[i]),
                 None => 0.0,
             };
             let fi = (ep * dpp - em * dpm) / dx - cu * wedge - squeeze;

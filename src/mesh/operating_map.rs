@@ -1667,7 +1667,11 @@ mod tests {
     #[test]
     fn an_axis_a_rounding_step_wide_of_its_spacing_keeps_its_nodes() {
         let lo = 500.0 * RPM;
-        for hi in [4000.0 * RPM, 418.879_020_478_639_1, 4000.0 * RPM * (1.0 + 1e-12)] {
+        for hi in [
+            4000.0 * RPM,
+            418.879_020_478_639_1,
+            4000.0 * RPM * (1.0 + 1e-12),
+        ] {
             assert!(hi >= 4000.0 * RPM);
             assert_eq!(Axis::new(lo, hi, true, 2.0, &[]).len(), 4, "{hi}");
             assert_eq!(axis_nodes(lo, hi, true, 2.0, &[]), 4.0, "{hi}");
