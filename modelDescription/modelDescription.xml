@@ -248,7 +248,7 @@
       <Integer min="8" max="10000" start="400"/>
     </ScalarVariable>
     <ScalarVariable name="maxStepMeshFraction" valueReference="53" description="Largest internal integrator step as a fraction of the mesh period" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1e-4" max="1.0" start="0.005"/>
+      <Real min="1e-4" max="1.0" start="0.02"/>
     </ScalarVariable>
     <ScalarVariable name="profileSlopeError1" valueReference="54" description="Profile slope deviation f_Halpha of every pinion tooth (ISO 1328-1): linear in the roll angle over the active profile, + = more material at the tip (0 = none; |value| &lt;= 0.05 module)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-0.005" max="0.005" start="0.0"/>

@@ -130,13 +130,17 @@ fn constant_zeta() -> ModelParameters {
 }
 
 /// A step longer than the work bound is refused before it starts: at 2000
-/// rpm with 50 teeth the substep is 1/200 of the 0.6 ms mesh period, 3 us,
-/// so a 100 s step needs 3.3e7 substeps (> 2e6). The slave stays at t = 0,
-/// the message names the substep rule and the longest step that fits
-/// (2e6 x 3 us = 6 s), and a normal step runs afterwards.
+/// rpm with 50 teeth and maxStepMeshFraction = 1/200 the substep is 1/200
+/// of the 0.6 ms mesh period, 3 us (the mesh bound, below the natural
+/// period's 8.4 us), so a 100 s step needs 3.3e7 substeps (> 2e6). The
+/// slave stays at t = 0, the message names the substep rule and the longest
+/// step that fits (2e6 x 3 us = 6 s), and a normal step runs afterwards.
 #[test]
 fn a_step_beyond_the_work_bound_is_refused_and_the_slave_goes_on() {
-    let p = constant_zeta();
+    let p = ModelParameters {
+        max_step_mesh_fraction: 1.0 / 200.0,
+        ..constant_zeta()
+    };
     let mut s = Slave::new(p.clone(), start_inputs(&p), 0.0).unwrap();
     let e = s.do_step(0.0, 100.0).unwrap_err();
     assert_eq!(e.last_successful_time, 0.0);

@@ -11,10 +11,17 @@
 //!   T_mesh = p_b / (r1 max(|w1|, |Omega1|))   (mesh period at the current speed),
 //!   T_nat  = 2 pi sqrt(m_e / k_max)            (shortest natural period),
 //!
-//! f_mesh = `max_step_mesh_fraction` (default 1/200) and f_nat =
+//! f_mesh = `max_step_mesh_fraction` (default 1/50) and f_nat =
 //! `NATURAL_PERIOD_FRACTION` = 1/40 (RK4 phase error per natural period
-//! ~ (2 pi f_nat)^4 / 120 ~ 5e-6 rad; the mesh bound is the tighter one at
-//! the baseline: 3.0 us vs 6.6 us).
+//! ~ (2 pi f_nat)^4 / 120 ~ 5e-6 rad). At the baseline (2000 rpm, T_mesh =
+//! 600 us, T_nat = 334 us) the natural bound is the tighter one, 8.4 us
+//! against 12 us; the mesh bound takes over above ~2900 rpm. Both are
+//! fixed fractions, not an error estimate: the substep depends only on the
+//! state's speed and the table, so a run is reproducible on every host.
+//! How the outputs converge with f_mesh and f_nat (within 1e-4 of the
+//! converged ones at the defaults, on the baseline, at contact loss and at
+//! 6000 rpm) is in docs/performance.md, "The substep"
+//! (`examples/substep_convergence.rs`).
 //!
 //! # Events (exact corners)
 //!

@@ -903,7 +903,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
         range(
             1.0e-4,
             1.0,
-            "the default 1/200 is within 2e-7 of the converged DTE; 1e-4 is 50 times finer, 1 is one substep per mesh period"
+            "the default 1/50 keeps the outputs within 1e-4 of the converged ones (with the natural-period bound 1/40, docs/performance.md); 1e-4 is 200 times finer, 1 is one substep per mesh period"
         )
     ),
     param_real!(

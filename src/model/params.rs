@@ -45,6 +45,15 @@ pub const DEFAULT_NOMINAL_SPEED: f64 = 2000.0 * std::f64::consts::PI / 30.0;
 /// Baseline pinion torque \[N m\] (docs/model.md sec. 7).
 pub const DEFAULT_TORQUE: f64 = 300.0;
 
+/// The default `maxStepMeshFraction`, f_mesh of the integrator's substep
+/// rule (`dynamics::integrator`): 1/50 of the mesh period. With the
+/// natural-period bound 1/40 beside it, every output of the four cases of
+/// `examples/substep_convergence.rs` (2000 rpm with the constant and the
+/// EHL damping, contact loss at the primary resonance, 6000 rpm) stays
+/// within 1e-4 of the converged one (docs/performance.md, "The substep");
+/// 1/25 does not where the mesh bound sets the substep.
+pub const DEFAULT_MAX_STEP_MESH_FRACTION: f64 = 1.0 / 50.0;
+
 /// Baseline oil temperature: 50 degC in K (docs/model.md sec. 7).
 pub const DEFAULT_OIL_TEMPERATURE: f64 = 323.15;
 
@@ -980,7 +989,7 @@ impl Default for ModelParameters {
             map: MapParameters::default(),
             ehl_nodes: DEFAULT_PASS_NODES,
             mesh_samples: 400,
-            max_step_mesh_fraction: 1.0 / 200.0,
+            max_step_mesh_fraction: DEFAULT_MAX_STEP_MESH_FRACTION,
             drive: DriveParameters::default(),
             load: LoadParameters::default(),
         }
