@@ -66,6 +66,7 @@
 
 use crate::dynamics::{Contact, DTE, DynState, Dynamics, OMEGA1, PHASE, STATE_LEN, StateVector};
 use crate::model::io::Inputs;
+use crate::model::params::DampingModel;
 use nalgebra::SVector;
 
 /// Substep bound as a fraction of the shortest natural period (see module docs).
@@ -258,13 +259,63 @@ pub fn rk4_step(
     h: f64,
     hint: Option<usize>,
 ) -> Rk4Step {
-    let s1 = dynamics.derivatives(y, contact, segment, inputs, hint);
+    // One copy per damping model, each with its model a constant
+    // (`Dynamics::derivatives_as`).
+    match dynamics.damping_model() {
+        DampingModel::ConstantZeta => rk4_step_as(
+            DampingModel::ConstantZeta,
+            dynamics,
+            y,
+            contact,
+            segment,
+            inputs,
+            h,
+            hint,
+        ),
+        DampingModel::EhlPitch => rk4_step_as(
+            DampingModel::EhlPitch,
+            dynamics,
+            y,
+            contact,
+            segment,
+            inputs,
+            h,
+            hint,
+        ),
+        DampingModel::EhlFull => rk4_step_as(
+            DampingModel::EhlFull,
+            dynamics,
+            y,
+            contact,
+            segment,
+            inputs,
+            h,
+            hint,
+        ),
+    }
+}
+
+#[allow(clippy::too_many_arguments)] // rk4_step's arguments and the model
+#[inline(always)]
+fn rk4_step_as(
+    model: DampingModel,
+    dynamics: &Dynamics,
+    y: &StateVector,
+    contact: Contact,
+    segment: usize,
+    inputs: &Inputs,
+    h: f64,
+    hint: Option<usize>,
+) -> Rk4Step {
+    let rhs =
+        |y: &StateVector, hint| dynamics.derivatives_as(model, y, contact, segment, inputs, hint);
+    let s1 = rhs(y, hint);
     let y2 = axpy(y, h / 2.0, &s1.dy);
-    let s2 = dynamics.derivatives(&y2, contact, segment, inputs, Some(s1.interval));
+    let s2 = rhs(&y2, Some(s1.interval));
     let y3 = axpy(y, h / 2.0, &s2.dy);
-    let s3 = dynamics.derivatives(&y3, contact, segment, inputs, Some(s2.interval));
+    let s3 = rhs(&y3, Some(s2.interval));
     let y4 = axpy(y, h, &s3.dy);
-    let s4 = dynamics.derivatives(&y4, contact, segment, inputs, Some(s3.interval));
+    let s4 = rhs(&y4, Some(s3.interval));
     let [k1, k2, k3, k4] = [s1.dy, s2.dy, s3.dy, s4.dy].map(Vector::from);
     let out = Vector::from(*y) + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
     Rk4Step {

@@ -1311,12 +1311,15 @@ impl Dynamics {
         hint: Option<usize>,
         contact: Contact,
     ) -> (Coefficients, (f64, f64), usize) {
-        self.flank_lookup(phase, segment, hint, contact, true)
+        self.flank_lookup(self.model, phase, segment, hint, contact, true)
     }
 
+    /// `flank_coefficients` with the damping model given (`self.model`;
+    /// a constant at an inlined call site, `derivatives_as`).
     #[inline(always)]
     fn flank_lookup(
         &self,
+        model: DampingModel,
         phase: f64,
         segment: usize,
         hint: Option<usize>,
@@ -1329,7 +1332,7 @@ impl Dynamics {
         let (a, b) = (t.point(k), t.point(k + 1));
         let offset = if contact == Contact::Back { N_COEF } else { 0 };
         let ste = |i: usize| a[i] + f * (b[i] - a[i]);
-        if self.model == DampingModel::ConstantZeta {
+        if model == DampingModel::ConstantZeta {
             // The constant damping reads only k and e of the flank (the
             // same arithmetic as the blend below, so bit-identical; the
             // film's coefficients stay 0).
@@ -1416,8 +1419,8 @@ impl Dynamics {
     /// applied without re-checking |x| vs b) and the table segment `segment`.
     #[inline(always)]
     pub fn forces(&self, y: &StateVector, contact: Contact, segment: usize) -> MeshForces {
-        let (c, stes, _, saturated) = self.rhs_coefficients(y, segment, None, contact);
-        self.forces_with(y, contact, segment, c, stes, saturated)
+        let (c, stes, _, saturated) = self.rhs_coefficients(self.model, y, segment, None, contact);
+        self.forces_with(self.model, y, contact, segment, c, stes, saturated)
     }
 
     /// The coefficients of `flank_lookup` for the right-hand side at `y`,
@@ -1428,6 +1431,7 @@ impl Dynamics {
     #[inline(always)]
     fn rhs_coefficients(
         &self,
+        model: DampingModel,
         y: &StateVector,
         segment: usize,
         hint: Option<usize>,
@@ -1437,12 +1441,12 @@ impl Dynamics {
         let w2 = (self.r1 * w1 - y[DTE_RATE]) * self.inv_r2;
         // Only the full EHL damping reads whether the rolling tractions
         // are saturated (`forces_with`).
-        let saturated = self.model == DampingModel::EhlFull && self.rolling_saturated(w1, w2);
+        let saturated = model == DampingModel::EhlFull && self.rolling_saturated(w1, w2);
         let pairs = !saturated
-            && self.model == DampingModel::EhlFull
+            && model == DampingModel::EhlFull
             && contact != Contact::Separated
             && self.damping_load != DampingLoad::Dynamic;
-        let (c, stes, k) = self.flank_lookup(y[PHASE], segment, hint, contact, pairs);
+        let (c, stes, k) = self.flank_lookup(model, y[PHASE], segment, hint, contact, pairs);
         (c, stes, k, saturated)
     }
 
@@ -1500,6 +1504,7 @@ impl Dynamics {
     #[inline(always)]
     fn forces_with(
         &self,
+        model: DampingModel,
         y: &StateVector,
         contact: Contact,
         segment: usize,
@@ -1542,7 +1547,7 @@ impl Dynamics {
         let (mut damping_torque1, mut damping_torque2) = (0.0, 0.0);
         let (mut traction_torque1, mut traction_torque2) = (0.0, 0.0);
         let (mut acting_damping, mut friction_force, mut power_loss) = (0.0, 0.0, 0.0);
-        match self.model {
+        match model {
             DampingModel::ConstantZeta => {
                 let f = self.constant_damping * v;
                 damping_torque1 = -self.r1 * f;
@@ -1692,8 +1697,27 @@ impl Dynamics {
         inputs: &Inputs,
         hint: Option<usize>,
     ) -> Rhs {
-        let (c, stes, k, saturated) = self.rhs_coefficients(y, segment, hint, contact);
-        let f = self.forces_with(y, contact, segment, c, stes, saturated);
+        self.derivatives_as(self.model, y, contact, segment, inputs, hint)
+    }
+
+    /// `derivatives` with the damping model given, which must be
+    /// `damping_model()`: the integrator calls it with the model as a
+    /// constant (one copy of its RK4 step per model), so that the
+    /// compiler drops the other models' branches from the hot loop. The
+    /// same arithmetic as `derivatives`, so bit-identical.
+    #[inline(always)]
+    pub fn derivatives_as(
+        &self,
+        model: DampingModel,
+        y: &StateVector,
+        contact: Contact,
+        segment: usize,
+        inputs: &Inputs,
+        hint: Option<usize>,
+    ) -> Rhs {
+        debug_assert!(model == self.model);
+        let (c, stes, k, saturated) = self.rhs_coefficients(model, y, segment, hint, contact);
+        let f = self.forces_with(model, y, contact, segment, c, stes, saturated);
         let w1 = y[OMEGA1];
         let w2 = f.omega2;
         let tau1 = f.damping_torque1 + f.traction_torque1;
