@@ -65,7 +65,15 @@ fn run(case: &Case, mesh_samples: usize, mesh_fraction: f64, natural_fraction: f
     let mut samples = Vec::with_capacity(n);
     let mut separated = 0;
     for i in 0..n {
-        advance(&dynamics, &mut state, &case.inputs, STEP, &settings, &mut stats).expect("step");
+        advance(
+            &dynamics,
+            &mut state,
+            &case.inputs,
+            STEP,
+            &settings,
+            &mut stats,
+        )
+        .expect("step");
         if state.contact != Contact::Drive {
             separated += 1;
         }
@@ -80,11 +88,7 @@ fn run(case: &Case, mesh_samples: usize, mesh_fraction: f64, natural_fraction: f
 
 /// (dte \[nm\], force / mean force, omega1 \[rad/s\], loss energy relative).
 fn errors(run: &Run, reference: &Run) -> [f64; 4] {
-    let mean_force = reference
-        .samples
-        .iter()
-        .map(|o| o.mesh_force)
-        .sum::<f64>()
+    let mean_force = reference.samples.iter().map(|o| o.mesh_force).sum::<f64>()
         / reference.samples.len() as f64;
     let max = |f: &dyn Fn(&Outputs, &Outputs) -> f64| {
         run.samples
@@ -93,7 +97,10 @@ fn errors(run: &Run, reference: &Run) -> [f64; 4] {
             .map(|(a, b)| f(a, b))
             .fold(0.0, f64::max)
     };
-    let (a, b) = (run.samples.last().unwrap(), reference.samples.last().unwrap());
+    let (a, b) = (
+        run.samples.last().unwrap(),
+        reference.samples.last().unwrap(),
+    );
     [
         max(&|a, b| (a.dte - b.dte).abs() * 1e9),
         max(&|a, b| (a.mesh_force - b.mesh_force).abs()) / mean_force.abs(),

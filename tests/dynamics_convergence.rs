@@ -142,6 +142,9 @@ fn default_substep_rule_is_accurate_on_the_pem_table() {
     let (reference, _) = run(1.0 / 3200.0, model);
     let (r, stats) = run_with(&settings, model);
     let err = max_error(&r, &reference) / scale(&reference);
-    println!("default rule: {} substeps, error {err:.3e} of the DTE", stats.substeps);
+    println!(
+        "default rule: {} substeps, error {err:.3e} of the DTE",
+        stats.substeps
+    );
     assert!(err < 1e-5, "default rule error {err:.3e} of the DTE");
 }

@@ -1260,11 +1260,17 @@ impl Dynamics {
     /// `segment`, and the phase to evaluate it at.
     ///
     /// `hint` is the knot interval found for a nearby phase (e.g. the
-    /// previous RK4 stage), or `None`. If that interval or a neighbour holds
-    /// `phase` it is used directly (knot intervals never straddle a segment
-    /// bound, so no clamping is needed and the result is bit-identical to the
-    /// full look-up); otherwise the full look-up of the phase clamped into
-    /// the segment runs.
+    /// previous RK4 stage), or `None`. If that interval or the next one
+    /// holds `phase` it is used directly; otherwise the full look-up runs,
+    /// of the phase itself when it is inside the segment, of the phase
+    /// clamped into the segment when it is not. (Knot intervals never
+    /// straddle a segment bound and clamping a phase inside the segment
+    /// leaves it unchanged, so every path gives the same interval and
+    /// phase.) An RK4 stage at the default substep lies several knot
+    /// intervals from the previous one (a substep spans ~10 of the ~800
+    /// intervals of both flanks' table at 2000 rpm); the hint serves the
+    /// stages at the same time (the second and third, the fourth and the
+    /// next step's first).
     #[inline(always)]
     fn interval(&self, phase: f64, segment: usize, hint: Option<usize>) -> (usize, f64) {
         // Only intervals of this segment qualify (a stage may overshoot the
@@ -1275,11 +1281,16 @@ impl Dynamics {
             && hint >= first
             && hint <= last
         {
-            for k in [hint, hint + 1, hint.wrapping_sub(1)] {
-                if k >= first && k <= last && t.holds(k, phase) {
-                    return (k, phase);
-                }
+            if t.holds(hint, phase) {
+                return (hint, phase);
             }
+            if hint < last && t.holds(hint + 1, phase) {
+                return (hint + 1, phase);
+            }
+        }
+        let (lo, hi) = self.clamp_bounds[segment];
+        if phase >= lo && phase <= hi {
+            return (t.interval(phase), phase);
         }
         let clamped = self.clamp_phase(phase, segment);
         (t.interval(clamped), clamped)
