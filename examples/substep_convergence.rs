@@ -13,7 +13,10 @@
 //!   the run, is printed as its scale);
 //! - force: |meshForce - ref| / the mean mesh force;
 //! - omega1: |omega1 - ref| \[rad/s\];
-//! - loss: |meshLossEnergy - ref| / ref at the end of the run.
+//! - loss: |meshLossEnergy - ref| / ref at the end of the run;
+//! - peak: |peakMeshForce - ref| / ref at the end of the run (the largest
+//!   |mesh force| at the substep starts: a sampled maximum, which converges
+//!   with the square of the substep only).
 //!
 //! Beside them, the model's own resolution: the same outputs with the mesh
 //! table sampled at 800 instead of 400 points per cycle (`meshSamples`), at
@@ -28,7 +31,9 @@ use gearpair::dynamics::{Contact, Dynamics};
 use gearpair::mesh::pipeline;
 use gearpair::model::io::{Inputs, Outputs};
 use gearpair::model::param_spec::start_inputs;
-use gearpair::model::params::{DampingModel, DriveMode, ModelParameters};
+use gearpair::model::params::{
+    DEFAULT_MAX_STEP_MESH_FRACTION, DampingModel, DriveMode, ModelParameters,
+};
 
 /// Communication step \[s\] (the soak's and the default experiment's order).
 const STEP: f64 = 1.0e-4;
@@ -86,8 +91,9 @@ fn run(case: &Case, mesh_samples: usize, mesh_fraction: f64, natural_fraction: f
     }
 }
 
-/// (dte \[nm\], force / mean force, omega1 \[rad/s\], loss energy relative).
-fn errors(run: &Run, reference: &Run) -> [f64; 4] {
+/// (dte \[nm\], force / mean force, omega1 \[rad/s\], loss energy relative,
+/// peak force relative).
+fn errors(run: &Run, reference: &Run) -> [f64; 5] {
     let mean_force = reference.samples.iter().map(|o| o.mesh_force).sum::<f64>()
         / reference.samples.len() as f64;
     let max = |f: &dyn Fn(&Outputs, &Outputs) -> f64| {
@@ -106,13 +112,15 @@ fn errors(run: &Run, reference: &Run) -> [f64; 4] {
         max(&|a, b| (a.mesh_force - b.mesh_force).abs()) / mean_force.abs(),
         max(&|a, b| (a.omega1 - b.omega1).abs()),
         (a.mesh_loss_energy - b.mesh_loss_energy).abs() / b.mesh_loss_energy.abs(),
+        (run.stats.max_abs_mesh_force - reference.stats.max_abs_mesh_force).abs()
+            / reference.stats.max_abs_mesh_force,
     ]
 }
 
 fn row(label: &str, run: &Run, reference: &Run, steps: usize) {
-    let [dte, force, omega, loss] = errors(run, reference);
+    let [dte, force, omega, loss, peak] = errors(run, reference);
     println!(
-        "| {label} | {:.1} | {:.2} | {dte:.3e} | {force:.2e} | {omega:.2e} | {loss:.2e} |",
+        "| {label} | {:.1} | {:.2} | {dte:.2e} | {force:.2e} | {omega:.2e} | {loss:.2e} | {peak:.2e} |",
         run.stats.substeps as f64 / steps as f64,
         run.stats.events as f64 / steps as f64,
     );
@@ -146,9 +154,9 @@ fn study(case: &Case) {
         dynamics.shortest_natural_period() * 1e6,
     );
     println!(
-        "| substep rule | substeps / step | events / step | dte error [nm] | force error / mean | omega1 error [rad/s] | loss energy error |"
+        "| substep rule | substeps / step | events / step | dte error [nm] | force error / mean | omega1 error [rad/s] | loss energy error | peak force error |"
     );
-    println!("|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|");
     for n in [25.0, 50.0, 100.0, 200.0, 400.0, 800.0] {
         row(
             &format!("mesh 1/{n}, natural off"),
@@ -165,14 +173,28 @@ fn study(case: &Case) {
             steps,
         );
     }
-    for n in [50.0, 100.0, 200.0] {
+    for n in [25.0, 50.0, 100.0, 200.0] {
+        let default = if n == 1.0 / DEFAULT_MAX_STEP_MESH_FRACTION {
+            " (default)"
+        } else {
+            ""
+        };
         row(
-            &format!("mesh 1/{n} + natural 1/{}", 1.0 / NATURAL_PERIOD_FRACTION),
+            &format!(
+                "mesh 1/{n} + natural 1/{}{default}",
+                1.0 / NATURAL_PERIOD_FRACTION
+            ),
             &run(case, 400, 1.0 / n, NATURAL_PERIOD_FRACTION),
             &reference,
             steps,
         );
     }
+    row(
+        "mesh 1/50 + natural 1/20",
+        &run(case, 400, 1.0 / 50.0, 1.0 / 20.0),
+        &reference,
+        steps,
+    );
     row(
         "model: meshSamples 800 (reference substep)",
         &run(case, 800, 1.0 / REFERENCE, 1.0),

@@ -44,7 +44,11 @@ fn balance(
         t2: t2_fraction * t1,
         ..Default::default()
     };
-    let settings = Settings::new(p.max_step_mesh_fraction);
+    // 1/200 of the mesh period: the balance checks the loss terms'
+    // bookkeeping, so the RK4 error must stay below the bound (the default
+    // substep rule, 8.4 us here, leaves a residual of up to 1.1e-6 of
+    // W_loss: the RK4 global error at that step).
+    let settings = Settings::new(1.0 / 200.0);
     let (ke0, v0) = (dynamics.kinetic_energy(&st), dynamics.strain_energy(&st));
     let mut regimes = [0u64; 3];
     let stats = run(

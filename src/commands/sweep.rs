@@ -36,7 +36,10 @@
 //! `SteadyOptions::measure_cycles` rounded up to a multiple of the period
 //! p), sampled at every integrator substep (the sampling interval is T/n,
 //! n = ceil(T / h_max) with the integrator's own substep bound, so the
-//! samples are the substep ends): dte mean, RMS of its alternating part,
+//! samples are the substep ends; the sweep runs at most
+//! [`SWEEP_MESH_FRACTION`] of the mesh period per substep, finer than the
+//! FMU's default, because a sampled peak converges only with the square of
+//! the sampling interval): dte mean, RMS of its alternating part,
 //! peak-to-peak; the largest |mesh force| (spring + damper, the FMU's
 //! `meshForce`); the dynamic factor = that / the static mesh force T1 / r_b1;
 //! the fractions of samples with contactState 0 / -1; the mean of the FMU's
@@ -93,6 +96,16 @@
 use super::Report;
 use crate::dynamics::drive::{DriveMode, DriveParameters};
 use crate::dynamics::integrator::{Settings, Statistics, advance, max_substep};
+
+/// The sweep's largest substep as a fraction of the mesh period (module
+/// docs, "Measurement"): 1/200, or maxStepMeshFraction if that is finer.
+/// Its statistics are sampled at the substep ends, and the largest value
+/// of a sinusoid sampled h apart is low by up to (pi f h)^2 / 2 of its
+/// amplitude: at the primary resonance (2880 Hz, 3456 rpm) 1.2e-4 with
+/// 1/200 of the mesh period there (1.7 us), 2.0e-3 with the FMU's default
+/// 1/50 (6.9 us).
+/// The sweep's convergence with it is in docs/frequency_response.md.
+pub const SWEEP_MESH_FRACTION: f64 = 1.0 / 200.0;
 use crate::dynamics::{Contact, DTE, DTE_RATE, DynState, Dynamics, OMEGA1, PHASE};
 use crate::gear::GearPair;
 use crate::mesh::operating_map::{MapOptions, MapRange, OperatingMap, OperatingPoint};
@@ -922,7 +935,7 @@ pub fn point_model(
             flange_speed: rpm * RPM * r1 / r2,
             oil_temperature: p.oil_temperature,
         },
-        settings: Settings::new(p.max_step_mesh_fraction),
+        settings: Settings::new(p.max_step_mesh_fraction.min(SWEEP_MESH_FRACTION)),
         static_force: c.torque_nm / r1,
     })
 }
