@@ -96,11 +96,13 @@ const SPEED_BAND: f64 = 0.05;
 const MAX_EVENTS_PER_SUBSTEP: u64 = 8;
 
 /// RK4 steps one communication step may take (module docs, "Work bound"):
-/// 2e6, measured 0.6 s with dampingModel 0 and 1.2 s with the EHL map's
-/// table (0.28 and 0.6 us per step, a 10 s step at 2000 rpm on the shared
-/// 2-core machine). The default experiment needs 40 per step; a 1 s step at
-/// 2000 rpm 3.3e5; the bound is a 6 s step at 2000 rpm with 50 teeth, a
-/// 0.125 s step at the fastest pinion allowed (1e4 rad/s).
+/// 2e6, measured 0.47 s with dampingModel 0 and 0.52 s with the EHL map's
+/// table (a 16.5 s step at 2000 rpm that runs into the bound, on the shared
+/// 2-core machine at a load average of ~6). The default experiment's 1.5e-5
+/// s steps need 2 substeps each (plus the events); a 1 s step at 2000 rpm
+/// 1.2e5; the bound is a 16.7 s step at 2000 rpm with 50 teeth (8.4 us
+/// substeps, the natural-period bound), a 0.5 s step at the fastest pinion
+/// allowed (1e4 rad/s, 1/50 of its 12.6 us mesh period).
 pub const MAX_RK4_STEPS_PER_STEP: u64 = 2_000_000;
 
 /// Integrator settings.

@@ -1512,6 +1512,7 @@ impl Dynamics {
 
     /// `forces` with the flank's table coefficients `c` and the flanks'
     /// unloaded separations `stes` already evaluated.
+    #[allow(clippy::too_many_arguments)] // the state, the regime and the looked-up table values
     #[inline(always)]
     fn forces_with(
         &self,
