@@ -24,7 +24,7 @@
 //!
 //!     cargo run --release --example substep_convergence
 //!
-//! (about a minute; the EHL case builds its tooth-pass table first).
+//! (a few seconds; the EHL case builds its tooth-pass table first).
 
 use gearpair::dynamics::integrator::{NATURAL_PERIOD_FRACTION, Settings, Statistics, advance};
 use gearpair::dynamics::{Contact, Dynamics};
