@@ -11,10 +11,17 @@
 //!   T_mesh = p_b / (r1 max(|w1|, |Omega1|))   (mesh period at the current speed),
 //!   T_nat  = 2 pi sqrt(m_e / k_max)            (shortest natural period),
 //!
-//! f_mesh = `max_step_mesh_fraction` (default 1/200) and f_nat =
+//! f_mesh = `max_step_mesh_fraction` (default 1/50) and f_nat =
 //! `NATURAL_PERIOD_FRACTION` = 1/40 (RK4 phase error per natural period
-//! ~ (2 pi f_nat)^4 / 120 ~ 5e-6 rad; the mesh bound is the tighter one at
-//! the baseline: 3.0 us vs 6.6 us).
+//! ~ (2 pi f_nat)^4 / 120 ~ 5e-6 rad). At the baseline (2000 rpm, T_mesh =
+//! 600 us, T_nat = 334 us) the natural bound is the tighter one, 8.4 us
+//! against 12 us; the mesh bound takes over above ~2900 rpm. Both are
+//! fixed fractions, not an error estimate: the substep depends only on the
+//! state's speed and the table, so a run is reproducible on every host.
+//! How the outputs converge with f_mesh and f_nat (within 1e-4 of the
+//! converged ones at the defaults, on the baseline, at contact loss and at
+//! 6000 rpm) is in docs/performance.md, "The substep"
+//! (`examples/substep_convergence.rs`).
 //!
 //! # Events (exact corners)
 //!
@@ -59,6 +66,7 @@
 
 use crate::dynamics::{Contact, DTE, DynState, Dynamics, OMEGA1, PHASE, STATE_LEN, StateVector};
 use crate::model::io::Inputs;
+use crate::model::params::DampingModel;
 use nalgebra::SVector;
 
 /// Substep bound as a fraction of the shortest natural period (see module docs).
@@ -88,11 +96,13 @@ const SPEED_BAND: f64 = 0.05;
 const MAX_EVENTS_PER_SUBSTEP: u64 = 8;
 
 /// RK4 steps one communication step may take (module docs, "Work bound"):
-/// 2e6, measured 0.6 s with dampingModel 0 and 1.2 s with the EHL map's
-/// table (0.28 and 0.6 us per step, a 10 s step at 2000 rpm on the shared
-/// 2-core machine). The default experiment needs 40 per step; a 1 s step at
-/// 2000 rpm 3.3e5; the bound is a 6 s step at 2000 rpm with 50 teeth, a
-/// 0.125 s step at the fastest pinion allowed (1e4 rad/s).
+/// 2e6, measured 0.47 s with dampingModel 0 and 0.52 s with the EHL map's
+/// table (a 16.5 s step at 2000 rpm that runs into the bound, on the shared
+/// 2-core machine at a load average of ~6). The default experiment's 1.5e-5
+/// s steps need 2 substeps each (plus the events); a 1 s step at 2000 rpm
+/// 1.2e5; the bound is a 16.7 s step at 2000 rpm with 50 teeth (8.4 us
+/// substeps, the natural-period bound), a 0.5 s step at the fastest pinion
+/// allowed (1e4 rad/s, 1/50 of its 12.6 us mesh period).
 pub const MAX_RK4_STEPS_PER_STEP: u64 = 2_000_000;
 
 /// Integrator settings.
@@ -251,13 +261,63 @@ pub fn rk4_step(
     h: f64,
     hint: Option<usize>,
 ) -> Rk4Step {
-    let s1 = dynamics.derivatives(y, contact, segment, inputs, hint);
+    // One copy per damping model, each with its model a constant
+    // (`Dynamics::derivatives_as`).
+    match dynamics.damping_model() {
+        DampingModel::ConstantZeta => rk4_step_as(
+            DampingModel::ConstantZeta,
+            dynamics,
+            y,
+            contact,
+            segment,
+            inputs,
+            h,
+            hint,
+        ),
+        DampingModel::EhlPitch => rk4_step_as(
+            DampingModel::EhlPitch,
+            dynamics,
+            y,
+            contact,
+            segment,
+            inputs,
+            h,
+            hint,
+        ),
+        DampingModel::EhlFull => rk4_step_as(
+            DampingModel::EhlFull,
+            dynamics,
+            y,
+            contact,
+            segment,
+            inputs,
+            h,
+            hint,
+        ),
+    }
+}
+
+#[allow(clippy::too_many_arguments)] // rk4_step's arguments and the model
+#[inline(always)]
+fn rk4_step_as(
+    model: DampingModel,
+    dynamics: &Dynamics,
+    y: &StateVector,
+    contact: Contact,
+    segment: usize,
+    inputs: &Inputs,
+    h: f64,
+    hint: Option<usize>,
+) -> Rk4Step {
+    let rhs =
+        |y: &StateVector, hint| dynamics.derivatives_as(model, y, contact, segment, inputs, hint);
+    let s1 = rhs(y, hint);
     let y2 = axpy(y, h / 2.0, &s1.dy);
-    let s2 = dynamics.derivatives(&y2, contact, segment, inputs, Some(s1.interval));
+    let s2 = rhs(&y2, Some(s1.interval));
     let y3 = axpy(y, h / 2.0, &s2.dy);
-    let s3 = dynamics.derivatives(&y3, contact, segment, inputs, Some(s2.interval));
+    let s3 = rhs(&y3, Some(s2.interval));
     let y4 = axpy(y, h, &s3.dy);
-    let s4 = dynamics.derivatives(&y4, contact, segment, inputs, Some(s3.interval));
+    let s4 = rhs(&y4, Some(s3.interval));
     let [k1, k2, k3, k4] = [s1.dy, s2.dy, s3.dy, s4.dy].map(Vector::from);
     let out = Vector::from(*y) + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
     Rk4Step {
