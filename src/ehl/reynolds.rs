@@ -91,6 +91,19 @@ const GMRES_TOL_MIN: f64 = 1.0e-10;
 const MAX_BACKTRACKS: usize = 12;
 /// Armijo sufficient-decrease constant of the backtracking line search.
 const ARMIJO: f64 = 1.0e-4;
+/// The watchdog of `newton`: this many Newton steps in a row cut by the
+/// line search to at most `WATCHDOG_SHORT_STEP` start a watch of this many
+/// whole steps. Not a sensitive choice: the tooth pass of stage 2 of the
+/// two-stage gearbox at its slowest, hottest, most loaded map corner
+/// (250 rpm, 900 N m, 75 degC), which stalled without the watchdog,
+/// converges on its a-priori grid with 2, 3, 4, 6, 8 or 12 (work 3183,
+/// 3029, 2629, 2591, 2738, 2543 of its 20340 budget, measured without the
+/// doubling after a failed watch; 2570 with it at 4). The example's map is
+/// bit-identical with and without the watchdog (docs/ehl.md, "Robustness").
+const WATCHDOG_STALL: usize = 4;
+/// A line-search step of at most this fraction of the Newton step (three
+/// halvings or more) counts as short for `WATCHDOG_STALL`.
+const WATCHDOG_SHORT_STEP: f64 = 0.125;
 
 /// sqrt(a^2 + b^2) by the direct formula (a few times faster than the
 /// libm `hypot`, to ~1 ulp), with `f64::hypot` where a^2 + b^2 would
@@ -211,6 +224,8 @@ pub(crate) struct EhlSystem {
     step: Vec<f64>,
     trial_p: Vec<f64>,
     saved_p: Vec<f64>,
+    /// P at the start of the watchdog's watch (`newton`).
+    watch_p: Vec<f64>,
     /// Work meter: Newton iterations taken by `newton` (converged or not),
     /// each counted `work_weight` times, and the count at which `newton`
     /// stops with `EhlError::WorkBudget` (`usize::MAX`: no limit).
@@ -272,6 +287,7 @@ impl EhlSystem {
             step: vec![0.0; n + 1],
             trial_p: vec![0.0; n],
             saved_p: vec![0.0; n],
+            watch_p: vec![0.0; n],
             work: 0,
             work_limit: usize::MAX,
             work_weight: 1,
@@ -595,6 +611,13 @@ impl EhlSystem {
                 load_error: f64::INFINITY,
             });
         }
+        // The watchdog (see the comment at the line search): short steps in
+        // a row, how many trigger it (doubled after each failed watch), and
+        // the watch under way (the merit and H0 of its start point, whose P
+        // is in `watch_p`, and the full steps left).
+        let mut stall = 0usize;
+        let mut need = WATCHDOG_STALL;
+        let mut watch: Option<(f64, f64, usize)> = None;
         for it in 0..self.opts.max_iterations {
             let (res, lerr) = (self.residual(), self.load_error());
             if res <= self.opts.residual_tolerance && lerr <= self.opts.load_tolerance {
@@ -659,6 +682,60 @@ impl EhlSystem {
             let mut best = (f64::INFINITY, 0.0);
             let mut alpha = 1.0;
             let mut accepted = false;
+            // Watchdog (Chamberlain, Powell, Lemarechal and Pedersen, Math.
+            // Programming Study 16 (1982) 1-17): when the line search has
+            // cut `WATCHDOG_STALL` Newton steps in a row to at most
+            // `WATCHDOG_SHORT_STEP`, the next `WATCHDOG_STALL` steps are
+            // taken whole (halved only to a finite merit, i.e. a positive
+            // film), whatever the merit does on the way. If the merit then
+            // falls below the watch's start by the Armijo fraction the
+            // iteration goes on from there; if not, it returns to the start
+            // point and goes on with the line search, and the next watch
+            // needs twice as many short steps in a row. The short steps
+            // are the semismooth Newton's known stall at a moving free
+            // boundary: after a load break at a thin film (Moes M ~ 100-250)
+            // the cavitated zones (the inlet's after a load drop, whose
+            // squeeze opens the film) change by one node per damped step,
+            // as each step that would switch more nodes raises ||Phi|| on
+            // the way; whole steps switch them all at once, as the
+            // primal-dual active set method does (Hintermueller, Ito and
+            // Kunisch, SIAM J. Optim. 13 (2002) 865-888). A watch that fails
+            // costs `WATCHDOG_STALL` iterations and leaves the line search's
+            // path unchanged.
+            if watch.is_none() && stall >= need {
+                self.watch_p.copy_from_slice(&self.p);
+                watch = Some((merit, self.h0, WATCHDOG_STALL));
+            }
+            if let Some((start_merit, start_h0, left)) = watch {
+                for _ in 0..=MAX_BACKTRACKS {
+                    for ((t, s), d) in self.trial_p.iter_mut().zip(&self.saved_p).zip(&step[..n]) {
+                        *t = s + alpha * d;
+                    }
+                    self.p.copy_from_slice(&self.trial_p);
+                    self.h0 = saved_h0 + alpha * step[n];
+                    let trial = self.evaluate();
+                    if trial.is_finite() {
+                        merit = trial;
+                        accepted = true;
+                        break;
+                    }
+                    alpha *= 0.5;
+                }
+                watch = Some((start_merit, start_h0, left - 1));
+                if accepted && merit <= (1.0 - ARMIJO) * start_merit {
+                    watch = None;
+                    stall = 0;
+                } else if left == 1 || !accepted {
+                    self.p.copy_from_slice(&self.watch_p);
+                    self.h0 = start_h0;
+                    merit = self.evaluate();
+                    watch = None;
+                    stall = 0;
+                    need *= 2;
+                }
+                self.step = step;
+                continue;
+            }
             for _ in 0..=MAX_BACKTRACKS {
                 for ((t, s), d) in self.trial_p.iter_mut().zip(&self.saved_p).zip(&step[..n]) {
                     *t = s + alpha * d;
@@ -694,6 +771,11 @@ impl EhlSystem {
                 }
                 self.h0 = saved_h0 + a * step[n];
                 merit = self.evaluate();
+            }
+            if accepted && alpha >= WATCHDOG_SHORT_STEP {
+                stall = 0;
+            } else {
+                stall += 1;
             }
             self.step = step;
         }
