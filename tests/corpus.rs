@@ -6,18 +6,24 @@
 //!
 //! The default suite runs the LK2011 example, stage 1 of the two-stage
 //! gearbox, the 23/47 pair with x 0.3/-0.1 and the example with 10 um gear
-//! tip relief (about 20 s on 2 busy cores); `all_corpus_pairs` (ignored,
-//! about a minute) runs every other pair of the corpus:
-//! `cargo test --release --test corpus -- --ignored`. Stage 2 of the
-//! gearbox does not initialize yet on its derived range (docs/corpus.md):
-//! `two_stage_stage_2` (ignored) is its case; its corner pass, which does
-//! not converge, checks the pass's work bound in the default suite.
+//! tip relief (about 20 s on 2 busy cores), and stage 2 of the gearbox
+//! (`two_stage_stage_2`, about a minute: its map's low-speed, high-torque
+//! passes run on 513 nodes); `all_corpus_pairs` (ignored, about a minute)
+//! runs every other pair of the corpus:
+//! `cargo test --release --test corpus -- --ignored`. The work bound of a
+//! pass that does not converge is checked on stage 2's slowest, hottest,
+//! most loaded corner with its Newton solves capped
+//! (`a_pass_that_does_not_converge_ends_within_its_work_budget`).
 
 mod corpus_pairs;
 
 use corpus_pairs::CorpusPair;
 use gearpair::cosim::Slave;
-use gearpair::mesh::damping::{PASS_LOAD_TOLERANCE, PASS_RESIDUAL_TOLERANCE};
+use gearpair::ehl::EhlOptions;
+use gearpair::mesh::damping::{
+    DampingError, PASS_LOAD_TOLERANCE, PASS_RESIDUAL_TOLERANCE, PassOptions,
+};
+use gearpair::mesh::operating_map::{MapOptions, MapRange, OperatingMap};
 use gearpair::mesh::pipeline;
 use gearpair::model::param_spec::start_inputs;
 
@@ -29,8 +35,8 @@ const REQUIRED: [&str; 4] = [
     "example, 10 um gear tip relief",
 ];
 
-/// The pair whose map does not build yet (docs/corpus.md).
-const FAILING: &str = "two-stage, stage 2";
+/// Stage 2 of the two-stage gearbox, its own test (docs/corpus.md).
+const STAGE_2: &str = "two-stage, stage 2";
 
 /// Communication step and steps of the run (20 ms).
 const STEP: f64 = 1.0e-4;
@@ -123,56 +129,73 @@ fn required_corpus_pairs_initialize_converge_and_run() {
 #[ignore]
 fn all_corpus_pairs() {
     for pair in corpus_pairs::pairs() {
-        if !REQUIRED.contains(&pair.name) && pair.name != FAILING {
+        if !REQUIRED.contains(&pair.name) && pair.name != STAGE_2 {
             check(&pair);
         }
     }
 }
 
-/// Stage 2 of the two-stage gearbox (30/60, 1000 rpm, 600 N m): the tooth
-/// pass at the map's corner 250 rpm, 900 N m, 75 degC does not converge
-/// (docs/corpus.md). Ignored until it builds; about a minute and a half
-/// to fail.
+/// Stage 2 of the two-stage gearbox (30/60, 1000 rpm, 600 N m) on its
+/// derived range 250-2000 rpm, 90-900 N m, 25-75 degC: the map's corner at
+/// 250 rpm, 900 N m, 75 degC (Moes M up to about 230, L about 5) converges
+/// with the Newton solver's watchdog (`ehl::reynolds`, docs/ehl.md
+/// sec. 3).
 #[test]
-#[ignore]
 fn two_stage_stage_2() {
-    check(&pairs_named(&[FAILING])[0]);
+    check(&pairs_named(&[STAGE_2])[0]);
 }
 
-/// The pass that does not converge, stage 2's corner (250 rpm, 900 N m,
-/// 75 degC) as a one-node map, ends within its work budget
-/// (`damping::pass_work_budget`, docs/damping.md "Work bound"): the
-/// initialization fails with an error that names the parameter to change
-/// (ehlNodes for a one-node map, `operating_map::node_failure`), the
-/// operating point, and the work spent, at most the budget. Oracle: the
-/// work bound's definition (the counts in the message), not a time.
+/// A pass that does not converge ends within its work budget
+/// (`damping::pass_work_budget`, docs/damping.md "Work bound"): stage 2's
+/// corner (250 rpm, 900 N m, 75 degC) as a one-node map, with every Newton
+/// solve capped at 25 iterations. The first step after the SAP needs more
+/// than that from every start and at every split (measured: with the
+/// default budget the pass ends not converged on 513, 1025 and 2049
+/// nodes), so no retry can converge; with a budget of 2 Newton iterations
+/// per a-priori step the retries stop at the budget. The initialization
+/// fails with an error that names the parameter to change (ehlNodes for a
+/// one-node map, `operating_map::node_failure`), the operating point, and
+/// the work spent, at most the budget. Oracle: the work bound's definition
+/// (the counts in the message), not a time. (No physical case of the
+/// corpus fails any more; the slowest failing one found, stage 2 at
+/// 1 rpm, fails at the SAP beyond the grid cap after minutes.)
 #[test]
 fn a_pass_that_does_not_converge_ends_within_its_work_budget() {
-    let mut p = pairs_named(&[FAILING])[0].params.clone();
+    let mut p = pairs_named(&[STAGE_2])[0].params.clone();
     p.nominal_speed = 250.0 * corpus_pairs::RPM;
     p.nominal_torque = 900.0;
     p.oil_temperature = 75.0 + corpus_pairs::CELSIUS;
-    p.map.speed_min = p.nominal_speed;
-    p.map.speed_max = p.nominal_speed;
-    p.map.torque_min = p.nominal_torque;
-    p.map.torque_max = p.nominal_torque;
-    p.map.oil_temperature_min = p.oil_temperature;
-    p.map.oil_temperature_max = p.oil_temperature;
-    let e = match Slave::new(p.clone(), start_inputs(&p), 0.0) {
-        Ok(_) => panic!("stage 2's corner pass converged: move it to the corpus test"),
+    let range = MapRange::point(p.nominal_speed, p.nominal_torque, p.oil_temperature);
+    let pass = pipeline::pass_options(&p);
+    let options = MapOptions {
+        threads: 1,
+        pass: PassOptions {
+            ehl: EhlOptions {
+                max_iterations: 25,
+                ..pass.ehl
+            },
+            work_multiple: 2.0,
+            ..pass
+        },
+        ..MapOptions::default()
+    };
+    let e = match OperatingMap::build(&p, &range, &options) {
+        Ok(_) => panic!("the capped pass converged: find a case that does not"),
         Err(e) => e,
     };
-    assert_eq!(e.field(), Some("ehlNodes"), "{e}");
-    let text = e.to_string();
+    let DampingError::Parameter { field, reason, .. } = &e else {
+        panic!("{e:?}")
+    };
+    assert_eq!(*field, "ehlNodes", "{e}");
     for part in [
         "250.0 rpm, 900.0 N m, 75.00 degC",
         "raise ehlNodes",
         "work budget (",
     ] {
-        assert!(text.contains(part), "{part:?} missing in: {text}");
+        assert!(reason.contains(part), "{part:?} missing in: {reason}");
     }
     // "work budget (W of B Newton iterations ...)": W <= B.
-    let counts = text.split("work budget (").nth(1).unwrap_or_default();
+    let counts = reason.split("work budget (").nth(1).unwrap_or_default();
     let mut words = counts.split(' ');
     let work: usize = words
         .next()

@@ -99,7 +99,7 @@ const ARMIJO: f64 = 1.0e-4;
 /// converges on its a-priori grid with 2, 3, 4, 6, 8 or 12 (work 3183,
 /// 3029, 2629, 2591, 2738, 2543 of its 20340 budget, measured without the
 /// doubling after a failed watch; 2570 with it at 4). The example's map is
-/// bit-identical with and without the watchdog (docs/ehl.md, "Robustness").
+/// bit-identical with and without the watchdog (docs/ehl.md sec. 3).
 const WATCHDOG_STALL: usize = 4;
 /// A line-search step of at most this fraction of the Newton step (three
 /// halvings or more) counts as short for `WATCHDOG_STALL`.
