@@ -618,6 +618,7 @@ impl EhlSystem {
         let mut stall = 0usize;
         let mut need = WATCHDOG_STALL;
         let mut watch: Option<(f64, f64, usize)> = None;
+        let transient = self.squeeze.is_some();
         for it in 0..self.opts.max_iterations {
             let (res, lerr) = (self.residual(), self.load_error());
             if res <= self.opts.residual_tolerance && lerr <= self.opts.load_tolerance {
@@ -701,8 +702,13 @@ impl EhlSystem {
             // primal-dual active set method does (Hintermueller, Ito and
             // Kunisch, SIAM J. Optim. 13 (2002) 865-888). A watch that fails
             // costs `WATCHDOG_STALL` iterations and leaves the line search's
-            // path unchanged.
-            if watch.is_none() && stall >= need {
+            // path unchanged. Only in a time step (with a squeeze term): the
+            // steady solver has its own globalization (nested iteration,
+            // load continuation), and on the Moes chart the watchdog lost
+            // two points that converged just inside the iteration limit
+            // without it (M = 1000, L = 10 and M = 3000, L = 5 at 4097
+            // nodes, 169 and 167 iterations; docs/ehl_convergence.md).
+            if transient && watch.is_none() && stall >= need {
                 self.watch_p.copy_from_slice(&self.p);
                 watch = Some((merit, self.h0, WATCHDOG_STALL));
             }
