@@ -157,8 +157,8 @@ fn two_stage_stage_2() {
 /// one-node map, `operating_map::node_failure`), the operating point, and
 /// the work spent, at most the budget. Oracle: the work bound's definition
 /// (the counts in the message), not a time. (No physical case of the
-/// corpus fails any more; the slowest failing one found, stage 2 at
-/// 1 rpm, fails at the SAP beyond the grid cap after minutes.)
+/// corpus fails; the physical failure found, stage 2 at 1 rpm, fails at
+/// the SAP beyond the grid cap after minutes, docs/corpus.md.)
 #[test]
 fn a_pass_that_does_not_converge_ends_within_its_work_budget() {
     let mut p = pairs_named(&[STAGE_2])[0].params.clone();
