@@ -121,5 +121,7 @@ fn a_map_out_of_work_names_the_parameter() {
         assert_eq!(*field, "ehlNodes", "{e}");
         assert!(reason.contains("work budget"), "{reason}");
         assert!(reason.contains("raise ehlNodes (now 129)"), "{reason}");
+        // The one remedy of a node inside the range is named once.
+        assert_eq!(reason.matches("raise ehlNodes").count(), 1, "{reason}");
     }
 }

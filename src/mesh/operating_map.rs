@@ -361,14 +361,21 @@ fn node_failure(
     } else {
         format!("the map's node at {}", at_edges.join(", "))
     };
+    // At an edge: move that bound, or a finer grid. Inside the range (or a
+    // one-node map) the finer grid is the one remedy: name it once.
+    let (change, grid) = if at_edges.is_empty() {
+        (grid, String::new())
+    } else {
+        (change.to_string(), format!(", or {grid}"))
+    };
     DampingError::Parameter {
         field,
         value,
         reason: format!(
             "the EHL tooth pass{history} of {node} ({:.1} rpm, {:.1} N m, {:.2} degC) failed{place}: {}. \
              The film is thinnest at low speed, hot oil and high torque: {change} \
-             (the map's range is {:.1}-{:.1} rpm, {:.1}-{:.1} N m, {:.2}-{:.2} degC), \
-             or {grid}, or use dampingModel 0",
+             (the map's range is {:.1}-{:.1} rpm, {:.1}-{:.1} N m, {:.2}-{:.2} degC){grid}, \
+             or use dampingModel 0",
             point.speed / RPM,
             point.torque,
             point.oil_temperature - CELSIUS,
