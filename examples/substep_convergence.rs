@@ -29,7 +29,7 @@
 use gearpair::dynamics::integrator::{NATURAL_PERIOD_FRACTION, Settings, Statistics, advance};
 use gearpair::dynamics::{Contact, Dynamics};
 use gearpair::mesh::pipeline;
-use gearpair::model::io::{Inputs, Outputs};
+use gearpair::model::io::Outputs;
 use gearpair::model::param_spec::start_inputs;
 use gearpair::model::params::{
     DEFAULT_MAX_STEP_MESH_FRACTION, DampingModel, DriveMode, ModelParameters,
@@ -43,7 +43,6 @@ const REFERENCE: f64 = 6400.0;
 struct Case {
     name: &'static str,
     params: ModelParameters,
-    inputs: Inputs,
     /// Simulated time \[s\].
     stop: f64,
 }
@@ -59,7 +58,8 @@ fn run(case: &Case, mesh_samples: usize, mesh_fraction: f64, natural_fraction: f
     p.mesh_samples = mesh_samples;
     let mesh = pipeline::initialize(&p).expect("pipeline").mesh;
     let dynamics = Dynamics::new(&p, mesh).expect("dynamics");
-    let mut state = dynamics.initial_state(&case.inputs, 0.0);
+    let inputs = start_inputs(&case.params);
+    let mut state = dynamics.initial_state(&inputs, 0.0);
     let settings = Settings {
         mesh_fraction,
         natural_fraction,
@@ -70,19 +70,11 @@ fn run(case: &Case, mesh_samples: usize, mesh_fraction: f64, natural_fraction: f
     let mut samples = Vec::with_capacity(n);
     let mut separated = 0;
     for i in 0..n {
-        advance(
-            &dynamics,
-            &mut state,
-            &case.inputs,
-            STEP,
-            &settings,
-            &mut stats,
-        )
-        .expect("step");
+        advance(&dynamics, &mut state, &inputs, STEP, &settings, &mut stats).expect("step");
         if state.contact != Contact::Drive {
             separated += 1;
         }
-        samples.push(dynamics.outputs((i + 1) as f64 * STEP, &state, &case.inputs));
+        samples.push(dynamics.outputs((i + 1) as f64 * STEP, &state, &inputs));
     }
     Run {
         samples,
@@ -210,14 +202,12 @@ fn main() {
     };
     let soak = Case {
         name: "soak: the default experiment with dampingModel 0 (zeta 0.05, speed-held drive, 300 N m, 2000 rpm)",
-        inputs: start_inputs(&base),
         params: base.clone(),
         stop: 0.05,
     };
     let ehl_params = ModelParameters::default_experiment();
     let ehl = Case {
         name: "default experiment: dampingModel 2, zetaAdditional 0.02",
-        inputs: start_inputs(&ehl_params),
         params: ehl_params,
         stop: 0.05,
     };
@@ -235,7 +225,6 @@ fn main() {
     };
     let rattle = Case {
         name: "contact loss at the primary resonance: dampingModel 0, zeta 0.05, torque-driven, 300 N m, 3450 rpm",
-        inputs: start_inputs(&light),
         params: light,
         stop: 0.1,
     };
@@ -245,7 +234,6 @@ fn main() {
     };
     let fast = Case {
         name: "high speed: the soak's case at 6000 rpm (the mesh bound sets the substep)",
-        inputs: start_inputs(&fast_params),
         params: fast_params,
         stop: 0.05,
     };

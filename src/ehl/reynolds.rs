@@ -222,7 +222,6 @@ pub(crate) struct EhlSystem {
     kv: Vec<f64>,
     rhs: Vec<f64>,
     step: Vec<f64>,
-    trial_p: Vec<f64>,
     saved_p: Vec<f64>,
     /// P at the start of the watchdog's watch (`newton`).
     watch_p: Vec<f64>,
@@ -285,7 +284,6 @@ impl EhlSystem {
             kv: vec![0.0; n],
             rhs: vec![0.0; n + 1],
             step: vec![0.0; n + 1],
-            trial_p: vec![0.0; n],
             saved_p: vec![0.0; n],
             watch_p: vec![0.0; n],
             work: 0,
@@ -636,6 +634,17 @@ impl EhlSystem {
         }
     }
 
+    /// The line search's trial point P = saved P + alpha dP, H0 = saved H0
+    /// + alpha dH0 (`step` = (dP, dH0)), evaluated: its merit ||Phi||.
+    fn try_step(&mut self, step: &[f64], saved_h0: f64, alpha: f64) -> f64 {
+        let n = self.p.len();
+        for ((p, s), d) in self.p.iter_mut().zip(&self.saved_p).zip(&step[..n]) {
+            *p = s + alpha * d;
+        }
+        self.h0 = saved_h0 + alpha * step[n];
+        self.evaluate()
+    }
+
     /// One semismooth Newton solve from the current state.
     pub fn newton(&mut self) -> Result<NewtonStats, EhlError> {
         let n = self.p.len();
@@ -751,12 +760,7 @@ impl EhlSystem {
             }
             if let Some((start_merit, start_h0, left)) = watch {
                 for _ in 0..=MAX_BACKTRACKS {
-                    for ((t, s), d) in self.trial_p.iter_mut().zip(&self.saved_p).zip(&step[..n]) {
-                        *t = s + alpha * d;
-                    }
-                    self.p.copy_from_slice(&self.trial_p);
-                    self.h0 = saved_h0 + alpha * step[n];
-                    let trial = self.evaluate();
+                    let trial = self.try_step(&step, saved_h0, alpha);
                     if trial.is_finite() {
                         merit = trial;
                         accepted = true;
@@ -780,12 +784,7 @@ impl EhlSystem {
                 continue;
             }
             for _ in 0..=MAX_BACKTRACKS {
-                for ((t, s), d) in self.trial_p.iter_mut().zip(&self.saved_p).zip(&step[..n]) {
-                    *t = s + alpha * d;
-                }
-                self.p.copy_from_slice(&self.trial_p);
-                self.h0 = saved_h0 + alpha * step[n];
-                let trial = self.evaluate();
+                let trial = self.try_step(&step, saved_h0, alpha);
                 if trial < best.0 {
                     best = (trial, alpha);
                 }
@@ -808,12 +807,7 @@ impl EhlSystem {
                         load_error: self.load_error(),
                     });
                 }
-                let a = best.1;
-                for ((p, s), d) in self.p.iter_mut().zip(&self.saved_p).zip(&step[..n]) {
-                    *p = s + a * d;
-                }
-                self.h0 = saved_h0 + a * step[n];
-                merit = self.evaluate();
+                merit = self.try_step(&step, saved_h0, best.1);
             }
             if accepted && alpha >= WATCHDOG_SHORT_STEP {
                 stall = 0;

@@ -432,6 +432,14 @@ fn check_table_arguments(samples: usize, torque: f64) -> Result<(), GeometryErro
     Ok(())
 }
 
+/// The tooth compliance table of the parameters' stiffness model and bore
+/// condition. It does not depend on the torque: a map builds it once for
+/// all its torque nodes and both flanks' histories (`build_mesh_table_with`,
+/// `build_reversed_mesh_table_with`).
+pub fn compliance_table(gear: &GearPair, params: &ModelParameters) -> ComplianceTable {
+    ComplianceTable::with_bore(gear, params.stiffness_model, params.bore_condition)
+}
+
 /// Builds the mesh-cycle table at pinion torque `torque` \[N m\] with
 /// `samples` uniform intervals over one base pitch, plus the jump and kink
 /// knots (see the module doc). Uses `params.stiffness_model` and the
@@ -444,8 +452,7 @@ pub fn build_mesh_table(
     samples: usize,
 ) -> Result<MeshTable, GeometryError> {
     check_table_arguments(samples, torque)?;
-    let compliance =
-        ComplianceTable::with_bore(gear, params.stiffness_model, params.bore_condition);
+    let compliance = compliance_table(gear, params);
     build_mesh_table_with(gear, params, torque, samples, compliance)
 }
 
@@ -549,8 +556,7 @@ pub fn build_reversed_mesh_table(
     samples: usize,
 ) -> Result<MeshTable, GeometryError> {
     check_table_arguments(samples, torque)?;
-    let compliance =
-        ComplianceTable::with_bore(gear, params.stiffness_model, params.bore_condition);
+    let compliance = compliance_table(gear, params);
     build_reversed_mesh_table_with(gear, params, torque, samples, compliance)
 }
 

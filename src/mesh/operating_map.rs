@@ -51,7 +51,6 @@
 
 use crate::gear::GearPair;
 use crate::gear::load_distribution;
-use crate::gear::stiffness::ComplianceTable;
 use crate::lubricant::{ATF_TABLE, Lubricant};
 use crate::mesh::damping::{self, DampingError, PassOptions};
 use crate::mesh::mixed::AsperityContact;
@@ -983,8 +982,7 @@ impl OperatingMap {
         };
         // Load tables per torque node (k, e, e_hat and loads follow the
         // torque) from one compliance table, which does not depend on it.
-        let compliance =
-            ComplianceTable::with_bore(&gear, params.stiffness_model, params.bore_condition);
+        let compliance = load_distribution::compliance_table(&gear, params);
         let load_tables: Vec<MeshTable> = parallel_map(torque.len(), threads, |j| {
             load_distribution::build_mesh_table_with(
                 &gear,
