@@ -153,6 +153,12 @@ impl BandedLu {
                 }
             }
         }
+        // Row k of U is final: stored divided by its diagonal for the back
+        // substitution (`solve_with`), where it is only read.
+        let inverse = self.inverse_diagonal[k];
+        for u in &mut self.data[k * w + kl + 1..k * w + kl + len] {
+            *u *= inverse;
+        }
         true
     }
 
@@ -161,27 +167,42 @@ impl BandedLu {
         // As in `factor`: the preconditioner's band with constant widths
         // (the rows of the interior as arrays: unrolled, no bounds checks).
         match (self.kl, self.ku) {
-            (4, 4) => self.solve_with::<4, 9>(b),
-            _ => self.solve_with::<0, 0>(b),
+            (4, 4) => self.solve_with::<4, 9, 1>([b]),
+            _ => self.solve_with::<0, 0, 1>([b]),
         }
     }
 
-    /// `solve` with the band's kl and the length C = kl + ku + 1 of a row
-    /// of U as constants (KL = C = 0: any band, from `self`).
+    /// Solves A x = a and A y = b in place, together: each result is the
+    /// one [`solve`](Self::solve) gives (the same operations in the same
+    /// order), in about the time of one, since the triangular solves are
+    /// dependency chains bound by latency and the two chains interleave.
+    pub fn solve_pair(&self, a: &mut [f64], b: &mut [f64]) {
+        match (self.kl, self.ku) {
+            (4, 4) => self.solve_with::<4, 9, 2>([a, b]),
+            _ => self.solve_with::<0, 0, 2>([a, b]),
+        }
+    }
+
+    /// `solve` of R right-hand sides, with the band's kl and the length
+    /// C = kl + ku + 1 of a row of U as constants (KL = C = 0: any band,
+    /// from `self`).
     #[inline(always)]
-    fn solve_with<const KL: usize, const C: usize>(&self, b: &mut [f64]) {
+    fn solve_with<const KL: usize, const C: usize, const R: usize>(&self, bs: [&mut [f64]; R]) {
         let n = self.n;
         let (kl, w) = (self.kl, self.width);
         let fixed = KL != 0;
         debug_assert!(!fixed || (KL == kl && C == w - kl));
-        let b = &mut b[..n];
+        let mut bs = bs.map(|b| &mut b[..n]);
         for k in 0..n {
             let piv = self.pivots[k];
-            if piv != k {
-                b.swap(k, piv);
-            }
-            let bk = b[k];
-            if bk != 0.0 {
+            for b in bs.iter_mut() {
+                if piv != k {
+                    b.swap(k, piv);
+                }
+                let bk = b[k];
+                if bk == 0.0 {
+                    continue;
+                }
                 if fixed && k + KL < n {
                     let l: &[f64; KL] = self.multipliers[k * KL..(k + 1) * KL]
                         .try_into()
@@ -201,32 +222,41 @@ impl BandedLu {
             }
         }
         for k in (0..n).rev() {
-            // Row k of U: columns k ..= k + kl + ku, stored contiguously from offset kl.
-            // The sum runs from the farthest column to the nearest, so that
-            // only the last term waits for b[k + 1] (just computed): the
-            // back substitution is a dependency chain, and this keeps one
-            // multiply-add per row on it instead of the whole row.
-            let s = if fixed && k + C <= n {
-                let row: &[f64; C] = self.data[k * w + kl..k * w + kl + C]
-                    .try_into()
-                    .expect("a row of U");
-                let x: &[f64; C] = b[k..k + C].try_into().expect("C unknowns");
-                let mut acc = 0.0;
-                for t in 1..C {
-                    let i = C - t;
-                    acc += row[i] * x[i];
-                }
-                acc
-            } else {
-                let cols = (w - kl).min(n - k);
-                let row = &self.data[k * w + kl..k * w + kl + cols];
-                row[1..]
-                    .iter()
-                    .zip(&b[k + 1..k + cols])
-                    .rev()
-                    .fold(0.0, |acc, (u, x)| acc + u * x)
-            };
-            b[k] = (b[k] - s) * self.inverse_diagonal[k];
+            // Row k of U: columns k ..= k + kl + ku, stored contiguously from
+            // offset kl, divided by U_kk (`eliminate`): x_k = b_k / U_kk -
+            // sum_j (U_kj / U_kk) x_j. The back substitution is a dependency
+            // chain, so the sum runs from the farthest column to the nearest
+            // and the nearest term, x_(k+1) (just computed), comes last: one
+            // multiply and one subtraction per row on the chain.
+            let inverse = self.inverse_diagonal[k];
+            for b in bs.iter_mut() {
+                let bk = b[k] * inverse;
+                b[k] = if fixed && k + C <= n {
+                    let row: &[f64; C] = self.data[k * w + kl..k * w + kl + C]
+                        .try_into()
+                        .expect("a row of U");
+                    let x: &[f64; C] = b[k..k + C].try_into().expect("C unknowns");
+                    let mut far = 0.0;
+                    for t in 1..C - 1 {
+                        let i = C - t;
+                        far += row[i] * x[i];
+                    }
+                    (bk - far) - row[1] * x[1]
+                } else {
+                    let cols = (w - kl).min(n - k);
+                    let row = &self.data[k * w + kl..k * w + kl + cols];
+                    if cols == 1 {
+                        bk
+                    } else {
+                        let far = row[2..]
+                            .iter()
+                            .zip(&b[k + 2..k + cols])
+                            .rev()
+                            .fold(0.0, |acc, (u, x)| acc + u * x);
+                        (bk - far) - row[1] * b[k + 1]
+                    }
+                };
+            }
         }
     }
 }
@@ -310,5 +340,34 @@ mod tests {
         assert!((&dense * &x - &b).amax() < 1e-12);
         let reference = dense.lu().solve(&b).expect("nonsingular");
         assert!((x - reference).amax() < 1e-12);
+    }
+
+    /// `solve_pair` gives each right-hand side exactly what `solve` gives
+    /// it (the same operations in the same order; oracle: `solve`, bit for
+    /// bit), for the default band (the fixed-width path) and another band
+    /// (the general path), both on matrices that need pivoting.
+    #[test]
+    fn a_pair_of_solves_is_two_solves() {
+        for (n, kl, ku) in [(40, 4, 4), (17, 2, 3)] {
+            let mut lu = BandedLu::new(n, kl, ku);
+            for i in 0..n {
+                for j in i.saturating_sub(kl)..=(i + ku).min(n - 1) {
+                    let v = ((i * 7 + j * 11) % 13) as f64 / 13.0 - 0.45;
+                    let diagonal = if i % 3 == 0 { 0.0 } else { 4.0 };
+                    lu.add(i, j, if i == j { diagonal } else { v });
+                }
+            }
+            assert!(lu.factor());
+            assert!(lu.pivots.iter().enumerate().any(|(k, &p)| p != k));
+            let a: Vec<f64> = (0..n).map(|i| (0.3 * i as f64).sin()).collect();
+            let b: Vec<f64> = (0..n).map(|i| 1.0 / (1.0 + i as f64)).collect();
+            let (mut a1, mut b1) = (a.clone(), b.clone());
+            lu.solve(&mut a1);
+            lu.solve(&mut b1);
+            let (mut a2, mut b2) = (a, b);
+            lu.solve_pair(&mut a2, &mut b2);
+            assert_eq!(a1, a2, "band ({kl}, {ku})");
+            assert_eq!(b1, b2, "band ({kl}, {ku})");
+        }
     }
 }

@@ -3,6 +3,13 @@
 //! Systems", 2nd ed., 2003, Alg. 9.5), modified Gram-Schmidt, Givens rotations.
 //! Workspace is allocated once and reused.
 //!
+//! The preconditioned basis vectors z_j = M^-1 v_j are kept, and a cycle's
+//! update is x = x0 + Z y (as in flexible GMRES, Saad 2003, Alg. 9.6)
+//! instead of x0 + M^-1 (V y): the same vector in exact arithmetic (M^-1
+//! is linear and fixed within the solve), one preconditioner application
+//! less per cycle. The EHL Newton solve's GMRES converges in one cycle
+//! of ~4 iterations, so this is one banded solve in ~6.
+//!
 //! Hand-written on purpose: the EHL Jacobian is never formed (its elastic
 //! part is a dense N x N convolution applied by FFT, `deformation`), so the
 //! solver must be matrix-free, with the banded preconditioner of `banded`.
@@ -33,13 +40,14 @@ pub struct Gmres {
     n: usize,
     restart: usize,
     basis: Vec<Vec<f64>>,
+    /// The preconditioned basis z_j = M^-1 v_j of the current cycle.
+    preconditioned: Vec<Vec<f64>>,
     hessenberg: Vec<Vec<f64>>,
     cs: Vec<f64>,
     sn: Vec<f64>,
     g: Vec<f64>,
     y: Vec<f64>,
     w: Vec<f64>,
-    z: Vec<f64>,
 }
 
 /// Lanes of the dot product (independent partial sums).
@@ -76,13 +84,13 @@ impl Gmres {
             n,
             restart,
             basis: vec![vec![0.0; n]; restart + 1],
+            preconditioned: vec![vec![0.0; n]; restart],
             hessenberg: vec![vec![0.0; restart]; restart + 1],
             cs: vec![0.0; restart],
             sn: vec![0.0; restart],
             g: vec![0.0; restart + 1],
             y: vec![0.0; restart],
             w: vec![0.0; n],
-            z: vec![0.0; n],
         }
     }
 
@@ -129,9 +137,10 @@ impl Gmres {
             let mut k_used = 0;
             for k in 0..self.restart {
                 // w = A M^{-1} v_k
-                self.z.copy_from_slice(&self.basis[k]);
-                op.precondition(&mut self.z);
-                op.apply(&self.z, &mut self.w);
+                let z = &mut self.preconditioned[k];
+                z.copy_from_slice(&self.basis[k]);
+                op.precondition(z);
+                op.apply(z, &mut self.w);
                 for j in 0..=k {
                     let h = dot(&self.w, &self.basis[j]);
                     self.hessenberg[j][k] = h;
@@ -181,16 +190,11 @@ impl Gmres {
                 }
                 self.y[i] = s / self.hessenberg[i][i];
             }
-            self.z.iter_mut().for_each(|v| *v = 0.0);
             for j in 0..k_used {
                 let yj = self.y[j];
-                for (zi, vi) in self.z.iter_mut().zip(&self.basis[j]) {
-                    *zi += yj * vi;
+                for (xi, zi) in x.iter_mut().zip(&self.preconditioned[j]) {
+                    *xi += yj * zi;
                 }
-            }
-            op.precondition(&mut self.z);
-            for (xi, zi) in x.iter_mut().zip(&self.z) {
-                *xi += zi;
             }
             if rel <= tol {
                 break;
@@ -240,6 +244,9 @@ mod tests {
             .sum::<f64>()
             .sqrt();
         let bn: f64 = b.iter().map(|v| v * v).sum::<f64>().sqrt();
+        // More iterations than the restart length: the update of a cycle
+        // from its preconditioned basis is exercised across restarts.
+        assert!(stats.iterations > 10, "{} iterations", stats.iterations);
         assert!(
             r / bn < 1e-10,
             "residual {} after {} iterations",

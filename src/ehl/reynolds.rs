@@ -216,6 +216,12 @@ pub(crate) struct EhlSystem {
     h0_column: Vec<f64>,
     h0_column_solved: Vec<f64>,
     load_row_dot_h0: f64,
+    /// `h0_column_solved` is still to be solved (with the next vector
+    /// `precondition` is given).
+    h0_column_pending: bool,
+    /// The vector `precondition` was given, kept while the Schur
+    /// complement is checked.
+    precondition_input: Vec<f64>,
     /// GMRES workspace (an Option so that it can be taken out while `self` is the operator).
     gmres: Option<Gmres>,
     dh: Vec<f64>,
@@ -279,6 +285,8 @@ impl EhlSystem {
             h0_column: vec![0.0; n],
             h0_column_solved: vec![0.0; n],
             load_row_dot_h0: 0.0,
+            h0_column_pending: false,
+            precondition_input: vec![0.0; n],
             gmres: Some(Gmres::new(n + 1, GMRES_RESTART)),
             dh: vec![0.0; n],
             kv: vec![0.0; n],
@@ -623,15 +631,10 @@ impl EhlSystem {
             self.h0_column[i] = -ss * col;
         }
         self.band_ok = self.band.factor();
-        self.h0_column_solved.copy_from_slice(&self.h0_column);
-        if self.band_ok {
-            self.band.solve(&mut self.h0_column_solved);
-        }
-        let wl = self.grid.dx / self.inst.load;
-        self.load_row_dot_h0 = wl * self.h0_column_solved.iter().sum::<f64>();
-        if !(self.load_row_dot_h0.abs() > 0.0) || !self.load_row_dot_h0.is_finite() {
-            self.band_ok = false;
-        }
+        // M^-1 c is solved together with the first vector GMRES
+        // preconditions (`precondition`): two interleaved chains of banded
+        // solves in about the time of one.
+        self.h0_column_pending = self.band_ok;
     }
 
     /// The line search's trial point P = saved P + alpha dP, H0 = saved H0
@@ -978,8 +981,26 @@ impl LinearOperator for EhlSystem {
         }
         let n = self.p.len();
         let g = x[n];
-        self.band.solve(&mut x[..n]);
         let wl = self.grid.dx / self.inst.load;
+        if self.h0_column_pending {
+            // The first application after `build_preconditioner`: M^-1 c
+            // and M^-1 x together. A bordered system whose Schur complement
+            // r^T M^-1 c is zero or not finite is no preconditioner: x is
+            // left as it was (the identity), as for a singular band.
+            self.h0_column_pending = false;
+            self.h0_column_solved.copy_from_slice(&self.h0_column);
+            self.precondition_input.copy_from_slice(&x[..n]);
+            self.band
+                .solve_pair(&mut self.h0_column_solved, &mut x[..n]);
+            self.load_row_dot_h0 = wl * self.h0_column_solved.iter().sum::<f64>();
+            if !(self.load_row_dot_h0.abs() > 0.0) || !self.load_row_dot_h0.is_finite() {
+                self.band_ok = false;
+                x[..n].copy_from_slice(&self.precondition_input);
+                return;
+            }
+        } else {
+            self.band.solve(&mut x[..n]);
+        }
         let rt = wl * x[..n].iter().sum::<f64>();
         let z = (rt - g) / self.load_row_dot_h0;
         for (xi, ui) in x[..n].iter_mut().zip(&self.h0_column_solved) {
