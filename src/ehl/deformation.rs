@@ -13,7 +13,13 @@
 //! "Multilevel methods in lubrication", Elsevier 2000, ch. 9). The constant
 //! ln(a) term is absorbed into h0. K is symmetric Toeplitz, so the product
 //! K P is a convolution evaluated with a zero-padded circulant embedding of
-//! length M >= 2N - 1 and the FFT (O(N log N) instead of O(N^2)).
+//! length M >= 2N - 2 and the FFT (O(N log N) instead of O(N^2)). M = 2N - 2
+//! suffices because K is symmetric: the circulant's entries c_d = K_d and
+//! c_(M-d) = K_d (d = 1 .. N-1) meet at d = N - 1, where both are K_(N-1)
+//! (a non-symmetric Toeplitz matrix needs M >= 2N - 1). The tooth pass's
+//! grids have N = 2^k + 1 nodes (129 by default, doubled by refinement,
+//! halved by nested iteration), so M = 2^(k+1): power-of-two transforms
+//! (L = 128 for N = 129, against the 2-3-5-smooth L = 135 of M >= 2N - 1).
 //!
 //! **Real transforms.** P and K are real, so M is even, M = 2L, and each
 //! real transform of length M is one complex transform of length L of the
@@ -97,8 +103,9 @@ impl Deformation {
                 -(log_antiderivative(xd + half) - log_antiderivative(xd - half))
             })
             .collect();
-        // M = 2L >= 2N - 1 with L 2-3-5-smooth.
-        let l = smooth_size(n);
+        // M = 2L >= 2N - 2 (K symmetric, see the module notes) with L
+        // 2-3-5-smooth.
+        let l = smooth_size(n.saturating_sub(1));
         let m = 2 * l;
         let mut planner = FftPlanner::new();
         let forward = planner.plan_fft_forward(l);
@@ -213,7 +220,9 @@ mod tests {
     /// relative).
     #[test]
     fn fft_convolution_matches_direct_sum() {
-        for n in [17, 37, 64, 129] {
+        // 17, 37, 129: M = 2N - 2 exactly (the shortest embedding, where
+        // the circulant's two halves meet); 64: M = 2N; 2: M = 2.
+        for n in [2, 17, 37, 64, 129] {
             convolution_matches_direct_sum(n);
         }
     }
