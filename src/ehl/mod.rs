@@ -177,6 +177,10 @@ pub struct EhlOptions {
     pub preconditioner_half_band: usize,
 }
 
+/// Default half bandwidth of the banded preconditioner
+/// (`EhlOptions::preconditioner_half_band`; docs/ehl.md sec. 3).
+pub const DEFAULT_PRECONDITIONER_HALF_BAND: usize = 4;
+
 /// Default grid size for one contact (the FMU's `ehl_nodes` default is 257; see docs/ehl.md
 /// for the grid convergence that supports it).
 pub const DEFAULT_NODES: usize = 257;
@@ -194,7 +198,7 @@ impl Default for EhlOptions {
             piezoviscous: true,
             compressible: true,
             time_scheme: TimeScheme::Bdf2,
-            preconditioner_half_band: 4,
+            preconditioner_half_band: DEFAULT_PRECONDITIONER_HALF_BAND,
         }
     }
 }

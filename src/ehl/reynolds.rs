@@ -43,7 +43,9 @@ use super::deformation::Deformation;
 use super::film_formulas;
 use super::grid::Grid;
 use super::krylov::{Gmres, LinearOperator};
-use super::{ContactConditions, EhlError, EhlOptions, EhlSolution};
+use super::{
+    ContactConditions, DEFAULT_PRECONDITIONER_HALF_BAND, EhlError, EhlOptions, EhlSolution,
+};
 use crate::lubricant::Lubricant;
 
 /// Second-order upwind weights of q_i, q_{i-1}, q_{i-2} (times 1/dX).
@@ -598,7 +600,36 @@ impl EhlSystem {
             let ss = d * s_scale * self.phi_db[i];
             let l = self.l_stencil[i];
             let b = self.b_stencil[i];
+            let kernel = self.deformation.kernel_values();
             let (row, first) = self.band.row_mut(i);
+            if m == DEFAULT_PRECONDITIONER_HALF_BAND && i >= m && i + m < n && kernel.len() > m + 2
+            {
+                // An interior row of the default band: the same operations
+                // in the same order as the general form below, on
+                // fixed-size arrays (unrolled, no bounds checks). Band
+                // column r (j = i + r - m) of stencil offset o (column
+                // k = i + o - 2) takes K(|k - j|) = K(|o + m - 2 - r|).
+                const W: usize = 2 * DEFAULT_PRECONDITIONER_HALF_BAND + 1;
+                let row: &mut [f64; W] = (&mut row[..W]).try_into().expect("band row");
+                let kernel: &[f64; DEFAULT_PRECONDITIONER_HALF_BAND + 3] = kernel
+                    [..DEFAULT_PRECONDITIONER_HALF_BAND + 3]
+                    .try_into()
+                    .expect("kernel");
+                row[m] += d * self.phi_da[i];
+                let mut col = 0.0;
+                for o in 0..4 {
+                    row[o + m - 2] -= ss * l[o];
+                    col += b[o];
+                    if kappa != 0.0 && b[o] != 0.0 {
+                        let c = -ss * kappa * b[o];
+                        for (r, x) in row.iter_mut().enumerate() {
+                            *x += c * kernel[(o + m - 2).abs_diff(r)];
+                        }
+                    }
+                }
+                self.h0_column[i] = -ss * col;
+                continue;
+            }
             // Columns i - m ..= i + m of the row (inside the band storage).
             let lo_j = i.saturating_sub(m);
             let hi_j = (i + m).min(n - 1);
@@ -618,7 +649,6 @@ impl EhlSystem {
                     // get c K(|k - j|): in two contiguous runs, j <= k with
                     // the kernel read backwards and j > k forwards.
                     let c = -ss * kappa * bo;
-                    let kernel = self.deformation.kernel_values();
                     let (left, right) = row[at(lo_j)..=at(hi_j)].split_at_mut(k - lo_j + 1);
                     for (x, kv) in left.iter_mut().zip(kernel[..=k - lo_j].iter().rev()) {
                         *x += c * kv;
