@@ -71,6 +71,8 @@ const UPWIND1: [f64; 3] = [1.0, -1.0, 0.0];
 /// load break the meniscus moved about one node per Newton iteration.
 /// Zeta's statistics of the 27 passes agree to < 0.005% between the two.
 const COMPLEMENTARITY_WEIGHT: f64 = 1.0e-4;
+/// 1 / `COMPLEMENTARITY_WEIGHT` (the row scale of a Reynolds row).
+const INVERSE_COMPLEMENTARITY_WEIGHT: f64 = 1.0 / COMPLEMENTARITY_WEIGHT;
 /// GMRES restart length (Krylov vectors kept).
 const GMRES_RESTART: usize = 40;
 /// GMRES inner iterations allowed per Newton step.
@@ -106,6 +108,11 @@ const WATCHDOG_STALL: usize = 4;
 /// A line-search step of at most this fraction of the Newton step (three
 /// halvings or more) counts as short for `WATCHDOG_STALL`.
 const WATCHDOG_SHORT_STEP: f64 = 0.125;
+
+/// Above this Eyring ratio X = eta |du| / (tau0 h), X^2 / (1 + X^2) is 1
+/// and sqrt(1 + X^2) is X in floating point (X^2 > 2^106), and X^2 would
+/// overflow beyond ~1e154.
+const HUGE_EYRING_RATIO: f64 = 1.0e150;
 
 /// sqrt(a^2 + b^2) by the direct formula (a few times faster than the
 /// libm `hypot`, to ~1 ulp), with `f64::hypot` where a^2 + b^2 would
@@ -469,19 +476,27 @@ impl EhlSystem {
             // the constant law).
             let (tau0, dln_tau0) = lub.eyring_stress(pd);
             let dln_tau0 = if positive { dln_tau0 * s.ps } else { 0.0 };
+            // Written so that few divisions wait for one another (they are
+            // the latency of this loop): eps = rho h^3 sqrt(1 + X^2) /
+            // (eta lambda) (eta_flow = eta / sqrt(1 + X^2)) and 1/h do not
+            // wait for X; chi = X^2/(1 + X^2) is the only division after X.
+            let inverse_h = 1.0 / h;
+            let newtonian_eps = rho * h * h * h / (eta * inst.lambda);
             let xe = lub.eta0 * eta * inst.sliding.abs() / (tau0 * hs * h);
-            let chi = if xe > 1.0 {
-                1.0 / (1.0 + 1.0 / (xe * xe))
+            let (chi, root) = if xe <= HUGE_EYRING_RATIO {
+                let x2 = xe * xe;
+                (x2 / (1.0 + x2), hypot(1.0, xe))
             } else {
-                xe * xe / (1.0 + xe * xe)
+                // chi = 1 and sqrt(1 + X^2) = X to round-off (X^2 would
+                // overflow).
+                (1.0, xe)
             };
-            let eta_flow = eta / hypot(1.0, xe);
-            let eps = rho * h * h * h / (eta_flow * inst.lambda);
+            let eps = newtonian_eps * root;
             eps_v[i] = eps;
             // d ln eps/dP = d ln rho - d ln eta_flow, d ln eta_flow = (1 - chi)
             // d ln eta + chi d ln tau0 (eta_flow = eta/sqrt(1 + X^2)).
             deps_dp[i] = eps * (dln_rho - dln_eta * (1.0 - chi) - chi * dln_tau0);
-            deps_dh[i] = eps * (3.0 - chi) / h;
+            deps_dh[i] = eps * (3.0 - chi) * inverse_h;
             rho_v[i] = rho;
             q_v[i] = rho * h;
             dq_dp[i] = rho * dln_rho * h;
@@ -509,6 +524,9 @@ impl EhlSystem {
             &mut self.l_stencil[..n],
             &mut self.b_stencil[..n],
         );
+        // Multiplies by 1/dX and 1/(2 dX) instead of divisions (a dozen
+        // per node, the bulk of this loop's latency otherwise).
+        let (inv_dx, half_inv_dx) = (1.0 / dx, 0.5 / dx);
         phi_v[0] = pv[0];
         phi_v[n - 1] = pv[n - 1];
         for i in 1..n - 1 {
@@ -523,7 +541,7 @@ impl EhlSystem {
                 Some((h, c)) => c * (beta0 * q_v[i] - h[i]),
                 None => 0.0,
             };
-            let fi = (ep * dpp - em * dpm) / dx - cu * wedge - squeeze;
+            let fi = (ep * dpp - em * dpm) * inv_dx - cu * wedge - squeeze;
             fv[i] = fi;
             // Phi = min(a, b), a = P, b = -s F; its derivative takes the
             // branch of the smaller argument (the P branch at a tie).
@@ -535,7 +553,12 @@ impl EhlSystem {
             // Row scaling of the linear system (not of Phi): makes the dominant
             // coefficient of each row O(1), so that the GMRES tolerance measures
             // the physical (s0-scaled) Reynolds imbalance on pressurised nodes.
-            row_scale[i] = 1.0 / (da + COMPLEMENTARITY_WEIGHT * db);
+            // (1 / (da + COMPLEMENTARITY_WEIGHT db): da, db are 0 or 1.)
+            row_scale[i] = if a <= b {
+                1.0
+            } else {
+                INVERSE_COMPLEMENTARITY_WEIGHT
+            };
             active[i] = db == 0.0;
             // Stencils (offsets -2, -1, 0, +1) of dF_i/dP and dF_i/dH.
             let qp2 = if i >= 2 { dq_dp[i - 2] } else { 0.0 };
@@ -543,15 +566,15 @@ impl EhlSystem {
             let c0 = cu * w[0] + sq_coef;
             l_stencil[i] = [
                 -cu * w[2] * qp2,
-                em / dx - deps_dp[i - 1] * dpm / (2.0 * dx) - cu * w[1] * dq_dp[i - 1],
-                -(ep + em) / dx + deps_dp[i] * (dpp - dpm) / (2.0 * dx) - c0 * dq_dp[i],
-                ep / dx + deps_dp[i + 1] * dpp / (2.0 * dx),
+                em * inv_dx - deps_dp[i - 1] * dpm * half_inv_dx - cu * w[1] * dq_dp[i - 1],
+                -(ep + em) * inv_dx + deps_dp[i] * (dpp - dpm) * half_inv_dx - c0 * dq_dp[i],
+                ep * inv_dx + deps_dp[i + 1] * dpp * half_inv_dx,
             ];
             b_stencil[i] = [
                 -cu * w[2] * r2,
-                -deps_dh[i - 1] * dpm / (2.0 * dx) - cu * w[1] * rho_v[i - 1],
-                deps_dh[i] * (dpp - dpm) / (2.0 * dx) - c0 * rho_v[i],
-                deps_dh[i + 1] * dpp / (2.0 * dx),
+                -deps_dh[i - 1] * dpm * half_inv_dx - cu * w[1] * rho_v[i - 1],
+                deps_dh[i] * (dpp - dpm) * half_inv_dx - c0 * rho_v[i],
+                deps_dh[i + 1] * dpp * half_inv_dx,
             ];
         }
         let load: f64 = dx * self.p.iter().sum::<f64>();
