@@ -10,6 +10,10 @@
 //! dgbtrf would bring a system BLAS/LAPACK into an FMU that must run on any
 //! host. The dense nalgebra LU is the test oracle below.
 
+/// The band whose widths `factor` and `solve` take as constants: the EHL
+/// preconditioner's default.
+const D: usize = super::DEFAULT_PRECONDITIONER_HALF_BAND;
+
 /// An N x N band matrix with kl sub- and ku super-diagonals, factorised in place.
 #[derive(Clone, Debug)]
 pub struct BandedLu {
@@ -82,12 +86,12 @@ impl BandedLu {
     /// r - kl ..= r + kl + ku contiguously, so the update of row r by row k
     /// is one contiguous multiply-subtract.
     pub fn factor(&mut self) -> bool {
-        // The EHL preconditioner's band (`EhlOptions::preconditioner_half_band`
-        // 4) with its widths as constants: the interior columns' loops then
+        // The EHL preconditioner's default band (D, `EhlOptions::
+        // preconditioner_half_band`) with its widths as constants: the interior columns' loops then
         // have fixed trip counts (unrolled, no bounds checks inside). The
         // same operations in the same order as any other band: bit-identical.
         match (self.kl, self.ku) {
-            (4, 4) => self.factor_with(4, 4),
+            (D, D) => self.factor_with(D, D),
             (kl, ku) => self.factor_with(kl, ku),
         }
     }
@@ -167,7 +171,7 @@ impl BandedLu {
         // As in `factor`: the preconditioner's band with constant widths
         // (the rows of the interior as arrays: unrolled, no bounds checks).
         match (self.kl, self.ku) {
-            (4, 4) => self.solve_with::<4, 9, 1>([b]),
+            (D, D) => self.solve_with::<D, { 2 * D + 1 }, 1>([b]),
             _ => self.solve_with::<0, 0, 1>([b]),
         }
     }
@@ -178,7 +182,7 @@ impl BandedLu {
     /// dependency chains bound by latency and the two chains interleave.
     pub fn solve_pair(&self, a: &mut [f64], b: &mut [f64]) {
         match (self.kl, self.ku) {
-            (4, 4) => self.solve_with::<4, 9, 2>([a, b]),
+            (D, D) => self.solve_with::<D, { 2 * D + 1 }, 2>([a, b]),
             _ => self.solve_with::<0, 0, 2>([a, b]),
         }
     }

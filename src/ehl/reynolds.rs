@@ -222,10 +222,10 @@ pub(crate) struct EhlSystem {
     pub squeeze: Option<Squeeze>,
     band: BandedLu,
     band_ok: bool,
+    /// The preconditioner's h0 column c, and M^-1 c once solved in place.
     h0_column: Vec<f64>,
-    h0_column_solved: Vec<f64>,
     load_row_dot_h0: f64,
-    /// `h0_column_solved` is still to be solved (with the next vector
+    /// `h0_column` holds c, still to be solved (with the next vector
     /// `precondition` is given).
     h0_column_pending: bool,
     /// The vector `precondition` was given, kept while the Schur
@@ -292,7 +292,6 @@ impl EhlSystem {
             band: BandedLu::new(n, m, m),
             band_ok: false,
             h0_column: vec![0.0; n],
-            h0_column_solved: vec![0.0; n],
             load_row_dot_h0: 0.0,
             h0_column_pending: false,
             precondition_input: vec![0.0; n],
@@ -547,18 +546,18 @@ impl EhlSystem {
             // branch of the smaller argument (the P branch at a tie).
             let (a, b) = (pv[i], -ss * fi);
             phi_v[i] = a.min(b);
-            let (da, db) = if a <= b { (1.0, 0.0) } else { (0.0, 1.0) };
+            // Row scaling of the linear system (not of Phi): 1 / (da +
+            // COMPLEMENTARITY_WEIGHT db) makes the dominant coefficient of
+            // each row O(1), so that the GMRES tolerance measures the
+            // physical (s0-scaled) Reynolds imbalance on pressurised nodes.
+            let (da, db, scale) = if a <= b {
+                (1.0, 0.0, 1.0)
+            } else {
+                (0.0, 1.0, INVERSE_COMPLEMENTARITY_WEIGHT)
+            };
             phi_da[i] = da;
             phi_db[i] = db;
-            // Row scaling of the linear system (not of Phi): makes the dominant
-            // coefficient of each row O(1), so that the GMRES tolerance measures
-            // the physical (s0-scaled) Reynolds imbalance on pressurised nodes.
-            // (1 / (da + COMPLEMENTARITY_WEIGHT db): da, db are 0 or 1.)
-            row_scale[i] = if a <= b {
-                1.0
-            } else {
-                INVERSE_COMPLEMENTARITY_WEIGHT
-            };
+            row_scale[i] = scale;
             active[i] = db == 0.0;
             // Stencils (offsets -2, -1, 0, +1) of dF_i/dP and dF_i/dH.
             let qp2 = if i >= 2 { dq_dp[i - 2] } else { 0.0 };
@@ -625,8 +624,9 @@ impl EhlSystem {
             let b = self.b_stencil[i];
             let kernel = self.deformation.kernel_values();
             let (row, first) = self.band.row_mut(i);
-            if m == DEFAULT_PRECONDITIONER_HALF_BAND && i >= m && i + m < n && kernel.len() > m + 2
-            {
+            // (i >= m and i + m < n give N >= 2m + 1 >= m + 3: the kernel
+            // has the m + 3 values this row reads.)
+            if m == DEFAULT_PRECONDITIONER_HALF_BAND && i >= m && i + m < n {
                 // An interior row of the default band: the same operations
                 // in the same order as the general form below, on
                 // fixed-size arrays (unrolled, no bounds checks). Band
@@ -1041,11 +1041,9 @@ impl LinearOperator for EhlSystem {
             // r^T M^-1 c is zero or not finite is no preconditioner: x is
             // left as it was (the identity), as for a singular band.
             self.h0_column_pending = false;
-            self.h0_column_solved.copy_from_slice(&self.h0_column);
             self.precondition_input.copy_from_slice(&x[..n]);
-            self.band
-                .solve_pair(&mut self.h0_column_solved, &mut x[..n]);
-            self.load_row_dot_h0 = wl * self.h0_column_solved.iter().sum::<f64>();
+            self.band.solve_pair(&mut self.h0_column, &mut x[..n]);
+            self.load_row_dot_h0 = wl * self.h0_column.iter().sum::<f64>();
             if !(self.load_row_dot_h0.abs() > 0.0) || !self.load_row_dot_h0.is_finite() {
                 self.band_ok = false;
                 x[..n].copy_from_slice(&self.precondition_input);
@@ -1056,7 +1054,7 @@ impl LinearOperator for EhlSystem {
         }
         let rt = wl * x[..n].iter().sum::<f64>();
         let z = (rt - g) / self.load_row_dot_h0;
-        for (xi, ui) in x[..n].iter_mut().zip(&self.h0_column_solved) {
+        for (xi, ui) in x[..n].iter_mut().zip(&self.h0_column) {
             *xi -= z * ui;
         }
         x[n] = z;
