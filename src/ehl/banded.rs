@@ -86,10 +86,10 @@ impl BandedLu {
     /// r - kl ..= r + kl + ku contiguously, so the update of row r by row k
     /// is one contiguous multiply-subtract.
     pub fn factor(&mut self) -> bool {
-        // The EHL preconditioner's default band (D, `EhlOptions::
-        // preconditioner_half_band`) with its widths as constants: the interior columns' loops then
-        // have fixed trip counts (unrolled, no bounds checks inside). The
-        // same operations in the same order as any other band: bit-identical.
+        // The EHL preconditioner's default band (D) with its widths as
+        // constants: the interior columns' loops then have fixed trip
+        // counts (unrolled, no bounds checks inside). The same operations
+        // in the same order as any other band: bit-identical.
         match (self.kl, self.ku) {
             (D, D) => self.factor_with(D, D),
             (kl, ku) => self.factor_with(kl, ku),
